@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.20)
+project(lastresort VERSION 0.1.0 LANGUAGES CXX)
+
+option(LASTRESORT_BUILD_PYTHON "Build the nanobind module lastresort._core" OFF)
+option(LASTRESORT_BUILD_MESHLAB "Build the MeshLab 2020.09 filter plugin" OFF)
+option(LASTRESORT_BUILD_TESTS "Build the C++ tests (GoogleTest)" ON)
+option(LASTRESORT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+if(LASTRESORT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(plugin/core)
+
+if(LASTRESORT_BUILD_PYTHON)
+  add_subdirectory(plugin/python)
+endif()
+if(LASTRESORT_BUILD_MESHLAB)
+  add_subdirectory(plugin/meshlab)
+endif()
+if(LASTRESORT_BUILD_TESTS AND NOT SKBUILD)
+  enable_testing()
+  add_subdirectory(tests/core)
+endif()

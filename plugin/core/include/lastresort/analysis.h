@@ -1,0 +1,17 @@
+// What a tet mesh lacks of a surface: missing triangles and edges.
+#pragma once
+
+#include <vector>
+
+#include "lastresort/types.h"
+
+namespace lastresort {
+
+// Indices into `surface` of the triangles that are not faces of `tets`
+// (compared by vertex triple, orientation ignored), ascending.
+std::vector<Index> missing_faces(const std::vector<Tet>& tets, const std::vector<Tri>& surface);
+
+// Edges of `surface` (sorted pairs, each once, ascending) that are not edges of `tets`.
+std::vector<Edge> missing_edges(const std::vector<Tet>& tets, const std::vector<Tri>& surface);
+
+}  // namespace lastresort

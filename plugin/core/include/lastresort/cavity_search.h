@@ -1,0 +1,60 @@
+// LAST RESORT: fill a closed cavity with tetrahedra on its own vertices only,
+// by an exhaustive fail-first backtracking search (the seed paper, §3.1,
+// Algorithm 1), extended with branch and bound and a transposition table.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "lastresort/quality.h"
+#include "lastresort/types.h"
+
+namespace lastresort {
+
+struct CavityOptions {
+  // Only tets with quality strictly above this are allowed (the paper's η_e).
+  double threshold = 0.0;
+  QualityMeasure measure = QualityMeasure::volume_ratio;
+  // Search nodes (tets placed) before giving up; <= 0 means unlimited.
+  std::int64_t node_budget = 200000;
+  // Wall-clock budget in seconds; <= 0 means unlimited. Results with a time
+  // budget can depend on machine speed; the node budget alone is deterministic.
+  double time_budget_seconds = 0.0;
+  // After the first complete fill keep searching for a better worst element
+  // (then mean) until optimality is proven or the budget ends.
+  bool optimize = true;
+  // The paper's rule: expand the front face with the fewest valid candidates.
+  // Off: expand the first active face (for benchmarks of the rule's effect).
+  bool fail_first = true;
+  // Remember front states proven dead so they are not searched twice.
+  bool transposition_table = true;
+};
+
+enum class CavityStatus {
+  optimal,     // a fill whose worst (then mean) quality is proven best
+  feasible,    // a fill was found; the budget ended before optimality was proven
+  infeasible,  // proven: no fill exists above the threshold with these vertices
+  budget,      // budget ended before any fill was found
+};
+const char* to_string(CavityStatus s);
+
+struct CavityResult {
+  CavityStatus status = CavityStatus::budget;
+  std::vector<Tet> tets;   // positively oriented; empty unless optimal/feasible
+  double min_quality = 0;  // of `tets`
+  double mean_quality = 0;
+  std::int64_t nodes = 0;  // tets placed during the search
+};
+
+// Fills the cavity bounded by `shell` (closed, triangles oriented outward, over
+// indices into `points`). Every shell triangle becomes a face of exactly one
+// tet; every `constraints` triangle (strictly inside) becomes a face of two
+// tets; every point of `free_points` (strictly inside) is used as a vertex, and
+// no tet contains another cavity vertex. Only shell, constraint and free
+// points are used: no new vertex. Deterministic for the same input and node budget.
+// Throws Error(invalid_argument) for a shell that is not closed and edge-manifold.
+CavityResult fill_cavity(PointsView points, const std::vector<Tri>& shell,
+                         const std::vector<Tri>& constraints, const std::vector<Index>& free_points,
+                         const CavityOptions& options = {});
+
+}  // namespace lastresort

@@ -1,0 +1,62 @@
+// Exact intersection and containment tests built on the predicates.
+// Each classifies a proper crossing apart from mere touching, so callers can
+// allow shared vertices/edges (conforming contact) and reject real overlap.
+// All point arguments are 3 doubles; all decisions are exact.
+#pragma once
+
+#include "lastresort/types.h"
+
+namespace lastresort {
+
+// Where a point lies relative to a closed tetrahedron (either orientation;
+// a degenerate, zero-volume tet has no interior and gives boundary/outside).
+enum class Containment { outside, boundary, interior };
+
+Containment point_in_tet(const double* p, const double* a, const double* b, const double* c,
+                         const double* d);
+
+// Where a point lies relative to a closed triangle that it is coplanar with:
+// interior (open triangle), boundary (on an edge or a vertex), outside.
+// Precondition: orient3d(a,b,c,p) == 0; degenerate triangles give boundary/outside.
+Containment point_in_coplanar_triangle(const double* p, const double* a, const double* b,
+                                       const double* c);
+
+// How two closed simplices meet.
+//   disjoint: no common point.
+//   touching: they share points, but only in a way a conforming mesh allows or that
+//             does not enter either open interior (a common vertex, a point on an edge,
+//             an edge lying along the other's boundary...). See each function.
+//   crossing: the intersection contains a point of the (relative) interior of both.
+enum class Contact { disjoint, touching, crossing };
+
+// Closed segment pq against closed triangle abc.
+//   crossing: the open segment meets the open triangle (transversally in one point,
+//             or, when coplanar, the open segment passes through the open triangle).
+//   touching: they meet, but not interior to interior (an endpoint on the triangle,
+//             the segment through an edge or vertex of the triangle, ...).
+Contact segment_triangle(const double* p, const double* q, const double* a, const double* b,
+                         const double* c);
+
+// Closed triangle abc against closed triangle def.
+//   crossing: the open triangles share a point, or an open edge of one passes
+//             through the open interior of the other (a real intersection that a
+//             conforming surface cannot have).
+//   touching: they meet only along boundaries (shared vertices, a shared edge, a
+//             vertex on an edge...), which is what neighbouring triangles of a
+//             surface do when they share vertices or an edge.
+// Works for coplanar and non-coplanar pairs.
+Contact triangle_triangle(const double* a, const double* b, const double* c, const double* d,
+                          const double* e, const double* f);
+
+// True when the closed triangle abc meets the open interior of tetrahedron pqrs
+// (either orientation; a flat tet has no interior and gives false).
+bool triangle_meets_open_tet(const double* a, const double* b, const double* c, const double* p,
+                             const double* q, const double* r, const double* s);
+
+// True when two coplanar triangles have overlapping open interiors (share an
+// area), as when a new tet face lies on an existing front face without being
+// identical to it. Triangles that are not coplanar give false.
+bool coplanar_triangles_overlap(const double* a, const double* b, const double* c, const double* d,
+                                const double* e, const double* f);
+
+}  // namespace lastresort

@@ -1,0 +1,57 @@
+// Exact geometric predicates with a floating-point filter.
+//
+// Each predicate first evaluates its determinant in double precision with a
+// static/semi-static error bound; only when the sign is not certified does it
+// fall back to exact expansion arithmetic (Shewchuk-style two-sum/two-product
+// expansions, written for this project). The result is the exact sign of the
+// determinant for the given doubles. The translation unit is compiled with
+// -ffp-contract=off: a fused multiply-add would change rounding and void the
+// error bounds.
+//
+// All point arguments are 3 doubles (x, y, z) unless said otherwise.
+#pragma once
+
+#include "lastresort/types.h"
+
+namespace lastresort {
+
+// Sign of det[b-a, c-a, d-a]: +1 when d is on the side of (a,b,c) that the
+// right-hand normal (b-a)×(c-a) points to (so the tet (a,b,c,d) is positive),
+// -1 on the other side, 0 when the four points are coplanar.
+int orient3d(const double* a, const double* b, const double* c, const double* d);
+
+// Sign of det[b-a, c-a] for 2D points (2 doubles each): +1 counter-clockwise.
+int orient2d(const double* a, const double* b, const double* c);
+
+// orient2d of the projections of 3D points onto the coordinate plane that
+// drops `axis` (0, 1 or 2), with the orientation of the remaining axes in
+// cyclic order ((y,z) for axis 0, (z,x) for 1, (x,y) for 2), so that for a
+// triangle whose normal has a positive `axis` component, counter-clockwise
+// seen from +axis gives +1.
+int orient2d_projected(const double* a, const double* b, const double* c, int axis);
+
+// The axis (0, 1, 2) along which the normal of triangle (a,b,c) has its
+// largest absolute component, decided exactly; for a degenerate (collinear)
+// triangle, the first axis along which the points are not all equal.
+int dominant_axis(const double* a, const double* b, const double* c);
+
+// +1 when e lies strictly inside the circumsphere of the tet (a,b,c,d),
+// -1 strictly outside, 0 on it. The sign is given for a positively oriented
+// tet (orient3d(a,b,c,d) > 0); for a negative tet it is flipped.
+int insphere(const double* a, const double* b, const double* c, const double* d, const double* e);
+
+// insphere with a symbolic perturbation that never returns 0 for five points
+// that are not all coplanar: point k is lifted by eps^(N - id_k) in the
+// paraboloid, so ties are broken consistently by the ids (e.g. input indices).
+// Requires orient3d(a,b,c,d) != 0 and distinct ids.
+int insphere_sos(const double* a, const double* b, const double* c, const double* d,
+                 const double* e, Index id_a, Index id_b, Index id_c, Index id_d, Index id_e);
+
+// How often the exact fallback ran since the process started (for benchmarks
+// that check the filter almost never fails). Not thread-exact; diagnostic only.
+struct PredicateCounters {
+  long long orient3d_calls, orient3d_exact, insphere_calls, insphere_exact;
+};
+PredicateCounters predicate_counters();
+
+}  // namespace lastresort

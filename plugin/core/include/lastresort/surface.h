@@ -1,0 +1,48 @@
+// Checks of a triangulated surface Θ (one or several closed shells, possibly
+// sharing interface triangles between material regions).
+#pragma once
+
+#include <vector>
+
+#include "lastresort/types.h"
+
+namespace lastresort {
+
+struct SurfaceReport {
+  std::vector<Index> degenerate_triangles;  // repeated vertex, or zero area (exactly collinear)
+  std::vector<Index> duplicate_triangles;   // same vertex triple as an earlier triangle
+  std::vector<Index> out_of_range_triangles;  // a vertex index outside [0, #P)
+  std::vector<Edge> border_edges;           // edges in exactly one triangle (open surface)
+  std::vector<Edge> non_manifold_edges;     // edges in more than two triangles
+  // Edges whose two triangles use them in the same direction (inconsistent
+  // orientation). Only meaningful at edge-manifold edges.
+  std::vector<Edge> misoriented_edges;
+  // Pairs of triangle indices that cross or overlap (exact), excluding the
+  // touching that neighbours sharing vertices or an edge do.
+  std::vector<std::array<Index, 2>> intersecting_pairs;
+
+  bool closed() const { return border_edges.empty(); }
+  bool edge_manifold() const { return non_manifold_edges.empty(); }
+  bool consistently_oriented() const { return misoriented_edges.empty(); }
+  bool ok() const {
+    return degenerate_triangles.empty() && duplicate_triangles.empty() &&
+           out_of_range_triangles.empty() && border_edges.empty() && non_manifold_edges.empty() &&
+           misoriented_edges.empty() && intersecting_pairs.empty();
+  }
+};
+
+struct SurfaceCheckOptions {
+  // Self-intersection search is O(n log n) with a bounding-box tree; it can be
+  // skipped when the caller only needs topology.
+  bool self_intersections = true;
+  // Multi-material surfaces have interface triangles shared by two shells: an
+  // edge may then be in up to 2 + (number of interfaces meeting there) triangles.
+  // When true, edges in an even number (>= 4) of triangles are not reported as
+  // non-manifold, and orientation is not checked at them.
+  bool allow_interfaces = false;
+};
+
+SurfaceReport check_surface(PointsView points, const std::vector<Tri>& surface,
+                            const SurfaceCheckOptions& options = {});
+
+}  // namespace lastresort
