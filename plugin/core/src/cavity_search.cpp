@@ -1,0 +1,180 @@
+// LAST RESORT (seed paper §3.1, Algorithm 1): fill a cavity by an advancing
+// front of tets on the cavity's own vertices, expanding the face with the fewest
+// valid candidates first (fail-first), voiding a node as soon as one face has
+// none, backtracking on failure. Beyond the paper: branch and bound on the worst
+// element quality and a table of front states proven dead.
+#include "lastresort/cavity_search.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+#include "internal/cavity_front.h"
+#include "internal/cavity_geometry.h"
+#include "internal/cavity_input.h"
+#include "internal/cavity_transposition.h"
+
+namespace lastresort {
+
+const char* to_string(CavityStatus s) {
+  switch (s) {
+    case CavityStatus::optimal: return "optimal";
+    case CavityStatus::feasible: return "feasible";
+    case CavityStatus::infeasible: return "infeasible";
+    case CavityStatus::budget: return "budget";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using internal::Candidate;
+using internal::FrontFace;
+
+constexpr std::size_t kDeadStateCapacity = std::size_t{1} << 20;
+
+class Search {
+ public:
+  Search(const internal::CavityProblem& problem, const CavityOptions& options)
+      : problem_(problem),
+        options_(options),
+        geometry_(problem, options.measure, options.threshold),
+        front_(problem, geometry_),
+        dead_states_(kDeadStateCapacity),
+        apex_stamp_(problem.size(), 0),
+        bound_(options.threshold),
+        start_time_(std::chrono::steady_clock::now()) {}
+
+  CavityResult run() {
+    CavityResult result;
+    if (front_.start(bound_)) expand();
+    result.nodes = nodes_;
+    if (found_) {
+      result.status = (budget_hit_ || !options_.optimize) ? CavityStatus::feasible
+                                                          : CavityStatus::optimal;
+      result.tets = best_tets_;
+      result.min_quality = best_min_;
+      result.mean_quality = best_mean_;
+    } else {
+      result.status = budget_hit_ ? CavityStatus::budget : CavityStatus::infeasible;
+    }
+    return result;
+  }
+
+ private:
+  enum class Outcome { exhausted, stopped };
+
+  bool out_of_budget() {
+    if (options_.node_budget > 0 && nodes_ >= options_.node_budget) return true;
+    if (options_.time_budget_seconds > 0 && (nodes_ & 63) == 0) {
+      const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_time_;
+      if (elapsed.count() > options_.time_budget_seconds) return true;
+    }
+    return false;
+  }
+
+  // The face to expand, or -1 when the node is void: some face has no valid
+  // candidate, or some free point cannot be reached by any candidate.
+  int choose_face() {
+    ++stamp_;
+    int best = -1, best_count = 0;
+    std::uint64_t best_key = 0;
+    for (int s = 0; s < front_.face_slots(); ++s) {
+      const FrontFace& f = front_.face(s);
+      if (!f.active) continue;
+      int count = 0;
+      for (const Candidate& c : f.candidates) {
+        if (c.quality <= bound_) break;
+        if (!c.alive) continue;
+        ++count;
+        apex_stamp_[c.apex] = stamp_;
+      }
+      if (count == 0) return -1;
+      const bool better = options_.fail_first
+                              ? best < 0 || count < best_count || (count == best_count && f.key < best_key)
+                              : best < 0;
+      if (better) best = s, best_count = count, best_key = f.key;
+    }
+    for (Index v : problem_.free_points)
+      if (front_.uses(v) == 0 && apex_stamp_[v] != stamp_) return -1;
+    return best;
+  }
+
+  void record_fill() {
+    const auto& placed = front_.placed();
+    double worst = std::numeric_limits<double>::infinity(), sum = 0;
+    for (const auto& p : placed) worst = std::min(worst, p.quality), sum += p.quality;
+    found_ = true;
+    best_min_ = worst;
+    best_mean_ = sum / static_cast<double>(placed.size());
+    best_tets_.clear();
+    for (const auto& p : placed) {
+      Tet t = geometry_.canonical_order(p.tet[0], p.tet[1], p.tet[2], p.tet[3]);
+      for (Index& v : t) v = problem_.global[v];
+      best_tets_.push_back(t);
+    }
+    // Branch and bound: from now on only strictly better worst elements count.
+    bound_ = std::max(bound_, worst);
+  }
+
+  Outcome expand() {
+    if (front_.active_count() == 0) {
+      record_fill();
+      return options_.optimize ? Outcome::exhausted : Outcome::stopped;
+    }
+    const int slot = choose_face();
+    if (slot < 0) return Outcome::exhausted;
+    const std::size_t candidate_count = front_.face(slot).candidates.size();
+    for (std::size_t i = 0; i < candidate_count; ++i) {
+      // Re-read each time: the face pool may have grown and moved meanwhile.
+      const Candidate c = front_.face(slot).candidates[i];
+      if (c.quality <= bound_) break;  // best first, and the bound may have risen
+      if (!c.alive) continue;
+      if (out_of_budget()) {
+        budget_hit_ = true;
+        return Outcome::stopped;
+      }
+      ++nodes_;
+      front_.place(slot, c.apex, c.quality);
+      const std::uint64_t hash = front_.hash(), check = front_.check();
+      Outcome outcome = Outcome::exhausted;
+      const bool known_dead =
+          options_.transposition_table && dead_states_.dead(hash, check, bound_);
+      if (!known_dead) {
+        if (front_.refresh(bound_)) outcome = expand();
+        // Exhausted: no fill of this front has every quality above the bound.
+        if (outcome == Outcome::exhausted && options_.transposition_table)
+          dead_states_.insert(hash, check, bound_);
+      }
+      front_.undo();
+      if (outcome == Outcome::stopped) return outcome;
+    }
+    return Outcome::exhausted;
+  }
+
+  const internal::CavityProblem& problem_;
+  const CavityOptions& options_;
+  internal::CavityGeometry geometry_;
+  internal::Front front_;
+  internal::DeadStates dead_states_;
+  std::vector<std::uint32_t> apex_stamp_;
+  std::uint32_t stamp_ = 0;
+  double bound_;
+  std::int64_t nodes_ = 0;
+  bool found_ = false, budget_hit_ = false;
+  std::vector<Tet> best_tets_;
+  double best_min_ = 0, best_mean_ = 0;
+  std::chrono::steady_clock::time_point start_time_;
+};
+
+}  // namespace
+
+CavityResult fill_cavity(PointsView points, const std::vector<Tri>& shell,
+                         const std::vector<Tri>& constraints, const std::vector<Index>& free_points,
+                         const CavityOptions& options) {
+  const internal::CavityProblem problem =
+      internal::make_cavity_problem(points, shell, constraints, free_points);
+  return Search(problem, options).run();
+}
+
+}  // namespace lastresort

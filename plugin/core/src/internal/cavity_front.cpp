@@ -1,0 +1,192 @@
+#include "internal/cavity_front.h"
+
+#include <algorithm>
+
+#include "lastresort/errors.h"
+
+namespace lastresort::internal {
+namespace {
+
+std::uint64_t mix64(std::uint64_t x) {  // splitmix64 finalizer
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+bool same_vertex_set(const Index* a, const Index* b) {
+  auto has = [&](Index x) { return b[0] == x || b[1] == x || b[2] == x; };
+  return has(a[0]) && has(a[1]) && has(a[2]);
+}
+
+}  // namespace
+
+std::uint64_t oriented_key(Index a, Index b, Index c) {
+  if (b < a && b < c) {
+    const Index t = a;
+    a = b, b = c, c = t;
+  } else if (c < a && c < b) {
+    const Index t = c;
+    c = b, b = a, a = t;
+  }
+  return static_cast<std::uint64_t>(a) << 42 | static_cast<std::uint64_t>(b) << 21 |
+         static_cast<std::uint64_t>(c);
+}
+
+Front::Front(const CavityProblem& problem, CavityGeometry& geometry)
+    : problem_(problem), geometry_(geometry), uses_(problem.size(), 0) {}
+
+void Front::toggle_hash(std::uint64_t key) {
+  hash_ ^= mix64(key);
+  check_ ^= mix64(key ^ 0x5bd1e9955bd1e995ULL);
+}
+
+int Front::add_face(const std::array<Index, 3>& v) {
+  if (face_count_ == static_cast<int>(faces_.size())) faces_.emplace_back();
+  const int slot = face_count_++;
+  FrontFace& f = faces_[slot];
+  f.v = v;
+  f.key = oriented_key(v[0], v[1], v[2]);
+  f.box = geometry_.box_of(v.data(), 3);
+  f.active = true;
+  f.candidates.clear();
+  if (!active_.emplace(f.key, slot).second)
+    throw Error(ErrorCode::internal, "fill_cavity: a front face was activated twice");
+  toggle_hash(f.key);
+  return slot;
+}
+
+bool Front::start(double bound) {
+  for (const auto& v : problem_.faces) add_face(v);
+  for (int s = 0; s < face_count_; ++s) build_candidates(s, bound);
+  for (int s = 0; s < face_count_; ++s)
+    if (!has_candidate_above(faces_[s], bound)) return false;
+  return true;
+}
+
+bool Front::has_candidate_above(const FrontFace& f, double bound) const {
+  for (const Candidate& c : f.candidates) {
+    if (c.quality <= bound) return false;
+    if (c.alive) return true;
+  }
+  return false;
+}
+
+bool Front::tet_conflicts_with_face(const Tet& tet, const FrontFace& h) const {
+  if (geometry_.triangle_meets_open_tet(h.v.data(), tet.data())) return true;
+  // The three faces of the tet other than its base (outward orientation).
+  for (int i = 0; i < 3; ++i) {
+    const auto& lf = kTetFaces[i];
+    const Index e[3] = {tet[lf[0]], tet[lf[1]], tet[lf[2]]};
+    if (same_vertex_set(e, h.v.data())) {
+      // Same orientation: the tet would lie on the filled side of h.
+      if (oriented_key(e[0], e[1], e[2]) == h.key) return true;
+      continue;  // the reverse of h: the tet closes h, as intended
+    }
+    if (geometry_.coplanar_overlap(e, h.v.data())) return true;
+  }
+  return false;
+}
+
+void Front::build_candidates(int slot, double bound) {
+  FrontFace& f = faces_[slot];
+  const Index a = f.v[0], b = f.v[1], c = f.v[2];
+  for (Index apex = 0; apex < problem_.size(); ++apex) {
+    if (apex == a || apex == b || apex == c) continue;
+    const double q = geometry_.usable_quality(a, b, c, apex);
+    if (q <= bound) continue;
+    const Tet tet{a, b, c, apex};
+    Box tbox = f.box;
+    const double* p = geometry_.point(apex);
+    for (int k = 0; k < 3; ++k) {
+      tbox.lo[k] = std::min(tbox.lo[k], p[k]);
+      tbox.hi[k] = std::max(tbox.hi[k], p[k]);
+    }
+    bool valid = true;
+    for (int s = 0; s < face_count_ && valid; ++s) {
+      const FrontFace& h = faces_[s];
+      if (!h.active || s == slot || h.box.disjoint(tbox)) continue;
+      valid = !tet_conflicts_with_face(tet, h);
+    }
+    if (valid) f.candidates.push_back({apex, true, q});
+  }
+  std::sort(f.candidates.begin(), f.candidates.end(), [](const Candidate& x, const Candidate& y) {
+    return x.quality != y.quality ? x.quality > y.quality : x.apex < y.apex;
+  });
+}
+
+void Front::place(int face, Index apex, double quality) {
+  const FrontFace& base = faces_[face];
+  const Tet tet{base.v[0], base.v[1], base.v[2], apex};
+  Level level{face_count_, {}, 0, kills_.size(), hash_, check_};
+  for (const auto& lf : kTetFaces) {
+    const std::array<Index, 3> g{tet[lf[0]], tet[lf[1]], tet[lf[2]]};
+    const auto twin = active_.find(oriented_key(g[0], g[2], g[1]));
+    if (twin != active_.end()) {
+      const int slot = twin->second;
+      faces_[slot].active = false;
+      toggle_hash(twin->first);
+      active_.erase(twin);
+      level.retired[level.retired_count++] = slot;
+    } else {
+      add_face(g);
+    }
+  }
+  for (Index v : tet) ++uses_[v];
+  levels_.push_back(level);
+  placed_.push_back({tet, quality});
+}
+
+bool Front::conflicts_with_new_faces(const Tet& tet, const Level& level) const {
+  for (int s = level.first_new_face; s < face_count_; ++s)
+    if (tet_conflicts_with_face(tet, faces_[s])) return true;
+  return false;
+}
+
+bool Front::refresh(double bound) {
+  const Level& level = levels_.back();
+  const Box placed_box = geometry_.box_of(placed_.back().tet.data(), 4);
+  for (int s = 0; s < level.first_new_face; ++s) {
+    FrontFace& f = faces_[s];
+    if (!f.active || f.box.disjoint(placed_box)) continue;
+    bool killed = false;
+    for (std::size_t i = 0; i < f.candidates.size(); ++i) {
+      Candidate& c = f.candidates[i];
+      if (!c.alive) continue;
+      const Tet tet{f.v[0], f.v[1], f.v[2], c.apex};
+      if (geometry_.box_of(tet.data(), 4).disjoint(placed_box)) continue;
+      if (conflicts_with_new_faces(tet, level)) {
+        c.alive = false;
+        kills_.emplace_back(s, static_cast<int>(i));
+        killed = true;
+      }
+    }
+    if (killed && !has_candidate_above(f, bound)) return false;
+  }
+  for (int s = level.first_new_face; s < face_count_; ++s) {
+    build_candidates(s, bound);
+    if (!has_candidate_above(faces_[s], bound)) return false;
+  }
+  return true;
+}
+
+void Front::undo() {
+  const Level level = levels_.back();
+  levels_.pop_back();
+  for (std::size_t k = level.first_kill; k < kills_.size(); ++k)
+    faces_[kills_[k].first].candidates[kills_[k].second].alive = true;
+  kills_.resize(level.first_kill);
+  for (int s = face_count_ - 1; s >= level.first_new_face; --s) active_.erase(faces_[s].key);
+  face_count_ = level.first_new_face;
+  for (int r = 0; r < level.retired_count; ++r) {
+    FrontFace& f = faces_[level.retired[r]];
+    f.active = true;
+    active_.emplace(f.key, level.retired[r]);
+  }
+  hash_ = level.hash;
+  check_ = level.check;
+  for (Index v : placed_.back().tet) --uses_[v];
+  placed_.pop_back();
+}
+
+}  // namespace lastresort::internal

@@ -1,0 +1,97 @@
+// The advancing front of the cavity search: the active faces (oriented
+// triangles whose positive side is still unfilled), the valid candidate apices
+// of each, and an undo stack so the search can backtrack.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "internal/cavity_geometry.h"
+#include "internal/cavity_input.h"
+
+namespace lastresort::internal {
+
+struct Candidate {
+  Index apex;
+  bool alive;      // false while a placed tet conflicts with it
+  double quality;  // of the tet (face, apex)
+};
+
+struct FrontFace {
+  std::array<Index, 3> v;  // unfilled region on the positive side
+  std::uint64_t key;       // oriented key (rotation with the smallest id first)
+  Box box;
+  bool active;
+  // Every apex forming a valid tet with this face when the face was created,
+  // best quality first (ties by apex id); entries die as tets are placed.
+  std::vector<Candidate> candidates;
+};
+
+struct PlacedTet {
+  Tet tet;  // positively oriented: the face's vertices, then the apex
+  double quality;
+};
+
+class Front {
+ public:
+  Front(const CavityProblem& problem, CavityGeometry& geometry);
+
+  // Builds the initial front with candidates of quality above `bound`; false
+  // when some face has none (then no fill exists).
+  bool start(double bound);
+
+  // Places the tet (face, apex): retires each of its faces whose reverse is
+  // active and activates the others. Only the face set and hash change here;
+  // call refresh() before using candidates. Undo with undo().
+  void place(int face, Index apex, double quality);
+  // Brings candidates up to date after place(): kills those that conflict with
+  // the new tet and builds those of the new faces. False when the new front is
+  // dead (a face has no candidate above `bound`); undo() still applies.
+  bool refresh(double bound);
+  void undo();
+
+  int face_slots() const { return face_count_; }
+  const FrontFace& face(int slot) const { return faces_[slot]; }
+  int active_count() const { return static_cast<int>(active_.size()); }
+  const std::vector<PlacedTet>& placed() const { return placed_; }
+  // Tets placed that use vertex v (0 for a free point still to be reached).
+  int uses(Index v) const { return uses_[v]; }
+  // Zobrist hash of the active face set and an independent check word.
+  std::uint64_t hash() const { return hash_; }
+  std::uint64_t check() const { return check_; }
+
+ private:
+  struct Level {
+    int first_new_face;
+    std::array<int, 4> retired;
+    int retired_count;
+    std::size_t first_kill;
+    std::uint64_t hash, check;
+  };
+
+  int add_face(const std::array<Index, 3>& v);
+  void toggle_hash(std::uint64_t key);
+  void build_candidates(int slot, double bound);
+  bool has_candidate_above(const FrontFace& f, double bound) const;
+  // The tet on `tet` (base face first) may not be placed next to the new faces.
+  bool conflicts_with_new_faces(const Tet& tet, const Level& level) const;
+  bool tet_conflicts_with_face(const Tet& tet, const FrontFace& h) const;
+
+  const CavityProblem& problem_;
+  CavityGeometry& geometry_;
+  std::vector<FrontFace> faces_;  // slots [0, face_count_) in use; the rest keep their memory
+  int face_count_ = 0;
+  std::unordered_map<std::uint64_t, int> active_;  // oriented key → slot; lookups only
+  std::vector<Level> levels_;
+  std::vector<PlacedTet> placed_;
+  std::vector<std::pair<int, int>> kills_;  // (slot, candidate index), undone per level
+  std::vector<int> uses_;
+  std::uint64_t hash_ = 0, check_ = 0;
+};
+
+// Oriented face key: the rotation with the smallest id first, 21 bits per id.
+std::uint64_t oriented_key(Index a, Index b, Index c);
+
+}  // namespace lastresort::internal

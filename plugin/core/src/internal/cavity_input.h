@@ -1,0 +1,33 @@
+// The cavity of fill_cavity, checked and renumbered into local vertex ids.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "lastresort/types.h"
+
+namespace lastresort::internal {
+
+// Local vertex ids are positions in `global`, which is sorted, so local order
+// equals global order and everything derived from it is deterministic.
+struct CavityProblem {
+  std::vector<Index> global;  // local id → caller's point index, ascending
+  std::vector<double> xyz;    // 3 coordinates per local id
+  // The initial front: oriented faces (local ids) with the unfilled region on
+  // the positive side of their right-hand normal. Shell triangles reversed,
+  // every constraint triangle in both orientations.
+  std::vector<std::array<Index, 3>> faces;
+  std::vector<Index> free_points;  // local ids of free points not on shell or constraints
+
+  Index size() const { return static_cast<Index>(global.size()); }
+  const double* point(Index i) const { return xyz.data() + 3 * static_cast<std::size_t>(i); }
+};
+
+// Checks indices, degenerate and duplicate triangles, and that the shell is a
+// closed, edge-manifold, consistently oriented surface; throws
+// Error(invalid_argument) naming the offending faces or edges otherwise.
+CavityProblem make_cavity_problem(PointsView points, const std::vector<Tri>& shell,
+                                  const std::vector<Tri>& constraints,
+                                  const std::vector<Index>& free_points);
+
+}  // namespace lastresort::internal

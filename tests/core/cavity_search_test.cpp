@@ -1,0 +1,319 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "cavity_test_check.h"
+#include "cavity_test_shapes.h"
+#include "lastresort/cavity_search.h"
+#include "lastresort/errors.h"
+
+namespace lastresort {
+namespace {
+
+using cavity_test::Cavity;
+using cavity_test::expect_valid_fill;
+
+CavityResult fill(const Cavity& c, const CavityOptions& o = {}) {
+  return fill_cavity(view(c.points), c.shell, c.constraints, c.free_points, o);
+}
+
+TEST(CavitySearch, SingleTetIsItsOwnFill) {
+  Cavity c;
+  c.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  c.shell = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  const CavityResult r = fill(c);
+  EXPECT_EQ(r.status, CavityStatus::optimal);
+  ASSERT_EQ(r.tets.size(), 1u);
+  EXPECT_EQ(r.nodes, 1);
+  expect_valid_fill(c, r);
+}
+
+TEST(CavitySearch, CubeIsFilledOptimally) {
+  const Cavity c = cavity_test::unit_cube();
+  const CavityResult r = fill(c);
+  EXPECT_EQ(r.status, CavityStatus::optimal);
+  expect_valid_fill(c, r);
+  EXPECT_GE(r.tets.size(), 5u);
+  EXPECT_LE(r.tets.size(), 6u);
+}
+
+TEST(CavitySearch, CubeWithCentreUsesTheFreePoint) {
+  Cavity c = cavity_test::unit_cube();
+  c.free_points = {8};
+  c.points.push_back({0.5, 0.5, 0.5});
+  const CavityResult r = fill(c);
+  EXPECT_EQ(r.status, CavityStatus::optimal);
+  expect_valid_fill(c, r);
+  EXPECT_EQ(r.tets.size(), 12u);  // the only fill: a cone over the 12 shell triangles
+}
+
+TEST(CavitySearch, RegularPrismIsFillable) {
+  const Cavity c = cavity_test::twisted_prism(0.0);
+  const CavityResult r = fill(c);
+  EXPECT_EQ(r.status, CavityStatus::optimal);
+  expect_valid_fill(c, r);
+  EXPECT_EQ(r.tets.size(), 3u);
+}
+
+TEST(CavitySearch, SchonhardtPrismIsProvenInfeasibleQuickly) {
+  const Cavity c = cavity_test::twisted_prism(M_PI / 6);
+  const CavityResult r = fill(c);
+  EXPECT_EQ(r.status, CavityStatus::infeasible);
+  EXPECT_TRUE(r.tets.empty());
+  EXPECT_LE(r.nodes, 10);
+  // Same verdict without the paper's rule and without the table.
+  CavityOptions o;
+  o.fail_first = false;
+  o.transposition_table = false;
+  EXPECT_EQ(fill(c, o).status, CavityStatus::infeasible);
+}
+
+TEST(CavitySearch, SchonhardtPrismWithCentreIsFillable) {
+  Cavity c = cavity_test::twisted_prism(M_PI / 6);
+  c.free_points = {6};
+  c.points.push_back({0, 0, 0.5});
+  const CavityResult r = fill(c);
+  EXPECT_EQ(r.status, CavityStatus::optimal);
+  expect_valid_fill(c, r);
+}
+
+TEST(CavitySearch, RandomConvexHullsAreAlwaysFillable) {
+  std::mt19937 rng(12345);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int n = 5 + trial % 14;
+    const Cavity c = cavity_test::random_convex_cavity(n, trial % 3, rng);
+    for (bool fail_first : {true, false}) {
+      CavityOptions o;
+      o.fail_first = fail_first;
+      o.node_budget = 20000;
+      const CavityResult r = fill(c, o);
+      SCOPED_TRACE(::testing::Message() << "trial " << trial << " n " << n << " ff " << fail_first);
+      expect_valid_fill(c, r);
+    }
+  }
+}
+
+TEST(CavitySearch, ThresholdIsRespectedAndCanMakeACavityInfeasible) {
+  const Cavity c = cavity_test::unit_cube();
+  const CavityResult best = fill(c);
+  ASSERT_EQ(best.status, CavityStatus::optimal);
+  CavityOptions o;
+  o.threshold = best.min_quality;  // strictly above the optimum: nothing qualifies
+  EXPECT_EQ(fill(c, o).status, CavityStatus::infeasible);
+  o.threshold = best.min_quality * 0.999;
+  const CavityResult r = fill(c, o);
+  EXPECT_EQ(r.status, CavityStatus::optimal);
+  EXPECT_EQ(r.min_quality, best.min_quality);
+  for (const Tet& t : r.tets)
+    EXPECT_GT(tet_quality(c.points[t[0]].data(), c.points[t[1]].data(), c.points[t[2]].data(),
+                          c.points[t[3]].data()),
+              o.threshold);
+}
+
+TEST(CavitySearch, OptimizationNeverWorsensTheFirstFill) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Cavity c = cavity_test::random_convex_cavity(8 + trial, 1, rng);
+    CavityOptions first;
+    first.optimize = false;
+    const CavityResult a = fill(c, first);
+    const CavityResult b = fill(c);
+    expect_valid_fill(c, a);
+    expect_valid_fill(c, b);
+    EXPECT_EQ(a.status, CavityStatus::feasible);
+    EXPECT_EQ(b.status, CavityStatus::optimal);
+    EXPECT_GE(b.min_quality, a.min_quality);
+  }
+}
+
+TEST(CavitySearch, StarShapedWithKernelPointIsFilled) {
+  std::mt19937 rng(99);
+  for (int trial = 0; trial < 6; ++trial) {
+    const int rings = 3 + trial % 4, segments = 4 + trial;  // up to 100 shell faces
+    const Cavity c = cavity_test::star_shaped(rings, segments, 0.3, true, rng);
+    ASSERT_LE(c.shell.size(), 100u);
+    const CavityResult r = fill(c);
+    SCOPED_TRACE(::testing::Message() << "trial " << trial << " faces " << c.shell.size());
+    expect_valid_fill(c, r);
+  }
+}
+
+TEST(CavitySearch, StarShapedWithoutKernelPoint) {
+  std::mt19937 rng(5);
+  int filled = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const Cavity c = cavity_test::star_shaped(3 + trial % 4, 4 + trial, 0.15, false, rng);
+    const CavityResult r = fill(c);
+    SCOPED_TRACE(::testing::Message() << "trial " << trial << " faces " << c.shell.size());
+    if (r.status == CavityStatus::optimal || r.status == CavityStatus::feasible) {
+      expect_valid_fill(c, r);
+      ++filled;
+    }
+  }
+  EXPECT_GE(filled, 4);
+}
+
+TEST(CavitySearch, ConstraintSquareSplitsTheCube) {
+  // The cube cut at x = 0.5 by an internal square (two triangles) over midpoints.
+  Cavity c;
+  const double xs[3] = {0, 0.5, 1};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 2; ++j)
+      for (int k = 0; k < 2; ++k) c.points.push_back({xs[i], double(j), double(k)});
+  auto id = [](int i, int j, int k) { return static_cast<Index>(4 * i + 2 * j + k); };
+  // Outward shell: x=0 and x=1 squares, and the four side faces, each split at x=0.5.
+  c.shell = {{id(0, 0, 0), id(0, 0, 1), id(0, 1, 1)}, {id(0, 0, 0), id(0, 1, 1), id(0, 1, 0)},
+             {id(2, 0, 0), id(2, 1, 1), id(2, 0, 1)}, {id(2, 0, 0), id(2, 1, 0), id(2, 1, 1)}};
+  for (int i = 0; i < 2; ++i) {
+    // y = 0 (normal -y), y = 1 (+y), z = 0 (-z), z = 1 (+z).
+    c.shell.push_back({id(i, 0, 0), id(i + 1, 0, 0), id(i + 1, 0, 1)});
+    c.shell.push_back({id(i, 0, 0), id(i + 1, 0, 1), id(i, 0, 1)});
+    c.shell.push_back({id(i, 1, 0), id(i + 1, 1, 1), id(i + 1, 1, 0)});
+    c.shell.push_back({id(i, 1, 0), id(i, 1, 1), id(i + 1, 1, 1)});
+    c.shell.push_back({id(i, 0, 0), id(i + 1, 1, 0), id(i + 1, 0, 0)});
+    c.shell.push_back({id(i, 0, 0), id(i, 1, 0), id(i + 1, 1, 0)});
+    c.shell.push_back({id(i, 0, 1), id(i + 1, 0, 1), id(i + 1, 1, 1)});
+    c.shell.push_back({id(i, 0, 1), id(i + 1, 1, 1), id(i, 1, 1)});
+  }
+  c.constraints = {{id(1, 0, 0), id(1, 1, 0), id(1, 1, 1)}, {id(1, 0, 0), id(1, 1, 1), id(1, 0, 1)}};
+  const CavityResult r = fill(c);
+  EXPECT_EQ(r.status, CavityStatus::optimal);
+  expect_valid_fill(c, r);
+  // No tet crosses the wall: every tet lies on one side of x = 0.5.
+  for (const Tet& t : r.tets) {
+    bool left = false, right = false;
+    for (Index v : t) left |= c.points[v][0] < 0.5, right |= c.points[v][0] > 0.5;
+    EXPECT_FALSE(left && right);
+  }
+}
+
+TEST(CavitySearch, ConstraintTriangleInsideOctahedron) {
+  // Octahedron split by the triangle through three equatorial vertices is not
+  // possible (they are not a face-closed wall); use the equatorial square instead.
+  Cavity c;
+  c.points = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int i = 0; i < 4; ++i) {
+    const Index a = i, b = (i + 1) % 4;
+    c.shell.push_back({a, b, 4});
+    c.shell.push_back({b, a, 5});
+  }
+  c.constraints = {{0, 1, 2}, {0, 2, 3}};
+  const CavityResult r = fill(c);
+  EXPECT_EQ(r.status, CavityStatus::optimal);
+  expect_valid_fill(c, r);
+  EXPECT_EQ(r.tets.size(), 4u);
+  // The other diagonal as constraint gives another valid fill.
+  c.constraints = {{0, 1, 3}, {1, 2, 3}};
+  const CavityResult s = fill(c);
+  expect_valid_fill(c, s);
+}
+
+TEST(CavitySearch, ImpossibleConstraintIsInfeasible) {
+  // A constraint triangle through the cube's interior that no tet set can
+  // carry on both sides without using a missing vertex: its plane cuts cube
+  // edges away from any vertex. (0,3,5) is a corner-cutting triangle of the cube:
+  // the wall is fine; but (0,3,6) + (0,5,6) ... keep it simple: an internal
+  // triangle (1,2,4): the corner tet (0,1,2,4) on one side, the rest on the other.
+  Cavity c = cavity_test::unit_cube();
+  c.constraints = {{1, 2, 4}};
+  const CavityResult r = fill(c);
+  // The wall must be closed for a two-sided fill: an isolated triangle is not
+  // (its edges are not cube edges), so no fill exists.
+  EXPECT_EQ(r.status, CavityStatus::infeasible);
+}
+
+TEST(CavitySearch, DeterministicForTheSameInput) {
+  std::mt19937 rng(2024);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Cavity c = cavity_test::star_shaped(4, 6, 0.25, trial & 1, rng);
+    const CavityResult a = fill(c), b = fill(c);
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(a.tets, b.tets);
+    EXPECT_EQ(a.nodes, b.nodes);
+    EXPECT_EQ(a.min_quality, b.min_quality);
+  }
+}
+
+TEST(CavitySearch, FeaturesDoNotChangeTheOptimum) {
+  std::mt19937 rng(31);
+  for (int trial = 0; trial < 8; ++trial) {
+    const Cavity c = cavity_test::random_convex_cavity(7 + trial, trial % 2, rng);
+    const CavityResult ref = fill(c);
+    ASSERT_EQ(ref.status, CavityStatus::optimal);
+    for (int variant = 1; variant < 4; ++variant) {
+      CavityOptions o;
+      o.fail_first = variant & 1;
+      o.transposition_table = variant & 2;
+      const CavityResult r = fill(c, o);
+      EXPECT_EQ(r.status, CavityStatus::optimal);
+      EXPECT_EQ(r.min_quality, ref.min_quality) << "trial " << trial << " variant " << variant;
+    }
+  }
+}
+
+TEST(CavitySearch, NodeBudgetStopsTheSearch) {
+  std::mt19937 rng(3);
+  const Cavity c = cavity_test::random_convex_cavity(16, 3, rng);
+  CavityOptions o;
+  o.node_budget = 3;
+  const CavityResult r = fill(c, o);
+  EXPECT_EQ(r.status, CavityStatus::budget);
+  EXPECT_LE(r.nodes, 3);
+  EXPECT_TRUE(r.tets.empty());
+}
+
+TEST(CavitySearch, OtherQualityMeasures) {
+  const Cavity c = cavity_test::unit_cube();
+  for (QualityMeasure m : {QualityMeasure::radius_ratio, QualityMeasure::mean_ratio,
+                           QualityMeasure::min_dihedral}) {
+    CavityOptions o;
+    o.measure = m;
+    const CavityResult r = fill(c, o);
+    expect_valid_fill(c, r, m);
+  }
+}
+
+void expect_invalid(const Cavity& c, ElementKind kind) {
+  try {
+    fill(c);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::invalid_argument) << e.what();
+    EXPECT_EQ(e.element_kind(), kind) << e.what();
+    EXPECT_FALSE(e.elements().empty());
+  }
+}
+
+TEST(CavitySearch, RejectsBadShells) {
+  Cavity open = cavity_test::unit_cube();
+  open.shell.pop_back();
+  expect_invalid(open, ElementKind::edge);
+
+  Cavity flipped = cavity_test::unit_cube();
+  std::swap(flipped.shell[0][1], flipped.shell[0][2]);
+  expect_invalid(flipped, ElementKind::edge);
+
+  Cavity out_of_range = cavity_test::unit_cube();
+  out_of_range.shell[3][1] = 42;
+  expect_invalid(out_of_range, ElementKind::face);
+
+  Cavity repeated = cavity_test::unit_cube();
+  repeated.shell[2][1] = repeated.shell[2][0];
+  expect_invalid(repeated, ElementKind::face);
+
+  Cavity duplicate = cavity_test::unit_cube();
+  duplicate.constraints = {duplicate.shell[5]};
+  expect_invalid(duplicate, ElementKind::face);
+
+  Cavity bad_free = cavity_test::unit_cube();
+  bad_free.free_points = {-1};
+  expect_invalid(bad_free, ElementKind::vertex);
+
+  Cavity tiny;
+  tiny.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  tiny.shell = {{0, 1, 2}, {0, 2, 1}};
+  EXPECT_THROW(fill(tiny), Error);
+}
+
+}  // namespace
+}  // namespace lastresort
