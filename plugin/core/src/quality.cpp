@@ -1,0 +1,212 @@
+// Tetrahedron quality measures. Floating point on purpose: these values rank
+// and threshold tets, they never decide topology (that is predicates.h's job).
+#include "lastresort/quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "lastresort/errors.h"
+#include "internal/vec3.h"
+
+namespace lastresort {
+
+using internal::Vec3;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Dihedral angle of the regular tetrahedron, arccos(1/3), in radians.
+const double kRegularDihedral = std::acos(1.0 / 3.0);
+
+struct TetGeometry {
+  Vec3 p[4];
+  double det;  // det[b-a, c-a, d-a] = 6·signed volume
+};
+
+TetGeometry load(const double* a, const double* b, const double* c, const double* d) {
+  TetGeometry g;
+  g.p[0] = Vec3::of(a);
+  g.p[1] = Vec3::of(b);
+  g.p[2] = Vec3::of(c);
+  g.p[3] = Vec3::of(d);
+  g.det = internal::dot(g.p[1] - g.p[0], internal::cross(g.p[2] - g.p[0], g.p[3] - g.p[0]));
+  return g;
+}
+
+// Sum of the squared lengths of the six edges.
+double sum_squared_edges(const TetGeometry& g) {
+  double s = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) s += internal::norm2(g.p[j] - g.p[i]);
+  return s;
+}
+
+double sign_of(double det) { return det > 0 ? 1.0 : -1.0; }
+
+double volume_ratio(const TetGeometry& g) {
+  const double l2 = sum_squared_edges(g) / 6.0;
+  if (!(l2 > 0)) return 0.0;
+  // 6√2·V with V = det/6.
+  return std::sqrt(2.0) * g.det / (l2 * std::sqrt(l2));
+}
+
+double mean_ratio(const TetGeometry& g) {
+  const double s = sum_squared_edges(g);
+  if (!(s > 0)) return 0.0;
+  const double three_v = std::fabs(g.det) / 2.0;
+  return sign_of(g.det) * 12.0 * std::cbrt(three_v * three_v) / s;
+}
+
+// 3r/R = 216·V² / (A·√P), with A the total face area and
+// P = (aA+bB+cC)(aA+bB−cC)(aA−bB+cC)(−aA+bB+cC) from the products of opposite
+// edge lengths (R = √P / 24V); this form needs no division by the volume.
+double radius_ratio(const TetGeometry& g) {
+  double area = 0;
+  for (const auto& f : kTetFaces)
+    area += 0.5 * internal::norm(internal::cross(g.p[f[1]] - g.p[f[0]], g.p[f[2]] - g.p[f[0]]));
+  auto len = [&](int i, int j) { return internal::norm(g.p[j] - g.p[i]); };
+  const double x = len(0, 1) * len(2, 3);
+  const double y = len(0, 2) * len(1, 3);
+  const double z = len(0, 3) * len(1, 2);
+  const double p = (x + y + z) * (x + y - z) * (x - y + z) * (-x + y + z);
+  if (!(p > 0) || !(area > 0)) return 0.0;
+  const double v = g.det / 6.0;
+  return sign_of(g.det) * 216.0 * v * v / (area * std::sqrt(p));
+}
+
+// The six dihedral angles in radians. The edge shared by the faces opposite
+// vertices k and l has the angle π − ∠(n_k, n_l) between their outward normals;
+// atan2 keeps it accurate near 0 and π. Flipping the orientation flips every
+// normal, so the angles do not depend on it.
+std::array<double, 6> dihedral_angles(const TetGeometry& g) {
+  Vec3 n[4];
+  for (int k = 0; k < 4; ++k) {
+    const auto& f = kTetFaces[k];
+    n[k] = internal::cross(g.p[f[1]] - g.p[f[0]], g.p[f[2]] - g.p[f[0]]);
+  }
+  std::array<double, 6> angles{};
+  int e = 0;
+  for (int k = 0; k < 4; ++k)
+    for (int l = k + 1; l < 4; ++l)
+      angles[e++] = std::atan2(internal::norm(internal::cross(n[k], n[l])), -internal::dot(n[k], n[l]));
+  return angles;
+}
+
+double min_dihedral(const TetGeometry& g) {
+  const auto angles = dihedral_angles(g);
+  return sign_of(g.det) * *std::min_element(angles.begin(), angles.end()) / kRegularDihedral;
+}
+
+double quality_of(const TetGeometry& g, QualityMeasure measure) {
+  if (g.det == 0) return 0.0;  // flat: every measure is 0 by definition
+  switch (measure) {
+    case QualityMeasure::volume_ratio: return volume_ratio(g);
+    case QualityMeasure::radius_ratio: return radius_ratio(g);
+    case QualityMeasure::mean_ratio: return mean_ratio(g);
+    case QualityMeasure::min_dihedral: return min_dihedral(g);
+  }
+  throw Error(ErrorCode::invalid_argument, "unknown quality measure");
+}
+
+void check_tet_indices(PointsView points, const std::vector<Tet>& tets) {
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    for (Index v : tets[t])
+      if (v < 0 || v >= points.count)
+        throw Error(ErrorCode::invalid_argument,
+                    "tet " + std::to_string(t) + " has vertex index " + std::to_string(v) +
+                        " outside [0, " + std::to_string(points.count) + ")",
+                    ElementKind::tet, {{static_cast<Index>(t)}});
+}
+
+TetGeometry load(PointsView points, const Tet& t) {
+  return load(points[t[0]], points[t[1]], points[t[2]], points[t[3]]);
+}
+
+}  // namespace
+
+const char* to_string(QualityMeasure m) {
+  switch (m) {
+    case QualityMeasure::volume_ratio: return "volume_ratio";
+    case QualityMeasure::radius_ratio: return "radius_ratio";
+    case QualityMeasure::mean_ratio: return "mean_ratio";
+    case QualityMeasure::min_dihedral: return "min_dihedral";
+  }
+  return "unknown";
+}
+
+QualityMeasure parse_quality_measure(const std::string& name) {
+  for (QualityMeasure m : {QualityMeasure::volume_ratio, QualityMeasure::radius_ratio,
+                           QualityMeasure::mean_ratio, QualityMeasure::min_dihedral})
+    if (name == to_string(m)) return m;
+  throw Error(ErrorCode::invalid_argument,
+              "unknown quality measure '" + name +
+                  "' (expected volume_ratio, radius_ratio, mean_ratio or min_dihedral)");
+}
+
+double tet_quality(const double* a, const double* b, const double* c, const double* d,
+                   QualityMeasure measure) {
+  return quality_of(load(a, b, c, d), measure);
+}
+
+std::vector<double> tet_qualities(PointsView points, const std::vector<Tet>& tets,
+                                  QualityMeasure measure) {
+  check_tet_indices(points, tets);
+  std::vector<double> q(tets.size());
+  for (std::size_t t = 0; t < tets.size(); ++t) q[t] = quality_of(load(points, tets[t]), measure);
+  return q;
+}
+
+std::array<double, 2> dihedral_angle_range(const double* a, const double* b, const double* c,
+                                           const double* d) {
+  const auto angles = dihedral_angles(load(a, b, c, d));
+  const auto [lo, hi] = std::minmax_element(angles.begin(), angles.end());
+  const double to_deg = 180.0 / kPi;
+  return {*lo * to_deg, *hi * to_deg};
+}
+
+QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
+                           QualityMeasure measure, double threshold, int bins) {
+  if (bins < 1)
+    throw Error(ErrorCode::invalid_argument,
+                "quality_stats needs at least one histogram bin, got " + std::to_string(bins));
+  check_tet_indices(points, tets);
+  QualityStats s;
+  s.measure = measure;
+  s.count = static_cast<Index>(tets.size());
+  s.threshold = threshold;
+  s.histogram.assign(static_cast<std::size_t>(bins), 0);
+  if (tets.empty()) return s;
+
+  constexpr double kSliverVolumeRatio = 0.05;
+  const double kSliverDihedral = 5.0 * kPi / 180.0;
+  s.min = std::numeric_limits<double>::infinity();
+  s.max = -std::numeric_limits<double>::infinity();
+  double min_angle = std::numeric_limits<double>::infinity();
+  double max_angle = -std::numeric_limits<double>::infinity();
+  double sum = 0;
+  for (const Tet& t : tets) {
+    const TetGeometry g = load(points, t);
+    const double q = quality_of(g, measure);
+    s.min = std::min(s.min, q);
+    s.max = std::max(s.max, q);
+    sum += q;
+    if (q <= threshold) ++s.below_threshold;
+    const auto angles = dihedral_angles(g);
+    const auto [lo, hi] = std::minmax_element(angles.begin(), angles.end());
+    min_angle = std::min(min_angle, *lo);
+    max_angle = std::max(max_angle, *hi);
+    const double vr = measure == QualityMeasure::volume_ratio ? q : quality_of(g, QualityMeasure::volume_ratio);
+    if (vr < kSliverVolumeRatio || *lo < kSliverDihedral) ++s.slivers;
+    // NaN (non-finite input) lands in the first bin rather than indexing out of range.
+    const double scaled = std::floor(q * bins);
+    const int bin = scaled >= bins ? bins - 1 : (scaled >= 0 ? static_cast<int>(scaled) : 0);
+    ++s.histogram[static_cast<std::size_t>(bin)];
+  }
+  s.mean = sum / static_cast<double>(tets.size());
+  s.min_dihedral_deg = min_angle * 180.0 / kPi;
+  s.max_dihedral_deg = max_angle * 180.0 / kPi;
+  return s;
+}
+
+}  // namespace lastresort

@@ -1,0 +1,152 @@
+#include "lastresort/quality.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lastresort/errors.h"
+
+using namespace lastresort;
+
+namespace {
+
+const QualityMeasure kAllMeasures[] = {QualityMeasure::volume_ratio, QualityMeasure::radius_ratio,
+                                       QualityMeasure::mean_ratio, QualityMeasure::min_dihedral};
+
+// A positively oriented regular tet: alternate corners of the cube [-1,1]^3.
+const Point kRegular[4] = {{{1, 1, 1}}, {{-1, 1, -1}}, {{1, -1, -1}}, {{-1, -1, 1}}};
+// The corner tet of the unit cube.
+const Point kCorner[4] = {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}};
+
+double quality(const Point (&p)[4], QualityMeasure m) {
+  return tet_quality(p[0].data(), p[1].data(), p[2].data(), p[3].data(), m);
+}
+
+double deg(double rad) { return rad * 180.0 / 3.14159265358979323846; }
+
+}  // namespace
+
+TEST(Quality, RegularTetIsOneForEveryMeasure) {
+  for (QualityMeasure m : kAllMeasures) EXPECT_NEAR(quality(kRegular, m), 1.0, 1e-14) << to_string(m);
+}
+
+TEST(Quality, CornerTetKnownValues) {
+  // Edges: three of length 1, three of √2, V = 1/6.
+  // volume ratio = √2 / (3/2)^(3/2) = 4 / (3√3).
+  EXPECT_NEAR(quality(kCorner, QualityMeasure::volume_ratio), 4.0 / (3.0 * std::sqrt(3.0)), 1e-14);
+  // mean ratio = 12·(1/2)^(2/3) / 9.
+  EXPECT_NEAR(quality(kCorner, QualityMeasure::mean_ratio), 12.0 * std::cbrt(0.25) / 9.0, 1e-14);
+  // r = 3V/A = 1/(3+√3), R = √3/2, 3r/R = √3 − 1.
+  EXPECT_NEAR(quality(kCorner, QualityMeasure::radius_ratio), std::sqrt(3.0) - 1.0, 1e-14);
+  // smallest dihedral: between the slanted face and a coordinate plane, arccos(1/√3).
+  EXPECT_NEAR(quality(kCorner, QualityMeasure::min_dihedral),
+              std::acos(1.0 / std::sqrt(3.0)) / std::acos(1.0 / 3.0), 1e-14);
+}
+
+TEST(Quality, ScaleTranslationAndRotationInvariant) {
+  // Rotation by 30° about z, scale 7.5, then translation.
+  const double c = std::cos(3.14159265358979323846 / 6), s = std::sin(3.14159265358979323846 / 6);
+  Point moved[4];
+  for (int i = 0; i < 4; ++i) {
+    const Point& p = kCorner[i];
+    moved[i] = {7.5 * (c * p[0] - s * p[1]) + 3, 7.5 * (s * p[0] + c * p[1]) - 2, 7.5 * p[2] + 100};
+  }
+  for (QualityMeasure m : kAllMeasures)
+    EXPECT_NEAR(quality(moved, m), quality(kCorner, m), 1e-12) << to_string(m);
+}
+
+TEST(Quality, InvertedIsNegativeOfPositive) {
+  const Point inverted[4] = {kCorner[1], kCorner[0], kCorner[2], kCorner[3]};
+  for (QualityMeasure m : kAllMeasures) {
+    EXPECT_LT(quality(inverted, m), 0.0) << to_string(m);
+    EXPECT_NEAR(quality(inverted, m), -quality(kCorner, m), 1e-14) << to_string(m);
+  }
+}
+
+TEST(Quality, FlatIsZero) {
+  const Point flat[4] = {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{1, 1, 0}}};
+  const Point collapsed[4] = {{{0, 0, 0}}, {{0, 0, 0}}, {{0, 0, 0}}, {{0, 0, 0}}};
+  for (QualityMeasure m : kAllMeasures) {
+    EXPECT_EQ(quality(flat, m), 0.0) << to_string(m);
+    EXPECT_EQ(quality(collapsed, m), 0.0) << to_string(m);
+  }
+}
+
+TEST(Quality, NearlyFlatSliverIsSmallForEveryMeasure) {
+  // Four points near a square, one lifted slightly: the classic sliver.
+  const Point sliver[4] = {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{1, 1, 1e-3}}};
+  for (QualityMeasure m : kAllMeasures) {
+    const double q = quality(sliver, m);
+    EXPECT_GT(q, 0.0) << to_string(m);
+    EXPECT_LT(q, 0.01) << to_string(m);
+  }
+}
+
+TEST(Quality, DihedralRangeRegularAndCorner) {
+  const auto r = dihedral_angle_range(kRegular[0].data(), kRegular[1].data(), kRegular[2].data(),
+                                      kRegular[3].data());
+  EXPECT_NEAR(r[0], 70.528779365509308, 1e-10);
+  EXPECT_NEAR(r[1], 70.528779365509308, 1e-10);
+  const auto c = dihedral_angle_range(kCorner[0].data(), kCorner[1].data(), kCorner[2].data(),
+                                      kCorner[3].data());
+  EXPECT_NEAR(c[0], deg(std::acos(1.0 / std::sqrt(3.0))), 1e-10);  // 54.7356°
+  EXPECT_NEAR(c[1], 90.0, 1e-10);
+}
+
+TEST(Quality, ParseAndPrintMeasures) {
+  for (QualityMeasure m : kAllMeasures) EXPECT_EQ(parse_quality_measure(to_string(m)), m);
+  try {
+    parse_quality_measure("aspect");
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::invalid_argument);
+  }
+}
+
+TEST(Quality, TetQualitiesAndStats) {
+  // Regular tet, corner tet, inverted corner tet, sliver, over one point array.
+  std::vector<Point> pts = {kRegular[0], kRegular[1], kRegular[2], kRegular[3],
+                            {{10, 0, 0}}, {{11, 0, 0}}, {{10, 1, 0}}, {{10, 0, 1}},
+                            {{20, 0, 0}}, {{21, 0, 0}}, {{20, 1, 0}}, {{21, 1, 1e-3}}};
+  std::vector<Tet> tets = {{0, 1, 2, 3}, {4, 5, 6, 7}, {5, 4, 6, 7}, {8, 9, 10, 11}};
+  const auto q = tet_qualities(view(pts), tets);
+  ASSERT_EQ(q.size(), 4u);
+  EXPECT_NEAR(q[0], 1.0, 1e-14);
+  EXPECT_NEAR(q[1], 4.0 / (3.0 * std::sqrt(3.0)), 1e-14);
+  EXPECT_NEAR(q[2], -q[1], 1e-14);
+
+  const QualityStats s = quality_stats(view(pts), tets, QualityMeasure::volume_ratio, 0.5, 4);
+  EXPECT_EQ(s.count, 4);
+  EXPECT_DOUBLE_EQ(s.min, q[2]);
+  EXPECT_DOUBLE_EQ(s.max, q[0]);
+  EXPECT_NEAR(s.mean, (q[0] + q[1] + q[2] + q[3]) / 4, 1e-15);
+  EXPECT_EQ(s.below_threshold, 2);  // the inverted one and the sliver
+  EXPECT_DOUBLE_EQ(s.threshold, 0.5);
+  EXPECT_EQ(s.slivers, 2);          // inverted (volume ratio < 0.05) and the sliver
+  EXPECT_NEAR(s.max_dihedral_deg, 180.0, 1.0);  // the sliver has two angles near 180°
+  EXPECT_LT(s.min_dihedral_deg, 1.0);
+  // Histogram over [0,1] in 4 bins: inverted + sliver in bin 0, corner (0.77) in bin 3,
+  // regular (1.0) in the last bin.
+  ASSERT_EQ(s.histogram.size(), 4u);
+  EXPECT_EQ(s.histogram[0], 2);
+  EXPECT_EQ(s.histogram[1], 0);
+  EXPECT_EQ(s.histogram[2], 0);
+  EXPECT_EQ(s.histogram[3], 2);
+}
+
+TEST(Quality, StatsOfEmptyMeshAndBadInput) {
+  std::vector<Point> pts = {kCorner[0], kCorner[1], kCorner[2], kCorner[3]};
+  const QualityStats s = quality_stats(view(pts), {});
+  EXPECT_EQ(s.count, 0);
+  EXPECT_EQ(s.histogram.size(), 10u);
+  EXPECT_THROW(quality_stats(view(pts), {{0, 1, 2, 3}}, QualityMeasure::volume_ratio, 0, 0), Error);
+  try {
+    tet_qualities(view(pts), {{0, 1, 2, 3}, {0, 1, 2, 4}});
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::invalid_argument);
+    EXPECT_EQ(e.element_kind(), ElementKind::tet);
+    ASSERT_EQ(e.elements().size(), 1u);
+    EXPECT_EQ(e.elements()[0], std::vector<Index>{1});
+  }
+}
