@@ -18,6 +18,10 @@ target_compile_options(lastresort_core PRIVATE -Wall -Wextra)
 target_compile_options(lastresort_core PUBLIC
   $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-ffp-contract=off>)
 
+# The wheel (SKBUILD) carries only the Python module, which links the core statically.
+if(SKBUILD)
+  return()
+endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS lastresort_core EXPORT lastresortTargets
@@ -25,15 +29,13 @@ install(TARGETS lastresort_core EXPORT lastresortTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${LASTRESORT_CORE_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lastresort)
-if(NOT SKBUILD)
-  install(EXPORT lastresortTargets NAMESPACE lastresort::
-          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lastresort)
-  configure_package_config_file(cmake/lastresortConfig.cmake.in
-    ${CMAKE_CURRENT_BINARY_DIR}/lastresortConfig.cmake
-    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lastresort)
-  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lastresortConfigVersion.cmake
-    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
-  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lastresortConfig.cmake
-                ${CMAKE_CURRENT_BINARY_DIR}/lastresortConfigVersion.cmake
-          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lastresort)
-endif()
+install(EXPORT lastresortTargets NAMESPACE lastresort::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lastresort)
+configure_package_config_file(cmake/lastresortConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/lastresortConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lastresort)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lastresortConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lastresortConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/lastresortConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lastresort)
