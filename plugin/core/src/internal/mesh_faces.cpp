@@ -1,0 +1,143 @@
+#include "internal/mesh_faces.h"
+
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "lastresort/errors.h"
+
+namespace lastresort::internal {
+
+bool sort_triple(Index& a, Index& b, Index& c) {
+  bool odd = false;
+  if (a > b) { std::swap(a, b); odd = !odd; }
+  if (b > c) { std::swap(b, c); odd = !odd; }
+  if (a > b) { std::swap(a, b); odd = !odd; }
+  return odd;
+}
+
+namespace {
+
+// Exclusive prefix sum of per-vertex counts, in place, into offsets of size n+1.
+void counts_to_offsets(std::vector<std::size_t>& offsets) {
+  std::size_t sum = 0;
+  for (auto& o : offsets) {
+    const std::size_t count = o;
+    o = sum;
+    sum += count;
+  }
+}
+
+}  // namespace
+
+FaceTable build_face_table(const std::vector<Tet>& tets, Index vertex_bound,
+                           const std::vector<char>& skip) {
+  FaceTable table;
+  table.offsets.assign(static_cast<std::size_t>(vertex_bound) + 1, 0);
+  auto included = [&](std::size_t t) { return skip.empty() || !skip[t]; };
+  for (std::size_t t = 0; t < tets.size(); ++t) {
+    if (!included(t)) continue;
+    const Tet& v = tets[t];
+    // Smallest vertex of each face: the smallest of the tet, except for the face opposite it.
+    const int lowest = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin());
+    Index second = -1;
+    for (int i = 0; i < 4; ++i)
+      if (i != lowest && (second < 0 || v[i] < second)) second = v[i];
+    table.offsets[v[lowest]] += 3;
+    table.offsets[second] += 1;
+  }
+  counts_to_offsets(table.offsets);
+  table.uses.resize(table.offsets.back());
+  std::vector<std::size_t> fill(table.offsets.begin(), table.offsets.end() - 1);
+  for (std::size_t t = 0; t < tets.size(); ++t) {
+    if (!included(t)) continue;
+    const Tet& v = tets[t];
+    for (int i = 0; i < 4; ++i) {
+      const auto& f = kTetFaces[i];
+      Index a = v[f[0]], b = v[f[1]], c = v[f[2]];
+      const bool odd = sort_triple(a, b, c);
+      table.uses[fill[a]++] = {pack_pair(b, c), static_cast<Index>(t), static_cast<std::uint8_t>(i),
+                               static_cast<std::uint8_t>(odd)};
+    }
+  }
+  for (Index a = 0; a < vertex_bound; ++a)
+    std::sort(table.uses.begin() + table.offsets[a], table.uses.begin() + table.offsets[a + 1],
+              [](const FaceUse& x, const FaceUse& y) {
+                if (x.bc != y.bc) return x.bc < y.bc;
+                if (x.tet != y.tet) return x.tet < y.tet;
+                return x.local < y.local;
+              });
+  return table;
+}
+
+std::pair<const FaceUse*, const FaceUse*> FaceTable::find(const Tri& key) const {
+  const Index a = key[0];
+  if (a < 0 || static_cast<std::size_t>(a) + 1 >= offsets.size() || key[1] < 0 || key[2] < 0)
+    return {nullptr, nullptr};
+  const std::uint64_t bc = pack_pair(key[1], key[2]);
+  const FaceUse* first = uses.data() + offsets[a];
+  const FaceUse* last = uses.data() + offsets[a + 1];
+  const FaceUse* lo = std::lower_bound(first, last, bc, [](const FaceUse& u, std::uint64_t k) { return u.bc < k; });
+  const FaceUse* hi = lo;
+  while (hi != last && hi->bc == bc) ++hi;
+  return {lo, hi};
+}
+
+EdgeTable build_edge_table(const std::vector<Tet>& tets, Index vertex_bound) {
+  static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  std::vector<std::size_t> offsets(static_cast<std::size_t>(vertex_bound) + 1, 0);
+  for (const Tet& v : tets)
+    for (const auto& e : kEdges) ++offsets[std::min(v[e[0]], v[e[1]])];
+  counts_to_offsets(offsets);
+  std::vector<Index> others(offsets.back());
+  std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
+  for (const Tet& v : tets)
+    for (const auto& e : kEdges) {
+      const Index a = std::min(v[e[0]], v[e[1]]), b = std::max(v[e[0]], v[e[1]]);
+      others[fill[a]++] = b;
+    }
+  // Sort and deduplicate each bucket, compacting the array as we go.
+  EdgeTable table;
+  table.offsets.assign(offsets.size(), 0);
+  std::size_t out = 0;
+  for (Index a = 0; a < vertex_bound; ++a) {
+    auto first = others.begin() + offsets[a], last = others.begin() + offsets[a + 1];
+    std::sort(first, last);
+    last = std::unique(first, last);
+    table.offsets[a] = out;
+    for (auto it = first; it != last; ++it)
+      if (*it != a) others[out++] = *it;  // a repeated-vertex tet's degenerate edge is no edge
+  }
+  table.offsets[vertex_bound] = out;
+  others.resize(out);
+  table.others = std::move(others);
+  return table;
+}
+
+bool EdgeTable::contains(Index a, Index b) const {
+  if (a > b) std::swap(a, b);
+  if (a < 0 || static_cast<std::size_t>(a) + 1 >= offsets.size()) return false;
+  const auto first = others.begin() + offsets[a], last = others.begin() + offsets[a + 1];
+  return std::binary_search(first, last, b);
+}
+
+Index vertex_bound_of(const std::vector<Tet>& tets) {
+  Index bound = 0;
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    for (Index v : tets[t]) {
+      if (v < 0)
+        throw Error(ErrorCode::invalid_argument,
+                    "tet " + std::to_string(t) + " has negative vertex index " + std::to_string(v),
+                    ElementKind::tet, {{static_cast<Index>(t)}});
+      if (v == std::numeric_limits<Index>::max())
+        throw Error(ErrorCode::invalid_argument,
+                    "tet " + std::to_string(t) + " has vertex index " + std::to_string(v) +
+                        ", too large for a vertex count",
+                    ElementKind::tet, {{static_cast<Index>(t)}});
+      bound = std::max(bound, v + 1);
+    }
+  return bound;
+}
+
+}  // namespace lastresort::internal
