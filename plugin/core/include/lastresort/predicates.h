@@ -9,6 +9,11 @@
 // error bounds.
 //
 // All point arguments are 3 doubles (x, y, z) unless said otherwise.
+//
+// Range of exactness: no intermediate value may overflow or underflow. This
+// holds when every coordinate is 0 or has magnitude in [2^-100, 2^100]
+// (then all exact intermediate quantities are multiples of 2^-760 and below
+// 2^520). Outside that range the result may be wrong; NaN/inf are not allowed.
 #pragma once
 
 #include "lastresort/types.h"
@@ -31,8 +36,10 @@ int orient2d(const double* a, const double* b, const double* c);
 int orient2d_projected(const double* a, const double* b, const double* c, int axis);
 
 // The axis (0, 1, 2) along which the normal of triangle (a,b,c) has its
-// largest absolute component, decided exactly; for a degenerate (collinear)
-// triangle, the first axis along which the points are not all equal.
+// largest absolute component, decided exactly (ties go to the lowest axis);
+// for a degenerate (collinear) triangle, the lowest axis whose removal leaves
+// the projected points not all coincident (so a segment projects to a
+// segment); 0 when the three points are identical.
 int dominant_axis(const double* a, const double* b, const double* c);
 
 // +1 when e lies strictly inside the circumsphere of the tet (a,b,c,d),
@@ -44,6 +51,15 @@ int insphere(const double* a, const double* b, const double* c, const double* d,
 // that are not all coplanar: point k is lifted by eps^(N - id_k) in the
 // paraboloid, so ties are broken consistently by the ids (e.g. input indices).
 // Requires orient3d(a,b,c,d) != 0 and distinct ids.
+// Rule: when insphere(a,b,c,d,e) == 0, take the points in decreasing id order;
+// for the first point k whose removal leaves four non-coplanar points, the
+// answer is -orient3d(others in order) if k is a, c or e, +orient3d(others)
+// if k is b or d (the sign of that point's lift cofactor). The perturbed
+// lifted determinant is an alternating function of the five (point, id)
+// pairs, so it is a genuine lifting (a regular triangulation with
+// infinitesimal weights): Delaunay built with it is unique and consistent.
+// In particular, with the largest id on e, e is "outside" (-1) a positive
+// tet when cospherical: points with larger ids are lifted higher.
 int insphere_sos(const double* a, const double* b, const double* c, const double* d,
                  const double* e, Index id_a, Index id_b, Index id_c, Index id_d, Index id_e);
 
