@@ -287,3 +287,35 @@ TEST_F(MeditIoTest, WritesAreAtomicAndLeaveNoTemporaries) {
 
 }  // namespace
 }  // namespace lastresort
+
+namespace lastresort {
+namespace {
+
+TEST(OrientTetsPositive, FlipsNegativeTetsOnly) {
+  TetMesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, -1}};
+  m.tets = {{0, 1, 2, 3}, {0, 1, 2, 4}};  // the second is negative
+  EXPECT_EQ(orient_tets_positive(m), 1);
+  EXPECT_EQ(m.tets[0], (Tet{0, 1, 2, 3}));
+  EXPECT_EQ(m.tets[1], (Tet{0, 1, 4, 2}));
+  EXPECT_EQ(orient_tets_positive(m), 0);
+}
+
+TEST(OrientTetsPositive, NamesFlatAndOutOfRangeTetsAndKeepsTheMesh) {
+  TetMesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}};
+  m.tets = {{0, 1, 3, 2}, {0, 1, 2, 4}, {0, 1, 2, 9}};  // negative, flat, out of range
+  const auto before = m.tets;
+  try {
+    orient_tets_positive(m);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::invalid_mesh);
+    EXPECT_EQ(e.element_kind(), ElementKind::tet);
+    EXPECT_EQ(e.elements(), (std::vector<std::vector<Index>>{{1}, {2}}));
+  }
+  EXPECT_EQ(m.tets, before);
+}
+
+}  // namespace
+}  // namespace lastresort

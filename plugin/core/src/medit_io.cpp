@@ -15,6 +15,7 @@
 #include <string_view>
 
 #include "lastresort/errors.h"
+#include "lastresort/predicates.h"
 
 namespace lastresort {
 namespace {
@@ -583,6 +584,33 @@ void write_tet_mesh_file(const std::string& path, const TetMeshFile& data) {
     return write_tetgen(path, data);
   throw Error(ErrorCode::invalid_argument,
               "unknown tet mesh format of " + path + " (expected .mesh, .node or .ele)");
+}
+
+Index orient_tets_positive(TetMesh& mesh) {
+  const auto n = static_cast<Index>(mesh.points.size());
+  std::vector<std::vector<Index>> bad;
+  std::vector<Index> negative;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    const Tet& k = mesh.tets[t];
+    if (std::any_of(k.begin(), k.end(), [n](Index v) { return v < 0 || v >= n; })) {
+      bad.push_back({static_cast<Index>(t)});
+      continue;
+    }
+    const int s = orient3d(mesh.points[k[0]].data(), mesh.points[k[1]].data(), mesh.points[k[2]].data(),
+                           mesh.points[k[3]].data());
+    if (s == 0) bad.push_back({static_cast<Index>(t)});
+    if (s < 0) negative.push_back(static_cast<Index>(t));
+  }
+  if (!bad.empty()) {
+    std::string names;
+    for (std::size_t i = 0; i < bad.size() && i < 5; ++i) names += (i ? ", " : "") + std::to_string(bad[i][0]);
+    throw Error(ErrorCode::invalid_mesh,
+                std::to_string(bad.size()) + " tets are flat or use a vertex index out of range (tets " +
+                    names + (bad.size() > 5 ? ", ..." : "") + ")",
+                ElementKind::tet, std::move(bad));
+  }
+  for (Index t : negative) std::swap(mesh.tets[t][2], mesh.tets[t][3]);
+  return static_cast<Index>(negative.size());
 }
 
 }  // namespace lastresort

@@ -3,7 +3,8 @@
 //
 // Indices in memory are 0-based (types.h); the files' own numbering (1-based in
 // Medit, the `.node` file's first point number in TetGen) is converted on the way.
-// Tets are returned as stored (no orientation check: the file's convention is kept).
+// Tets are returned as stored: `orient_tets_positive` fixes files written with the
+// opposite orientation convention.
 //
 // Every malformed file (truncated, bad counts, non-numbers, indices out of range)
 // throws Error(parse_error) with a message "FILE:LINE: what"; a file that cannot
@@ -52,5 +53,11 @@ void write_tetgen(const std::string& path, const TetMeshFile& data);
 // Error(invalid_argument) for any other extension.
 TetMeshFile read_tet_mesh_file(const std::string& path);
 void write_tet_mesh_file(const std::string& path, const TetMeshFile& data);
+
+// Swaps two vertices of every negatively oriented tet (exact orient3d), so that
+// all tets follow the convention of types.h; returns how many were flipped.
+// Throws Error(invalid_mesh) naming the flat tets (orient3d == 0) and the tets
+// with a vertex index out of range; `mesh` is unchanged when it throws.
+Index orient_tets_positive(TetMesh& mesh);
 
 }  // namespace lastresort
