@@ -1,0 +1,43 @@
+"""lastresort: boundary recovery and quality repair of tetrahedral meshes, adding no vertex.
+
+The LAST RESORT method (carve a cavity around each missing surface triangle or
+poor element, cap it, refill it by an exhaustive fail-first search over the
+tetrahedra its own vertices allow) over an exact C++ core.
+
+Arrays: points are (n, 3) float64; tets (m, 4), surfaces (f, 3) integer indices
+into the points. A tet (a, b, c, d) is positively oriented when
+det[b-a, c-a, d-a] > 0; surface triangles are oriented outward.
+"""
+from .analysis import (QUALITY_MEASURES, SurfaceReport, ValidationReport, check_surface,
+                       missing_edges, missing_faces, quality_stats, tet_quality, validate)
+from .errors import (InputError, InternalError, LastResortError, MeshError, MeshFileError,
+                     SurfaceError, UnmatchedVertexError)
+from .meshing import CavityFill, RecoveryResult, delaunay, fill_cavity, recover_boundary
+from .tetmesh import TetMesh
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "QUALITY_MEASURES",
+    "CavityFill",
+    "RecoveryResult",
+    "SurfaceReport",
+    "TetMesh",
+    "ValidationReport",
+    "check_surface",
+    "delaunay",
+    "fill_cavity",
+    "missing_edges",
+    "missing_faces",
+    "quality_stats",
+    "recover_boundary",
+    "tet_quality",
+    "validate",
+    "InputError",
+    "InternalError",
+    "LastResortError",
+    "MeshError",
+    "MeshFileError",
+    "SurfaceError",
+    "UnmatchedVertexError",
+]

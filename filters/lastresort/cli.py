@@ -1,0 +1,196 @@
+"""The ``lastresort`` command line: a thin layer over the Python API.
+
+Exit status: 0 success; 1 the result is incomplete (``check``: faces or edges
+missing; ``recover``: faces left unrecovered); 2 bad usage; 3 bad input (file,
+surface or mesh, with the offending elements named); 4 internal error.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from . import analysis, meshing
+from .errors import InternalError, LastResortError
+from .interior import auto_interior_points
+from .io import match_vertices, read_surface, read_tetmesh, write_tetmesh
+from .report import quality_summary, write_json
+from .tetmesh import TetMesh
+
+EXIT_OK, EXIT_INCOMPLETE, EXIT_USAGE, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3, 4
+
+
+def main(argv=None) -> int:
+    parser = _parser()
+    args = parser.parse_args(argv)
+    if not hasattr(args, "run"):
+        parser.print_help()
+        return EXIT_USAGE
+    try:
+        return args.run(args)
+    except InternalError as exc:
+        _error(f"internal error (please report): {exc}")
+        return EXIT_INTERNAL
+    except LastResortError as exc:
+        _error(str(exc), exc)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        _error("interrupted; no output was written")
+        return 130
+
+
+def _error(message: str, exc: LastResortError | None = None) -> None:
+    print(f"lastresort: error: {message}", file=sys.stderr)
+    if exc is not None and exc.elements:
+        shown = ", ".join(str(list(e)) for e in exc.elements[:20])
+        more = f" (+{len(exc.elements) - 20} more)" if len(exc.elements) > 20 else ""
+        print(f"lastresort: offending {exc.element_kind}s: {shown}{more}", file=sys.stderr)
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="lastresort",
+        description="Boundary recovery and quality repair of tetrahedral meshes, adding no vertex.")
+    sub = parser.add_subparsers(title="commands")
+
+    p = sub.add_parser("tetrahedralize", help="Delaunay of a surface's vertices (+ interior points)",
+                       description="Delaunay tetrahedralization of the surface's vertices, plus "
+                       "interior points, covering their convex hull: the raw input for recovery. "
+                       "Duplicate vertex positions are merged.")
+    p.add_argument("surface", help="surface file pymeshlab reads (.ply .obj .off .stl ...)")
+    p.add_argument("-o", "--output", required=True, help="tet mesh (.mesh .vtu .vtk .msh .node)")
+    p.add_argument("--interior-points", metavar="FILE|auto",
+                   help="extra points: a text file of x y z rows, any mesh file whose points are "
+                   "used, or 'auto' for a seeded jittered lattice inside the surface at its mean "
+                   "edge length, kept at least half a spacing away from the surface vertices")
+    p.add_argument("--seed", type=int, default=0, help="seed of the insertion order and of 'auto'")
+    p.set_defaults(run=_tetrahedralize)
+
+    p = sub.add_parser("check", help="what a tet mesh lacks of a surface",
+                       description="Missing surface faces and edges, surface problems and quality. "
+                       "Exit status 0 only when nothing is missing.")
+    p.add_argument("surface")
+    p.add_argument("tetmesh")
+    p.add_argument("--report", metavar="R.json", help="write the JSON report here")
+    _quality_options(p)
+    p.set_defaults(run=_check)
+
+    p = sub.add_parser("recover", help="recover every missing surface face (LAST RESORT)",
+                       description="Recovers every surface triangle as a mesh face without new "
+                       "vertices. The output keeps the input points' coordinates and order and "
+                       "carries per-tet material ids.")
+    p.add_argument("surface")
+    p.add_argument("tetmesh")
+    p.add_argument("-o", "--output", required=True)
+    p.add_argument("--report", metavar="R.json")
+    p.add_argument("--path", choices=("auto", "hull", "carved"), default="auto",
+                   help="hull: the mesh covers the convex hull (any Delaunay); carved: it is "
+                   "already the volume inside the surface; auto: decided from the mesh")
+    _quality_options(p)
+    p.set_defaults(run=_recover)
+    return parser
+
+
+def _quality_options(p) -> None:
+    p.add_argument("--threshold", type=float, default=0.0,
+                   help="quality threshold (count below it; tets built must exceed it)")
+    p.add_argument("--measure", choices=analysis.QUALITY_MEASURES, default="volume_ratio")
+
+
+def _read_points_file(path: str) -> np.ndarray:
+    path = Path(path)
+    if path.suffix in (".txt", ".xyz", ".csv", ".pts"):
+        from .errors import MeshFileError
+
+        try:
+            return np.loadtxt(path, delimiter="," if path.suffix == ".csv" else None, ndmin=2)[:, :3]
+        except (OSError, ValueError) as exc:
+            raise MeshFileError(f"{path}: cannot read points ({exc})", code="parse_error") from None
+    import meshio
+
+    return np.asarray(meshio.read(str(path)).points, dtype=np.float64)
+
+
+def _unique_rows(points: np.ndarray) -> np.ndarray:
+    """Rows in first-occurrence order with exact duplicates removed."""
+    keys = np.ascontiguousarray(points + 0.0).view(np.dtype((np.void, 24))).ravel()
+    _, first = np.unique(keys, return_index=True)
+    return points[np.sort(first)]
+
+
+def _tetrahedralize(args) -> int:
+    surface_points, triangles = read_surface(args.surface)
+    points = _unique_rows(surface_points)
+    interior = np.empty((0, 3))
+    if args.interior_points == "auto":
+        interior = auto_interior_points(surface_points, triangles, seed=args.seed)
+    elif args.interior_points:
+        interior = _read_points_file(args.interior_points)
+    points = _unique_rows(np.concatenate([points, interior]))
+    tets = meshing.delaunay(points, seed=args.seed)
+    write_tetmesh(args.output, TetMesh(points, tets))
+    print(f"{len(points)} points ({len(interior)} interior), {len(tets)} tets -> {args.output}")
+    return EXIT_OK
+
+
+def _load_pair(surface_path: str, tetmesh_path: str):
+    """The tet mesh and the surface's triangles re-indexed onto its points (exact match)."""
+    surface_points, triangles = read_surface(surface_path)
+    mesh = read_tetmesh(tetmesh_path)
+    to_tet_point = match_vertices(surface_points, mesh.points)
+    return mesh, to_tet_point[triangles]
+
+
+def _check(args) -> int:
+    mesh, surface = _load_pair(args.surface, args.tetmesh)
+    missing = analysis.missing_faces(mesh.tets, surface)
+    missing_e = analysis.missing_edges(mesh.tets, surface)
+    problems = analysis.check_surface(mesh.points, surface)
+    stats = analysis.quality_stats(mesh.points, mesh.tets, args.measure, args.threshold)
+    report = {
+        "surface": str(args.surface),
+        "tetmesh": str(args.tetmesh),
+        "points": len(mesh.points),
+        "tets": len(mesh.tets),
+        "surface_triangles": len(surface),
+        "missing_faces": int(len(missing)),
+        "missing_edges": int(len(missing_e)),
+        "missing_face_indices": missing.tolist(),
+        "missing_edge_vertices": missing_e.tolist(),
+        "surface_problems": {k: v for k, v in problems.as_dict().items() if v},
+        "quality": quality_summary(stats),
+    }
+    if args.report:
+        write_json(args.report, report)
+    print(f"{len(surface)} surface triangles: {len(missing)} missing faces, {len(missing_e)} "
+          f"missing edges; {len(mesh.tets)} tets, {args.measure} min {stats['min']:.4f} mean "
+          f"{stats['mean']:.4f}, {stats['below_threshold']} <= {args.threshold}")
+    for kind, items in report["surface_problems"].items():
+        print(f"surface problem: {len(items)} {kind.replace('_', ' ')}")
+    return EXIT_OK if len(missing) == 0 and len(missing_e) == 0 else EXIT_INCOMPLETE
+
+
+def _recover(args) -> int:
+    start = time.perf_counter()
+    mesh, surface = _load_pair(args.surface, args.tetmesh)
+    tets, materials, report = meshing.recover_boundary(
+        mesh.points, mesh.tets, surface, None if np.all(mesh.materials == 0) else mesh.materials,
+        path=args.path, threshold=args.threshold, measure=args.measure)
+    points = report.pop("points")
+    write_tetmesh(args.output, TetMesh(points, tets, materials))
+    report["seconds"] = time.perf_counter() - start
+    if args.report:
+        write_json(args.report, report)
+    print(f"path {report['path']}: {report['missing_faces_before']} missing faces, "
+          f"{report['recovered_faces']} recovered, {report['missing_faces_after']} left, "
+          f"{report['steiner_points']} Steiner points, valid={report['valid']} -> {args.output}")
+    for u in report["unrecovered"]:
+        print(f"unrecovered face {u['index']} {u['face']}: {u['reason']}")
+    return EXIT_OK if report["missing_faces_after"] == 0 and report["valid"] else EXIT_INCOMPLETE
+
+
+if __name__ == "__main__":
+    sys.exit(main())

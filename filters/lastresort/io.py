@@ -1,0 +1,163 @@
+"""Files: surfaces through pymeshlab, tet meshes through meshio; atomic writes."""
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError, MeshFileError, UnmatchedVertexError
+from .tetmesh import TetMesh
+
+__all__ = ["read_surface", "write_surface", "read_tetmesh", "write_tetmesh", "match_vertices",
+           "atomic_output"]
+
+_TETGEN_SUFFIXES = (".node", ".ele")
+
+
+def read_surface(path):
+    """Reads a triangle surface with pymeshlab (.ply, .obj, .off, .stl, ...).
+
+    Returns
+    -------
+    points : (n, 3) float64
+    triangles : (f, 3) int32
+    """
+    import pymeshlab
+
+    path = Path(path)
+    if not path.is_file():
+        raise MeshFileError(f"{path}: no such file", code="io_error")
+    ms = pymeshlab.MeshSet()
+    try:
+        ms.load_new_mesh(str(path))
+    except pymeshlab.PyMeshLabException as exc:
+        raise MeshFileError(f"{path}: cannot read the surface ({exc})", code="parse_error") from None
+    mesh = ms.current_mesh()
+    triangles = mesh.face_matrix().astype(np.int32)
+    if len(triangles) == 0:
+        raise MeshFileError(f"{path}: the surface has no triangles", code="parse_error")
+    return np.array(mesh.vertex_matrix(), dtype=np.float64), triangles
+
+
+def write_surface(path, points, triangles, face_quality=None) -> None:
+    """Writes a triangle surface with pymeshlab, atomically."""
+    import pymeshlab
+
+    mesh = pymeshlab.Mesh(vertex_matrix=np.asarray(points, np.float64),
+                          face_matrix=np.asarray(triangles, np.int32),
+                          f_scalar_array=None if face_quality is None else np.asarray(face_quality, np.float64))
+    ms = pymeshlab.MeshSet()
+    ms.add_mesh(mesh)
+    with atomic_output(path) as tmp:
+        ms.save_current_mesh(str(tmp))
+
+
+def read_tetmesh(path) -> TetMesh:
+    """Reads a tet mesh with meshio: Medit .mesh, .vtu, .vtk, Gmsh .msh, TetGen .node/.ele."""
+    import meshio
+
+    path = Path(path)
+    if path.suffix in _TETGEN_SUFFIXES:
+        path = path.with_suffix(".node")
+    if not path.is_file():
+        raise MeshFileError(f"{path}: no such file", code="io_error")
+    try:
+        mesh = meshio.read(str(path))
+    except Exception as exc:  # meshio raises many types (ReadError, ValueError, IndexError...)
+        raise MeshFileError(f"{path}: cannot read the tet mesh ({type(exc).__name__}: {exc})",
+                            code="parse_error") from None
+    try:
+        return TetMesh.from_meshio(mesh)
+    except InputError as exc:
+        raise MeshFileError(f"{path}: {exc}", code="parse_error", element_kind=exc.element_kind,
+                            elements=exc.elements) from None
+
+
+def write_tetmesh(path, mesh: TetMesh) -> None:
+    """Writes a tet mesh with meshio, atomically (temporary file, then rename).
+
+    Materials go to the cell data ``material`` (Medit: the tet references).
+    """
+    import meshio
+
+    path = Path(path)
+    out = mesh.to_meshio()
+    if path.suffix == ".mesh":
+        out.cell_data = {"medit:ref": [mesh.materials]}
+    if path.suffix in _TETGEN_SUFFIXES:
+        # meshio writes the .node/.ele pair from the .node name; both are renamed in place.
+        with atomic_output(path.with_suffix(".node")) as tmp_node:
+            meshio.write(str(tmp_node), out, file_format="tetgen")
+            tmp_ele = tmp_node.with_suffix(".ele")
+            os.replace(tmp_ele, path.with_suffix(".ele"))
+        return
+    with atomic_output(path) as tmp:
+        meshio.write(str(tmp), out, file_format=_meshio_format(path))
+
+
+def _meshio_format(path: Path) -> str:
+    formats = {".mesh": "medit", ".vtu": "vtu", ".vtk": "vtk", ".msh": "gmsh"}
+    if path.suffix not in formats:
+        raise InputError(f"{path}: unsupported tet mesh format (use .mesh, .vtu, .vtk, .msh, .node)")
+    return formats[path.suffix]
+
+
+class atomic_output:
+    """Context manager yielding a temporary path beside ``path``; renamed onto it on success,
+    removed on failure, so an interrupted run never leaves a half-written file."""
+
+    def __init__(self, path):
+        self.path = Path(path)
+
+    def __enter__(self) -> Path:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        fd, name = tempfile.mkstemp(prefix=f".{self.path.stem}.", suffix=self.path.suffix,
+                                    dir=self.path.parent)
+        os.close(fd)
+        self.tmp = Path(name)
+        return self.tmp
+
+    def __exit__(self, exc_type, exc, tb):
+        if exc_type is None:
+            os.replace(self.tmp, self.path)
+        else:
+            for leftover in (self.tmp, self.tmp.with_suffix(".ele")):
+                leftover.unlink(missing_ok=True)
+        return False
+
+
+def match_vertices(surface_points, tet_points) -> np.ndarray:
+    """Index of the tet point with exactly the coordinates of each surface vertex.
+
+    Returns
+    -------
+    (n,) int32 array into ``tet_points``.
+
+    Raises
+    ------
+    UnmatchedVertexError
+        Naming every surface vertex with no tet point at its coordinates.
+    """
+    surface_points = np.ascontiguousarray(surface_points, dtype=np.float64)
+    tet_points = np.ascontiguousarray(tet_points, dtype=np.float64)
+    # Exact matching: view each row of three doubles as one opaque 24-byte key.
+    # +0.0 and -0.0 are equal coordinates but different bytes: normalize first.
+    surface_keys = _row_keys(surface_points + 0.0)
+    tet_keys = _row_keys(tet_points + 0.0)
+    order = np.argsort(tet_keys, kind="stable")
+    position = np.searchsorted(tet_keys[order], surface_keys)
+    position = np.minimum(position, len(order) - 1)
+    found = tet_keys[order][position] == surface_keys
+    unmatched = np.flatnonzero(~found)
+    if unmatched.size:
+        raise UnmatchedVertexError(
+            f"{unmatched.size} surface vertices have no tet mesh point at their coordinates "
+            f"(first: vertex {unmatched[0]} at {surface_points[unmatched[0]].tolist()})",
+            code="unmatched_vertex", element_kind="vertex", elements=[(int(v),) for v in unmatched])
+    return order[position].astype(np.int32)
+
+
+def _row_keys(points: np.ndarray) -> np.ndarray:
+    return np.ascontiguousarray(points).view(np.dtype((np.void, 24))).ravel()

@@ -1,0 +1,176 @@
+"""Making and repairing tet meshes: Delaunay, the LAST RESORT cavity fill, boundary recovery."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from . import _core
+from ._arrays import as_indices, as_materials, as_points, as_surface, as_tets
+from .analysis import quality_stats
+
+__all__ = ["delaunay", "CavityFill", "fill_cavity", "RecoveryResult", "recover_boundary"]
+
+
+def delaunay(points, seed: int = 0, return_duplicates: bool = False):
+    """Delaunay tetrahedralization of a point set, with exact predicates.
+
+    Parameters
+    ----------
+    points : (n, 3) float array
+    seed : int
+        Seed of the randomized insertion order; the output depends only on the
+        points and the seed.
+    return_duplicates : bool
+        Also return the (k, 2) array of (duplicate, kept) point index pairs:
+        points whose coordinates repeat an earlier point are not used.
+
+    Returns
+    -------
+    tets : (m, 4) int32 array
+        Positively oriented tets covering the convex hull; every distinct point is
+        a vertex. Ties (cospherical points) are broken by a symbolic perturbation.
+    duplicates : (k, 2) int32 array, only with ``return_duplicates``
+    """
+    points = as_points(points)
+    tets, duplicates = _core.delaunay(points, int(seed))
+    return (tets, duplicates) if return_duplicates else tets
+
+
+@dataclass(frozen=True)
+class CavityFill:
+    """The result of ``fill_cavity``.
+
+    status : "optimal" (worst then mean quality proven best), "feasible" (a fill,
+        budget ended before optimality was proven), "infeasible" (proven: no fill
+        above the threshold with these vertices), "budget" (no fill found in budget).
+    """
+
+    status: str
+    tets: np.ndarray
+    min_quality: float
+    mean_quality: float
+    nodes: int
+
+    @property
+    def filled(self) -> bool:
+        return self.status in ("optimal", "feasible")
+
+
+def fill_cavity(points, shell, constraints=None, free_points=None, threshold: float = 0.0,
+                budget: int | None = None, measure: str = "volume_ratio",
+                time_budget: float | None = None, optimize: bool = True, fail_first: bool = True,
+                transposition_table: bool = True) -> CavityFill:
+    """Fills a closed cavity with tetrahedra on its own vertices (LAST RESORT).
+
+    Parameters
+    ----------
+    points : (n, 3) float array
+        Coordinates; the other arrays index into it.
+    shell : (f, 3) int array
+        The cavity's closed boundary, triangles oriented outward.
+    constraints : (c, 3) int array, optional
+        Triangles inside the cavity that must become faces (one tet on each side).
+    free_points : (p,) int array, optional
+        Points strictly inside the cavity that must be used as vertices.
+    threshold : float
+        Only tets with quality strictly above this are used (the paper's η).
+    budget : int, optional
+        Search nodes (tets placed) before giving up; default 200000. 0: unlimited.
+    measure : str
+        Quality measure, see ``tet_quality``.
+    time_budget : float, optional
+        Seconds; makes the result depend on machine speed (the node budget does not).
+    optimize, fail_first, transposition_table : bool
+        Keep improving after the first fill (branch and bound); expand the face with
+        fewest candidates first (the paper's rule); remember dead fronts.
+    """
+    points = as_points(points)
+    n = len(points)
+    shell = as_surface(shell, n)
+    constraints = as_indices(np.empty((0, 3)) if constraints is None else constraints, 3,
+                             "constraints", n)
+    free = as_indices(np.empty(0) if free_points is None else free_points, None, "free_points", n,
+                      kind="vertex")
+    result = _core.fill_cavity(points, shell, constraints, free, float(threshold), measure,
+                               200000 if budget is None else int(budget),
+                               0.0 if time_budget is None else float(time_budget),
+                               bool(optimize), bool(fail_first), bool(transposition_table))
+    return CavityFill(**result)
+
+
+class RecoveryResult(NamedTuple):
+    """``recover_boundary``'s result; unpacks as ``tets, materials, report``."""
+
+    tets: np.ndarray
+    materials: np.ndarray
+    report: dict
+
+
+def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
+                     threshold: float = 0.0, measure: str = "volume_ratio",
+                     cavity_budget: int = 100000, max_growth: int = 3, total_budget: int = 0,
+                     time_budget: float = 0.0, allow_steiner: bool = False) -> RecoveryResult:
+    """Recovers every surface triangle as a face of the tet mesh, adding no vertex.
+
+    Parameters
+    ----------
+    points : (n, 3) float array
+    tets : (m, 4) int array
+        A tet mesh over ``points``: a Delaunay covering the convex hull ("hull"
+        path) or a mesh of the volume inside the surface ("carved" path).
+    surface : (f, 3) int array
+        Closed shells, outward oriented; material interfaces listed once.
+    materials : (m,) int array, optional
+        Input material ids; regions of the output take their majority id.
+    path : {"auto", "hull", "carved"}
+    threshold : float
+        Quality floor for the tets the cavity search builds.
+    cavity_budget, max_growth, total_budget, time_budget
+        Search nodes per cavity, layers a failed cavity may grow, nodes for the
+        whole run (0: unlimited) and seconds (0: unlimited). On exhaustion the
+        faces recovered so far are kept.
+    allow_steiner : bool
+        Opt-in: a cavity proven infeasible may get one point strictly inside it.
+
+    Returns
+    -------
+    RecoveryResult
+        ``tets`` (k, 4) int32, ``materials`` (k,) int32 and ``report``: a dict
+        with ``path``, ``missing_faces_before``, ``missing_faces_after``,
+        ``recovered_faces``, ``steiner_points``, ``valid``, ``unrecovered`` (list of
+        ``{face: [i, j, k], index, reason}``), ``quality_before``, ``quality_after``,
+        ``points`` (the output points; equal to the input unless Steiner points were allowed).
+    """
+    points = as_points(points)
+    tets = as_tets(tets, len(points))
+    surface = as_surface(surface, len(points))
+    material_ids = as_materials(materials, len(tets))
+    out = _core.recover_boundary(points, tets, surface, material_ids, path, float(threshold),
+                                 measure, int(cavity_budget), int(max_growth), int(total_budget),
+                                 float(time_budget), bool(allow_steiner))
+    new_points = out.pop("points")
+    new_tets = out.pop("tets")
+    new_materials = out.pop("materials")
+    report = {
+        "path": out["path"],
+        "missing_faces_before": out["missing_faces_before"],
+        "missing_faces_after": out["missing_faces_after"],
+        "recovered_faces": out["recovered_faces"],
+        "steiner_points": out["steiner_points"],
+        "valid": out["valid"],
+        "unrecovered": [{"face": list(u["vertices"]), "index": u["face"], "reason": u["reason"],
+                         "intersecting_faces": u["intersecting_faces"]} for u in out["unrecovered"]],
+        "quality_before": _summary(quality_stats(points, tets, measure, threshold)),
+        "quality_after": _summary(quality_stats(new_points, new_tets, measure, threshold)),
+        "cavities": out["cavities"],
+        "nodes": out["nodes"],
+        "points": new_points,
+    }
+    return RecoveryResult(new_tets, new_materials, report)
+
+
+def _summary(stats: dict) -> dict:
+    return {k: stats[k] for k in ("measure", "min", "mean", "below_threshold", "slivers",
+                                  "min_dihedral_deg", "max_dihedral_deg")}
