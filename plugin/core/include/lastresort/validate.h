@@ -22,9 +22,13 @@
 
 namespace lastresort {
 
+// Index lists are ascending. Face lists are in ascending order of the sorted
+// vertex triple; overshared/misoriented faces are given as sorted triples,
+// extra/flipped boundary faces as the mesh's outward-oriented face.
 struct ValidationReport {
   std::vector<Index> out_of_range_tets;     // vertex index outside [0, #P)
-  std::vector<Index> non_positive_tets;     // orient3d <= 0 (inverted or flat)
+  // orient3d <= 0 (inverted or flat), a repeated vertex, or a non-finite coordinate
+  std::vector<Index> non_positive_tets;
   std::vector<Tri> overshared_faces;        // in more than two tets
   std::vector<Tri> misoriented_faces;       // shared by two tets with the same orientation
   std::vector<Tri> extra_boundary_faces;    // mesh boundary faces that are not outer Θ triangles
@@ -44,7 +48,9 @@ struct ValidationReport {
 };
 
 // Validates `tets` over `points` against the surface Θ. When `surface` is empty,
-// checks 1-2 only (a mesh on its own). When `materials` is given (#T), every
+// checks 1-2 only (a mesh on its own). Throws Error(invalid_argument) naming the
+// triangles when a Θ vertex index is outside [0, #P), or when `materials` has
+// the wrong size. When `materials` is given (#T), every
 // Θ triangle that is interior to the mesh must separate two different materials.
 ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
                           const std::vector<Tri>& surface,

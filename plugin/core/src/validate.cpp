@@ -1,0 +1,178 @@
+// The exact validator. One pass of exact orient3d over the tets, one sort-based
+// face table (see internal/mesh_faces.h) and a merge of its faces, in key
+// order, with the sorted surface triangles: O(#T + #Θ log #Θ) with small
+// constants, so it can run as the postcondition of every pipeline.
+#include "lastresort/validate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "internal/mesh_faces.h"
+#include "lastresort/errors.h"
+#include "lastresort/predicates.h"
+
+namespace lastresort {
+
+using internal::FaceUse;
+
+namespace {
+
+bool finite_point(const double* p) {
+  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+}
+
+// One surface triangle as its sorted key, with its orientation parity.
+struct SurfaceKey {
+  Tri key;
+  std::uint8_t odd;
+  Index index;
+};
+
+std::vector<SurfaceKey> sorted_surface(PointsView points, const std::vector<Tri>& surface) {
+  std::vector<std::vector<Index>> bad;
+  std::vector<SurfaceKey> keys;
+  keys.reserve(surface.size());
+  for (std::size_t f = 0; f < surface.size(); ++f) {
+    Tri k = surface[f];
+    if (std::any_of(k.begin(), k.end(), [&](Index v) { return v < 0 || v >= points.count; }))
+      bad.push_back({static_cast<Index>(f)});
+    const bool odd = internal::sort_triple(k[0], k[1], k[2]);
+    keys.push_back({k, static_cast<std::uint8_t>(odd), static_cast<Index>(f)});
+  }
+  if (!bad.empty()) {
+    const std::string message = std::to_string(bad.size()) +
+                                " surface triangle(s) with a vertex index outside [0, " +
+                                std::to_string(points.count) + "), the first is triangle " +
+                                std::to_string(bad.front().front());
+    throw Error(ErrorCode::invalid_argument, message, ElementKind::face, std::move(bad));
+  }
+  std::sort(keys.begin(), keys.end(), [](const SurfaceKey& x, const SurfaceKey& y) {
+    return x.key != y.key ? x.key < y.key : x.index < y.index;
+  });
+  return keys;
+}
+
+Tri outward_face(const Tet& t, int local) {
+  const auto& f = kTetFaces[local];
+  return {t[f[0]], t[f[1]], t[f[2]]};
+}
+
+template <class T>
+void append_list(std::ostringstream& out, const std::vector<T>& items, const char* what,
+                 void (*print)(std::ostringstream&, const T&)) {
+  if (items.empty()) return;
+  constexpr std::size_t kShown = 5;
+  out << items.size() << ' ' << what << ':';
+  for (std::size_t i = 0; i < items.size() && i < kShown; ++i) {
+    out << ' ';
+    print(out, items[i]);
+  }
+  if (items.size() > kShown) out << " ...";
+  out << '\n';
+}
+
+void print_index(std::ostringstream& out, const Index& i) { out << i; }
+void print_tri(std::ostringstream& out, const Tri& t) {
+  out << '(' << t[0] << ',' << t[1] << ',' << t[2] << ')';
+}
+
+}  // namespace
+
+std::string ValidationReport::summary() const {
+  if (valid()) return "valid";
+  std::ostringstream out;
+  append_list(out, out_of_range_tets, "tets with a vertex index out of range", print_index);
+  append_list(out, non_positive_tets, "tets not positively oriented (inverted or flat)", print_index);
+  append_list(out, overshared_faces, "faces in more than two tets", print_tri);
+  append_list(out, misoriented_faces, "faces shared with the same orientation", print_tri);
+  append_list(out, extra_boundary_faces, "boundary faces not on the surface", print_tri);
+  append_list(out, flipped_boundary_faces, "boundary faces oriented against the surface", print_tri);
+  append_list(out, missing_surface_faces, "surface triangles missing from the mesh", print_index);
+  append_list(out, missing_vertices, "surface vertices used by no tet", print_index);
+  append_list(out, material_mismatch_faces,
+              "surface triangles inside the mesh not separating two materials", print_index);
+  std::string s = out.str();
+  if (!s.empty() && s.back() == '\n') s.pop_back();
+  return s;
+}
+
+ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
+                          const std::vector<Tri>& surface, const std::vector<Index>& materials) {
+  if (points.count < 0 || (points.count > 0 && points.data == nullptr))
+    throw Error(ErrorCode::invalid_argument, "validate: invalid point array");
+  if (!materials.empty() && materials.size() != tets.size())
+    throw Error(ErrorCode::invalid_argument,
+                "validate: " + std::to_string(materials.size()) + " materials for " +
+                    std::to_string(tets.size()) + " tets");
+  const std::vector<SurfaceKey> theta = sorted_surface(points, surface);
+
+  ValidationReport report;
+  // Tets that cannot take part in face matching: out of range, or a repeated
+  // vertex (no proper faces). Flat and inverted tets with distinct vertices do
+  // take part, so that one bad tet does not also show up as boundary faces.
+  std::vector<char> skip(tets.size(), 0);
+  std::vector<char> used(static_cast<std::size_t>(points.count), 0);
+  for (std::size_t t = 0; t < tets.size(); ++t) {
+    const Tet& v = tets[t];
+    if (std::any_of(v.begin(), v.end(), [&](Index i) { return i < 0 || i >= points.count; })) {
+      report.out_of_range_tets.push_back(static_cast<Index>(t));
+      skip[t] = 1;
+      continue;
+    }
+    for (Index i : v) used[i] = 1;
+    const bool repeated = v[0] == v[1] || v[0] == v[2] || v[0] == v[3] || v[1] == v[2] ||
+                          v[1] == v[3] || v[2] == v[3];
+    skip[t] = repeated;
+    const double *a = points[v[0]], *b = points[v[1]], *c = points[v[2]], *d = points[v[3]];
+    // Non-finite coordinates have no orientation: report the tet rather than guess.
+    const bool finite = finite_point(a) && finite_point(b) && finite_point(c) && finite_point(d);
+    if (repeated || !finite || orient3d(a, b, c, d) <= 0)
+      report.non_positive_tets.push_back(static_cast<Index>(t));
+  }
+
+  const internal::FaceTable table = internal::build_face_table(tets, points.count, skip);
+  const bool with_surface = !surface.empty();
+  std::vector<char> present(surface.size(), 0);
+  std::size_t next = 0;  // first Θ key not below the current face key
+  table.for_each_face([&](const Tri& key, const FaceUse* first, const FaceUse* last) {
+    const auto uses = last - first;
+    if (uses > 2) report.overshared_faces.push_back(key);
+    if (uses == 2 && first[0].odd == first[1].odd) report.misoriented_faces.push_back(key);
+    if (!with_surface) return;
+
+    while (next < theta.size() && theta[next].key < key) ++next;
+    std::size_t end = next;
+    bool same_orientation = false;
+    for (; end < theta.size() && theta[end].key == key; ++end) {
+      present[theta[end].index] = 1;
+      if (uses == 1 && theta[end].odd == first->odd) same_orientation = true;
+    }
+    const bool on_surface = end > next;
+    if (uses == 1) {
+      const Tri face = outward_face(tets[first->tet], first->local);
+      if (!on_surface) report.extra_boundary_faces.push_back(face);
+      else if (!same_orientation) report.flipped_boundary_faces.push_back(face);
+    } else if (uses == 2 && on_surface && !materials.empty() &&
+               materials[first[0].tet] == materials[first[1].tet]) {
+      for (std::size_t k = next; k < end; ++k) report.material_mismatch_faces.push_back(theta[k].index);
+    }
+  });
+
+  if (with_surface) {
+    for (std::size_t f = 0; f < surface.size(); ++f)
+      if (!present[f]) report.missing_surface_faces.push_back(static_cast<Index>(f));
+    std::vector<Index> vertices;
+    for (const Tri& t : surface)
+      for (Index v : t)
+        if (!used[v]) vertices.push_back(v);
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    report.missing_vertices = std::move(vertices);
+    std::sort(report.material_mismatch_faces.begin(), report.material_mismatch_faces.end());
+  }
+  return report;
+}
+
+}  // namespace lastresort
