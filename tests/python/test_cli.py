@@ -1,0 +1,58 @@
+"""The command line, run as a user would (console script entry point in-process)."""
+import json
+
+import meshio
+import numpy as np
+import pytest
+
+import lastresort
+from lastresort.cli import main
+from conftest import face_set, read_surface
+
+
+def test_tetrahedralize_then_check_reports_exactly_the_missing_faces(samples, tmp_path):
+    surface_path = samples / "folded_sphere_small.ply"
+    out = tmp_path / "raw.mesh"
+    assert main(["tetrahedralize", str(surface_path), "-o", str(out)]) == 0
+    report_path = tmp_path / "check.json"
+    status = main(["check", str(surface_path), str(out), "--report", str(report_path)])
+    report = json.loads(report_path.read_text())
+    points, surface = read_surface(surface_path)
+    mesh = meshio.read(out)
+    faces = face_set(mesh.cells_dict["tetra"])
+    expected = [i for i, f in enumerate(surface.tolist()) if tuple(sorted(f)) not in faces]
+    assert status == 1 and report["missing_faces"] == len(expected) > 0
+    assert report["missing_face_indices"] == expected
+    assert {"missing_edges", "surface_problems", "quality"} <= report.keys()
+    assert set(report["quality"]) >= {"measure", "min", "mean", "below_threshold"}
+
+
+def test_tetrahedralize_with_auto_interior_points(samples, tmp_path):
+    surface_path = samples / "folded_sphere_small.ply"
+    out = tmp_path / "raw.vtu"
+    assert main(["tetrahedralize", str(surface_path), "-o", str(out), "--interior-points", "auto"]) == 0
+    mesh = meshio.read(out)
+    points, _ = read_surface(surface_path)
+    assert len(mesh.points) > len(points)
+    assert np.array_equal(mesh.points[:len(points)], points)
+
+
+def test_check_names_unmatched_vertex(samples, tmp_path, capsys):
+    surface_path = samples / "folded_sphere_small.ply"
+    out = tmp_path / "raw.mesh"
+    main(["tetrahedralize", str(surface_path), "-o", str(out)])
+    mesh = meshio.read(out)
+    mesh.points[5] += 1e-9
+    moved = tmp_path / "moved.vtu"
+    meshio.write(moved, mesh)
+    assert main(["check", str(surface_path), str(moved)]) == 3
+    err = capsys.readouterr().err
+    assert "surface vertices have no tet mesh point" in err and "[5]" in err
+
+
+def test_missing_and_corrupt_files_are_errors(samples, tmp_path, capsys):
+    assert main(["check", str(tmp_path / "nope.ply"), str(tmp_path / "nope.mesh")]) == 3
+    bad = tmp_path / "bad.mesh"
+    bad.write_text("MeshVersionFormatted 1\nDimension 3\nVertices\n4\n0 0 0 1\n")
+    assert main(["check", str(samples / "schonhardt.ply"), str(bad)]) == 3
+    assert "cannot read the tet mesh" in capsys.readouterr().err
