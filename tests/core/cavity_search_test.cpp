@@ -47,12 +47,24 @@ TEST(CavitySearch, CubeWithCentreUsesTheFreePoint) {
   EXPECT_EQ(r.tets.size(), 12u);  // the only fill: a cone over the 12 shell triangles
 }
 
-TEST(CavitySearch, RegularPrismIsFillable) {
-  const Cavity c = cavity_test::twisted_prism(0.0);
-  const CavityResult r = fill(c);
-  EXPECT_EQ(r.status, CavityStatus::optimal);
-  expect_valid_fill(c, r);
-  EXPECT_EQ(r.tets.size(), 3u);
+TEST(CavitySearch, PrismsWithFillableDiagonalsAreFilled) {
+  for (double twist : {0.0, 0.3, -0.3}) {
+    const Cavity c = cavity_test::twisted_prism(twist, false);
+    const CavityResult r = fill(c);
+    EXPECT_EQ(r.status, CavityStatus::optimal) << twist;
+    expect_valid_fill(c, r);
+    EXPECT_GE(r.tets.size(), 3u);
+  }
+  // Cyclic diagonals on convex edges (negative twist): a convex polyhedron, coning works.
+  const Cavity convex = cavity_test::twisted_prism(-M_PI / 6);
+  expect_valid_fill(convex, fill(convex));
+}
+
+TEST(CavitySearch, StraightPrismWithCyclicDiagonalsIsInfeasible) {
+  // The classic fact: of the 8 diagonal patterns of a prism, the 2 cyclic ones
+  // admit no tetrahedralization, even without a twist (coplanar side quads).
+  const Cavity c = cavity_test::twisted_prism(0.0, true);
+  EXPECT_EQ(fill(c).status, CavityStatus::infeasible);
 }
 
 TEST(CavitySearch, SchonhardtPrismIsProvenInfeasibleQuickly) {

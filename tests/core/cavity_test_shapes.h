@@ -85,9 +85,11 @@ inline Cavity unit_cube() {
 }
 
 // Triangular prism: bottom triangle at z=0, top rotated by `twist` radians at z=h.
-// Side quads are split by the diagonal from bottom i to top i+1, so with a
-// positive twist of about 30 degrees or more this is Schönhardt's polyhedron.
-inline Cavity twisted_prism(double twist, double h = 1.0) {
+// Side quads are split by the diagonal from bottom i to top i+1 (cyclic), so
+// with a positive twist this is Schönhardt's polyhedron; with a negative twist
+// the diagonals are convex edges. Non-cyclic: the last quad uses the other
+// diagonal, which every prism admits.
+inline Cavity twisted_prism(double twist, bool cyclic = true, double h = 1.0) {
   Cavity c;
   for (int i = 0; i < 3; ++i) {
     const double a = 2 * M_PI * i / 3;
@@ -101,8 +103,13 @@ inline Cavity twisted_prism(double twist, double h = 1.0) {
   c.shell.push_back({3, 4, 5});
   for (int i = 0; i < 3; ++i) {
     const Index b0 = i, b1 = (i + 1) % 3, t0 = 3 + i, t1 = 3 + (i + 1) % 3;
-    c.shell.push_back({b0, b1, t1});
-    c.shell.push_back({b0, t1, t0});
+    if (cyclic || i < 2) {
+      c.shell.push_back({b0, b1, t1});
+      c.shell.push_back({b0, t1, t0});
+    } else {
+      c.shell.push_back({b0, b1, t0});
+      c.shell.push_back({b1, t1, t0});
+    }
   }
   return c;
 }

@@ -79,9 +79,12 @@ bool Front::tet_conflicts_with_face(const Tet& tet, const FrontFace& h) const {
     const auto& lf = kTetFaces[i];
     const Index e[3] = {tet[lf[0]], tet[lf[1]], tet[lf[2]]};
     if (same_vertex_set(e, h.v.data())) {
-      // Same orientation: the tet would lie on the filled side of h.
-      if (oriented_key(e[0], e[1], e[2]) == h.key) return true;
-      continue;  // the reverse of h: the tet closes h, as intended
+      // Same orientation as h: the tet lies on h's closed side, allowed only
+      // when h's reverse is active too (a two-sided constraint), which the tet
+      // then closes. The reverse of h: the tet closes h, as intended.
+      if (oriented_key(e[0], e[1], e[2]) == h.key && !active_.count(oriented_key(e[0], e[2], e[1])))
+        return true;
+      continue;
     }
     if (geometry_.coplanar_overlap(e, h.v.data())) return true;
   }
