@@ -119,15 +119,8 @@ DelaunayResult delaunay(PointsView points, const DelaunayOptions& options) {
   std::vector<Index> order = internal::brio_order(distinct, options.seed);
   choose_first_tet(points, order);
 
-  // Coordinates copied in insertion order: the walk and the cavity search
-  // then touch memory in the same order as the curve.
-  const Index n = static_cast<Index>(order.size());
-  std::vector<double> coords(3 * static_cast<std::size_t>(n));
-  for (Index i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) coords[3 * static_cast<std::size_t>(i) + k] = points[order[i]][k];
-
   internal::DelaunayTriangulation triangulation(
-      coords.data(), order.data(), n, internal::filters_are_safe(coords.data(), 3 * std::int64_t{n}));
+      points, order, internal::filters_are_safe(points.data, 3 * std::int64_t{points.count}));
   triangulation.build();
   result.tets = triangulation.finite_tets();
   return result;

@@ -39,10 +39,10 @@ inline constexpr double kFilterEps = 1.1102230246251565e-16;  // 2^-53
 inline constexpr double kOrient3dFilter = (7.0 + 56.0 * kFilterEps) * kFilterEps;
 inline constexpr double kInsphereFilter = (16.0 + 224.0 * kFilterEps) * kFilterEps;
 
-// orient3d(a,b,c,d) of predicates.h (sign of det[b-a, c-a, d-a]).
-template <bool Filtered>
-inline int orient3d_filtered(const double* a, const double* b, const double* c, const double* d) {
-  if constexpr (Filtered) {
+// Sign of orient3d(a,b,c,d) of predicates.h (det[b-a, c-a, d-a]) when the
+// filter certifies it, 0 when it does not (then only the exact predicate knows).
+inline int orient3d_filter(const double* a, const double* b, const double* c, const double* d) {
+  {
     // det[u;v;w] with u = b-a, v = c-a, w = d-a, as Shewchuk's
     // uz (vx wy - wx vy) + vz (wx uy - ux wy) + wz (ux vy - vx uy).
     const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
@@ -56,19 +56,24 @@ inline int orient3d_filtered(const double* a, const double* b, const double* c, 
                              (std::fabs(wxuy) + std::fabs(uxwy)) * std::fabs(vz) +
                              (std::fabs(uxvy) + std::fabs(vxuy)) * std::fabs(wz);
     const double bound = kOrient3dFilter * permanent;
-    if (det > bound) return 1;
-    if (-det > bound) return -1;
+    return (det > bound) - (-det > bound);
+  }
+}
+
+template <bool Filtered>
+inline int orient3d_filtered(const double* a, const double* b, const double* c, const double* d) {
+  if constexpr (Filtered) {
+    const int s = orient3d_filter(a, b, c, d);
+    if (s != 0) return s;
   }
   return orient3d(a, b, c, d);
 }
 
-// insphere_sos of predicates.h: +1 when e is inside the circumsphere of the
-// positive tet (a,b,c,d) (perturbed by the ids when exactly on it).
-template <bool Filtered>
-inline int insphere_sos_filtered(const double* a, const double* b, const double* c,
-                                 const double* d, const double* e, Index ia, Index ib, Index ic,
-                                 Index id, Index ie) {
-  if constexpr (Filtered) {
+// Sign of insphere(a,b,c,d,e) of predicates.h (+1: e inside the circumsphere
+// of the positive tet (a,b,c,d)) when certified, 0 otherwise.
+inline int insphere_filter(const double* a, const double* b, const double* c, const double* d,
+                           const double* e) {
+  {
     // D = det[(p - e, |p - e|^2)] for p = a, b, c, d (rows); e is inside the
     // sphere of a positive tet exactly when D < 0.
     const double aex = a[0] - e[0], aey = a[1] - e[1], aez = a[2] - e[2];
@@ -105,8 +110,18 @@ inline int insphere_sos_filtered(const double* a, const double* b, const double*
                              (blift * (cezp * dap + dezp * acp + aezp * cdp) +
                               alift * (bezp * cdp + cezp * bdp + dezp * bcp));
     const double bound = kInsphereFilter * permanent;
-    if (det > bound) return -1;
-    if (-det > bound) return 1;
+    return (-det > bound) - (det > bound);
+  }
+}
+
+// insphere_sos of predicates.h, filtered.
+template <bool Filtered>
+inline int insphere_sos_filtered(const double* a, const double* b, const double* c,
+                                 const double* d, const double* e, Index ia, Index ib, Index ic,
+                                 Index id, Index ie) {
+  if constexpr (Filtered) {
+    const int s = insphere_filter(a, b, c, d, e);
+    if (s != 0) return s;
   }
   return insphere_sos(a, b, c, d, e, ia, ib, ic, id, ie);
 }

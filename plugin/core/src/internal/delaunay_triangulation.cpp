@@ -8,27 +8,45 @@
 namespace lastresort::internal {
 namespace {
 
-// The two local indices other than i and j (i != j).
-constexpr int kOtherTwo[4][4][2] = {
-    {{-1, -1}, {2, 3}, {1, 3}, {1, 2}},
-    {{2, 3}, {-1, -1}, {0, 3}, {0, 2}},
-    {{1, 3}, {0, 3}, {-1, -1}, {0, 1}},
-    {{1, 2}, {0, 2}, {0, 1}, {-1, -1}},
+// For a tet whose new vertex is at local index i, face f != i (outward
+// oriented as kTetFaces[f]) reads (i, x, y) from the new vertex: its other two
+// vertices as the directed edge x -> y. The tet on the other side of that
+// face is positive too, so it sees the same face as (i, y, x).
+struct DirectedEdges {
+  int x[4][4];
+  int y[4][4];
 };
+constexpr DirectedEdges make_directed_edges() {
+  DirectedEdges d{};
+  for (int i = 0; i < 4; ++i)
+    for (int f = 0; f < 4; ++f) {
+      d.x[i][f] = d.y[i][f] = -1;
+      if (f == i) continue;
+      for (int k = 0; k < 3; ++k)
+        if (kTetFaces[f][k] == i) {
+          d.x[i][f] = kTetFaces[f][(k + 1) % 3];
+          d.y[i][f] = kTetFaces[f][(k + 2) % 3];
+        }
+    }
+  return d;
+}
+constexpr DirectedEdges kDirected = make_directed_edges();
 
 // Neighbour codes pack 4 * tet + face into 32 bits.
 constexpr std::int64_t kMaxSlots = std::int64_t{1} << 30;
+// Above this many boundary vertices, edges are matched by hashing instead of
+// a K×K matrix.
+constexpr Index kMaxMatrixVertices = 192;
 
-std::uint64_t edge_key(Index a, Index b) {
-  const auto ua = static_cast<std::uint32_t>(a), ub = static_cast<std::uint32_t>(b);
-  return ua < ub ? (std::uint64_t{ua} << 32 | ub) : (std::uint64_t{ub} << 32 | ua);
+std::uint64_t directed_key(Index a, Index b) {
+  return std::uint64_t{static_cast<std::uint32_t>(a)} << 32 | static_cast<std::uint32_t>(b);
 }
 
 }  // namespace
 
 void DelaunayTriangulation::EdgeTable::begin(std::size_t inserts) {
   std::size_t capacity = 256;
-  while (capacity < 4 * inserts) capacity *= 2;
+  while (capacity < 2 * inserts) capacity *= 2;
   if (capacity > entries_.size()) {
     entries_.assign(capacity, Entry{0, 0, 0});
     stamp_ = 0;
@@ -42,25 +60,27 @@ void DelaunayTriangulation::EdgeTable::begin(std::size_t inserts) {
   }
 }
 
-std::uint32_t DelaunayTriangulation::EdgeTable::match(std::uint64_t key, std::uint32_t code) {
+void DelaunayTriangulation::EdgeTable::put(std::uint64_t key, std::uint32_t code) {
   std::size_t h = static_cast<std::size_t>((key * 0x9e3779b97f4a7c15ULL) >> shift_);
-  for (;; h = (h + 1) & mask_) {
-    Entry& e = entries_[h];
-    if (e.stamp != stamp_) {
-      e = Entry{key, code, stamp_};
-      return kNone;
-    }
-    if (e.key == key) return e.code;
-  }
+  while (entries_[h].stamp == stamp_) h = (h + 1) & mask_;
+  entries_[h] = Entry{key, code, stamp_};
 }
 
-DelaunayTriangulation::DelaunayTriangulation(const double* coords, const Index* ids,
-                                             Index vertex_count, bool use_filters)
-    : coords_(coords), ids_(ids), vertex_count_(vertex_count), use_filters_(use_filters) {}
+std::uint32_t DelaunayTriangulation::EdgeTable::get(std::uint64_t key) const {
+  std::size_t h = static_cast<std::size_t>((key * 0x9e3779b97f4a7c15ULL) >> shift_);
+  for (; entries_[h].stamp == stamp_; h = (h + 1) & mask_)
+    if (entries_[h].key == key) return entries_[h].code;
+  return kNone;
+}
 
-int DelaunayTriangulation::infinite_position(Index t) const {
-  const Index* v = &verts_[4 * static_cast<std::size_t>(t)];
-  return v[0] == kInfinite ? 0 : v[1] == kInfinite ? 1 : v[2] == kInfinite ? 2 : 3;
+DelaunayTriangulation::DelaunayTriangulation(PointsView points, const std::vector<Index>& order,
+                                             bool use_filters)
+    : use_filters_(use_filters) {
+  vertices_.resize(order.size());
+  for (std::size_t v = 0; v < order.size(); ++v) {
+    const double* p = points[order[v]];
+    vertices_[v] = Vertex{{p[0], p[1], p[2]}, order[v], -1};
+  }
 }
 
 Index DelaunayTriangulation::new_slot() {
@@ -69,12 +89,11 @@ Index DelaunayTriangulation::new_slot() {
     free_.pop_back();
     return t;
   }
-  const std::size_t t = verts_.size() / 4;
+  const std::size_t t = cells_.size();
   if (static_cast<std::int64_t>(t) >= kMaxSlots)
     throw Error(ErrorCode::invalid_argument, "delaunay: too many tetrahedra for 32-bit adjacency");
-  verts_.resize(verts_.size() + 4, kDead);
-  nbrs_.resize(nbrs_.size() + 4, 0);
-  mark_.push_back(0);
+  cells_.push_back(Cell{{kDead, kDead, kDead, kDead}, {0, 0, 0, 0}});
+  mark_.push_back(kUntested);
   return static_cast<Index>(t);
 }
 
@@ -82,18 +101,17 @@ void DelaunayTriangulation::make_first_tet() {
   Index v[4] = {0, 1, 2, 3};
   if (orient3d(point(0), point(1), point(2), point(3)) < 0) std::swap(v[0], v[1]);
   const Index finite = new_slot();
-  for (int k = 0; k < 4; ++k) verts_[4 * finite + k] = v[k];
-  Index ghosts[4];
+  for (int k = 0; k < 4; ++k) cells_[finite].v[k] = v[k];
+  Index tets[5] = {finite};
   for (int i = 0; i < 4; ++i) {
-    const Index g = ghosts[i] = new_slot();
-    for (int k = 0; k < 3; ++k) verts_[4 * g + k] = v[kTetFaces[i][k]];
-    verts_[4 * g + 3] = kInfinite;
+    const Index g = tets[i + 1] = new_slot();
+    for (int k = 0; k < 3; ++k) cells_[g].v[k] = v[kTetFaces[i][k]];
+    cells_[g].v[3] = kInfinite;
   }
   // Five tets: match faces by brute force.
-  const Index tets[5] = {finite, ghosts[0], ghosts[1], ghosts[2], ghosts[3]};
   auto has = [&](Index t, Index x) {
     for (int k = 0; k < 4; ++k)
-      if (verts_[4 * t + k] == x) return true;
+      if (cells_[t].v[k] == x) return true;
     return false;
   };
   for (Index a : tets)
@@ -102,40 +120,37 @@ void DelaunayTriangulation::make_first_tet() {
         if (b == a) continue;
         bool shared = true;
         for (int k = 0; k < 4 && shared; ++k)
-          if (k != fa && !has(b, verts_[4 * a + k])) shared = false;
+          if (k != fa && !has(b, cells_[a].v[k])) shared = false;
         if (!shared) continue;
         for (int fb = 0; fb < 4; ++fb)
-          if (!has(a, verts_[4 * b + fb])) nbrs_[4 * a + fa] = static_cast<std::uint32_t>(4 * b + fb);
+          if (!has(a, cells_[b].v[fb])) cells_[a].n[fa] = static_cast<std::uint32_t>(4 * b + fb);
       }
   hint_ = finite;
 }
 
 template <bool Filtered>
-bool DelaunayTriangulation::finite_in_conflict(Index t, const double* p, Index id_p) {
-  const Index* v = &verts_[4 * static_cast<std::size_t>(t)];
-  return insphere_sos_filtered<Filtered>(point(v[0]), point(v[1]), point(v[2]), point(v[3]), p,
-                                         ids_[v[0]], ids_[v[1]], ids_[v[2]], ids_[v[3]],
-                                         id_p) > 0;
+bool DelaunayTriangulation::finite_in_conflict(Index t, const double* p, Index id_p) const {
+  const Cell& c = cells_[t];
+  const double *a = point(c.v[0]), *b = point(c.v[1]), *d = point(c.v[2]), *e = point(c.v[3]);
+  if constexpr (Filtered) {
+    const int s = insphere_filter(a, b, d, e, p);
+    if (s != 0) return s > 0;
+  }
+  return insphere_sos(a, b, d, e, p, vertices_[c.v[0]].id, vertices_[c.v[1]].id,
+                      vertices_[c.v[2]].id, vertices_[c.v[3]].id, id_p) > 0;
 }
 
 template <bool Filtered>
-bool DelaunayTriangulation::in_conflict(Index t, const double* p, Index id_p) {
-  const Index* v = &verts_[4 * static_cast<std::size_t>(t)];
-  if ((v[0] | v[1] | v[2] | v[3]) >= 0) return finite_in_conflict<Filtered>(t, p, id_p);
+bool DelaunayTriangulation::in_conflict(Index t, const double* p, Index id_p) const {
+  const Cell& c = cells_[t];
+  if (!is_ghost(c)) return finite_in_conflict<Filtered>(t, p, id_p);
   // Ghost: the sign of the tet with the infinite vertex replaced by p.
+  const int inf = infinite_position(c);
   const double* q[4];
-  int inf = 0;
-  for (int k = 0; k < 4; ++k) {
-    if (v[k] == kInfinite) {
-      q[k] = p;
-      inf = k;
-    } else {
-      q[k] = point(v[k]);
-    }
-  }
+  for (int k = 0; k < 4; ++k) q[k] = k == inf ? p : point(c.v[k]);
   const int o = orient3d_filtered<Filtered>(q[0], q[1], q[2], q[3]);
   if (o != 0) return o > 0;
-  return finite_in_conflict<Filtered>(static_cast<Index>(nbrs_[4 * t + inf] >> 2), p, id_p);
+  return finite_in_conflict<Filtered>(static_cast<Index>(c.n[inf] >> 2), p, id_p);
 }
 
 template <bool Filtered>
@@ -144,13 +159,13 @@ Index DelaunayTriangulation::locate(const double* p) {
   // (regular) Delaunay triangulation this cannot cycle; the step budget and the
   // brute-force fallback only guard against a broken invariant.
   Index t = hint_;
-  if (is_ghost(t)) t = static_cast<Index>(nbrs_[4 * t + infinite_position(t)] >> 2);
+  if (is_ghost(cells_[t])) t = static_cast<Index>(cells_[t].n[infinite_position(cells_[t])] >> 2);
   int from = -1;
   std::uint32_t rng = walk_rng_;
   const std::int64_t budget = 4 * static_cast<std::int64_t>(slot_count()) + 64;
   for (std::int64_t step = 0; step < budget; ++step) {
-    const Index* v = &verts_[4 * static_cast<std::size_t>(t)];
-    const double* q[4] = {point(v[0]), point(v[1]), point(v[2]), point(v[3])};
+    const Cell& c = cells_[t];
+    const double* q[4] = {point(c.v[0]), point(c.v[1]), point(c.v[2]), point(c.v[3])};
     // Deterministic pseudo-random first face, so that the walk does not
     // favour one direction (the "stochastic" walk).
     rng = rng * 1664525u + 1013904223u;
@@ -172,10 +187,10 @@ Index DelaunayTriangulation::locate(const double* p) {
       walk_rng_ = rng;
       return t;
     }
-    const std::uint32_t code = nbrs_[4 * t + exit];
+    const std::uint32_t code = c.n[exit];
     t = static_cast<Index>(code >> 2);
     from = static_cast<int>(code & 3);
-    if (is_ghost(t)) {
+    if (is_ghost(cells_[t])) {
       walk_rng_ = rng;
       return t;
     }
@@ -187,21 +202,21 @@ Index DelaunayTriangulation::locate(const double* p) {
 Index DelaunayTriangulation::locate_brute_force(const double* p) {
   const Index n = slot_count();
   for (Index t = 0; t < n; ++t) {
-    const Index* v = &verts_[4 * static_cast<std::size_t>(t)];
-    if (v[0] == kDead || is_ghost(t)) continue;
+    const Cell& c = cells_[t];
+    if (c.v[0] == kDead || is_ghost(c)) continue;
     bool inside = true;
     for (int i = 0; i < 4 && inside; ++i) {
-      const double* q[4] = {point(v[0]), point(v[1]), point(v[2]), point(v[3])};
+      const double* q[4] = {point(c.v[0]), point(c.v[1]), point(c.v[2]), point(c.v[3])};
       q[i] = p;
       inside = orient3d(q[0], q[1], q[2], q[3]) >= 0;
     }
     if (inside) return t;
   }
   for (Index t = 0; t < n; ++t) {
-    const Index* v = &verts_[4 * static_cast<std::size_t>(t)];
-    if (v[0] == kDead || !is_ghost(t)) continue;
+    const Cell& c = cells_[t];
+    if (c.v[0] == kDead || !is_ghost(c)) continue;
     const double* q[4];
-    for (int k = 0; k < 4; ++k) q[k] = v[k] == kInfinite ? p : point(v[k]);
+    for (int k = 0; k < 4; ++k) q[k] = c.v[k] == kInfinite ? p : point(c.v[k]);
     if (orient3d(q[0], q[1], q[2], q[3]) > 0) return t;
   }
   throw Error(ErrorCode::internal, "delaunay: point location failed (broken triangulation)");
@@ -210,35 +225,32 @@ Index DelaunayTriangulation::locate_brute_force(const double* p) {
 template <bool Filtered>
 void DelaunayTriangulation::insert(Index v) {
   const double* p = point(v);
-  const Index id_p = ids_[v];
+  const Index id_p = vertices_[v].id;
   const Index start = locate<Filtered>(p);
 
   // Conflict region by breadth-first search from the located tet (which is in
-  // conflict: p is in it, or strictly beyond its hull face). Marks: 2g = in
-  // the cavity, 2g+1 = tested and not in conflict.
-  ++generation_;
-  const std::uint32_t in = 2 * generation_, out = in + 1;
+  // conflict: p is in it, or strictly beyond its hull face).
   cavity_.clear();
   boundary_.clear();
-  mark_[start] = in;
+  mark_[start] = kInCavity;
   cavity_.push_back(start);
   for (std::size_t k = 0; k < cavity_.size(); ++k) {
     const Index t = cavity_[k];
     for (int i = 0; i < 4; ++i) {
-      const std::uint32_t code = nbrs_[4 * t + i];
+      const std::uint32_t code = cells_[t].n[i];
       const Index n = static_cast<Index>(code >> 2);
-      const std::uint32_t m = mark_[n];
-      if (m == in) continue;
-      if (m != out) {
+      const std::uint8_t m = mark_[n];
+      if (m == kInCavity) continue;
+      if (m == kUntested) {
         if (in_conflict<Filtered>(n, p, id_p)) {
-          mark_[n] = in;
+          mark_[n] = kInCavity;
           cavity_.push_back(n);
           continue;
         }
-        mark_[n] = out;
+        mark_[n] = kOutside;
       }
       BoundaryFace b;
-      for (int c = 0; c < 4; ++c) b.v[c] = verts_[4 * t + c];
+      for (int c = 0; c < 4; ++c) b.v[c] = cells_[t].v[c];
       b.v[i] = v;
       b.outer = code;
       b.face = i;
@@ -250,46 +262,103 @@ void DelaunayTriangulation::insert(Index v) {
   const std::size_t count = boundary_.size();
   slots_.resize(count);
   for (std::size_t j = 0; j < count; ++j) slots_[j] = j < cavity_.size() ? cavity_[j] : new_slot();
+  for (Index t : cavity_) mark_[t] = kUntested;
   for (std::size_t j = count; j < cavity_.size(); ++j) {
     const Index t = cavity_[j];
-    for (int c = 0; c < 4; ++c) verts_[4 * t + c] = kDead;
+    for (int c = 0; c < 4; ++c) cells_[t].v[c] = kDead;
     free_.push_back(t);
   }
-
-  edges_.begin(3 * count / 2);
   for (std::size_t j = 0; j < count; ++j) {
     const Index t = slots_[j];
     const BoundaryFace& b = boundary_[j];
-    for (int c = 0; c < 4; ++c) verts_[4 * t + c] = b.v[c];
-    const auto own = static_cast<std::uint32_t>(4 * t);
-    nbrs_[own + b.face] = b.outer;
-    nbrs_[b.outer] = own + b.face;
-    // The three faces through p are shared with other new tets; the edge of
-    // the boundary face that each contains identifies the partner.
-    for (int f = 0; f < 4; ++f) {
-      if (f == b.face) continue;
-      const std::uint64_t key = edge_key(b.v[kOtherTwo[b.face][f][0]], b.v[kOtherTwo[b.face][f][1]]);
-      const std::uint32_t other = edges_.match(key, own + f);
-      if (other != EdgeTable::kNone) {
-        nbrs_[own + f] = other;
-        nbrs_[other] = own + f;
+    Cell& c = cells_[t];
+    for (int k = 0; k < 4; ++k) c.v[k] = b.v[k];
+    const auto own = static_cast<std::uint32_t>(4 * t + b.face);
+    c.n[b.face] = b.outer;
+    neighbour_slot(b.outer) = own;
+    mark_[b.outer >> 2] = kUntested;
+  }
+  link_new_cells();
+  hint_ = slots_[count - 1];
+}
+
+void DelaunayTriangulation::link_new_cells() {
+  // The three faces of a new tet through p are shared with other new tets;
+  // the partner sees the same directed edge reversed.
+  const std::size_t count = boundary_.size();
+  Index numbered = 1;  // 0 is the infinite vertex
+  for (BoundaryFace& b : boundary_)
+    for (int k = 0; k < 4; ++k) {
+      const Index w = b.v[k];
+      if (k == b.face) continue;
+      if (w < 0) {
+        b.local[k] = 0;
+        continue;
+      }
+      Index& l = vertices_[w].local;
+      if (l < 0) {
+        l = numbered++;
+        numbered_.push_back(w);
+      }
+      b.local[k] = l;
+    }
+  if (numbered <= kMaxMatrixVertices) {
+    const std::size_t stride = static_cast<std::size_t>(numbered);
+    if (edge_matrix_.size() < stride * stride) edge_matrix_.resize(stride * stride);
+    std::uint32_t* matrix = edge_matrix_.data();
+    for (std::size_t j = 0; j < count; ++j) {
+      const BoundaryFace& b = boundary_[j];
+      const auto own = static_cast<std::uint32_t>(4 * slots_[j]);
+      const int* xs = kDirected.x[b.face];
+      const int* ys = kDirected.y[b.face];
+      for (int f = 0; f < 4; ++f)
+        if (f != b.face) matrix[b.local[xs[f]] * stride + b.local[ys[f]]] = own + f;
+    }
+    for (std::size_t j = 0; j < count; ++j) {
+      const BoundaryFace& b = boundary_[j];
+      Cell& c = cells_[slots_[j]];
+      const int* xs = kDirected.x[b.face];
+      const int* ys = kDirected.y[b.face];
+      for (int f = 0; f < 4; ++f)
+        if (f != b.face) c.n[f] = matrix[b.local[ys[f]] * stride + b.local[xs[f]]];
+    }
+  } else {
+    edges_.begin(3 * count);
+    for (std::size_t j = 0; j < count; ++j) {
+      const BoundaryFace& b = boundary_[j];
+      const auto own = static_cast<std::uint32_t>(4 * slots_[j]);
+      for (int f = 0; f < 4; ++f)
+        if (f != b.face)
+          edges_.put(directed_key(b.v[kDirected.x[b.face][f]], b.v[kDirected.y[b.face][f]]),
+                     own + f);
+    }
+    for (std::size_t j = 0; j < count; ++j) {
+      const BoundaryFace& b = boundary_[j];
+      Cell& c = cells_[slots_[j]];
+      for (int f = 0; f < 4; ++f) {
+        if (f == b.face) continue;
+        const std::uint32_t other =
+            edges_.get(directed_key(b.v[kDirected.y[b.face][f]], b.v[kDirected.x[b.face][f]]));
+        if (other == EdgeTable::kNone)
+          throw Error(ErrorCode::internal, "delaunay: cavity boundary is not a closed surface");
+        c.n[f] = other;
       }
     }
   }
-  hint_ = slots_[count - 1];
+  for (Index w : numbered_) vertices_[w].local = -1;
+  numbered_.clear();
 }
 
 template <bool Filtered>
 void DelaunayTriangulation::build_impl() {
   make_first_tet();
-  for (Index v = 4; v < vertex_count_; ++v) insert<Filtered>(v);
+  const auto n = static_cast<Index>(vertices_.size());
+  for (Index v = 4; v < n; ++v) insert<Filtered>(v);
 }
 
 void DelaunayTriangulation::build() {
-  const std::size_t expected = 7 * static_cast<std::size_t>(vertex_count_) + 64;
-  verts_.reserve(4 * expected);
-  nbrs_.reserve(4 * expected);
-  mark_.reserve(expected);
+  cells_.reserve(7 * vertices_.size() + 64);
+  mark_.reserve(cells_.capacity());
   if (use_filters_)
     build_impl<true>();
   else
@@ -298,12 +367,11 @@ void DelaunayTriangulation::build() {
 
 std::vector<Tet> DelaunayTriangulation::finite_tets() const {
   std::vector<Tet> tets;
-  tets.reserve(verts_.size() / 4);
-  const Index n = slot_count();
-  for (Index t = 0; t < n; ++t) {
-    const Index* v = &verts_[4 * static_cast<std::size_t>(t)];
-    if ((v[0] | v[1] | v[2] | v[3]) < 0) continue;  // ghost or free
-    tets.push_back({ids_[v[0]], ids_[v[1]], ids_[v[2]], ids_[v[3]]});
+  tets.reserve(cells_.size());
+  for (const Cell& c : cells_) {
+    if (is_ghost(c)) continue;  // ghost or free
+    tets.push_back({vertices_[c.v[0]].id, vertices_[c.v[1]].id, vertices_[c.v[2]].id,
+                    vertices_[c.v[3]].id});
   }
   return tets;
 }

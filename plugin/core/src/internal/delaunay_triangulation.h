@@ -32,11 +32,9 @@ class DelaunayTriangulation {
   static constexpr Index kInfinite = -1;
   static constexpr Index kDead = -2;  // vertex ids of a free slot
 
-  // coords: #V×3, vertices in insertion order; ids[v]: the distinct id used by
-  // the symbolic perturbation and in the output (the input point index).
-  // Vertices 0..3 must not be coplanar. The arrays must outlive the object.
-  DelaunayTriangulation(const double* coords, const Index* ids, Index vertex_count,
-                        bool use_filters);
+  // Vertex v is points[order[v]]; order[v] is also its id in the symbolic
+  // perturbation and in the output. Vertices 0..3 must not be coplanar.
+  DelaunayTriangulation(PointsView points, const std::vector<Index>& order, bool use_filters);
 
   // Inserts every vertex (0..3 form the first tet, the others in order).
   void build();
@@ -44,23 +42,32 @@ class DelaunayTriangulation {
   // The finite tets, vertices given by their ids, positively oriented.
   std::vector<Tet> finite_tets() const;
 
-  Index slot_count() const { return static_cast<Index>(verts_.size() / 4); }
+  Index slot_count() const { return static_cast<Index>(cells_.size()); }
 
  private:
+  // One tet slot: vertices and neighbour codes (4 * neighbour + index of the
+  // shared face in the neighbour), in one half cache line.
+  struct Cell {
+    Index v[4];
+    std::uint32_t n[4];
+  };
+  enum Mark : std::uint8_t { kUntested = 0, kInCavity = 1, kOutside = 2 };
+
   struct BoundaryFace {
-    Index v[4];          // vertices of the new tet
+    Index v[4];           // vertices of the new tet (v[face] is the new point)
     std::uint32_t outer;  // code of the face of the tet outside the cavity
-    int face;            // local index of that face in the new tet
+    int face;             // local index of that face in the new tet
+    Index local[4];       // boundary-vertex numbers of v (scratch for linking)
   };
 
-  // Open-addressing table matching the faces through the new vertex by their
-  // other two vertices (each such edge is shared by exactly two new tets).
+  // Fallback for very large cavities: open-addressing table matching the
+  // faces through the new vertex by their directed edge.
   class EdgeTable {
    public:
     static constexpr std::uint32_t kNone = 0xffffffffu;
     void begin(std::size_t inserts);
-    // Stores (key, code) and returns kNone, or returns the code stored with key.
-    std::uint32_t match(std::uint64_t key, std::uint32_t code);
+    void put(std::uint64_t key, std::uint32_t code);
+    std::uint32_t get(std::uint64_t key) const;
 
    private:
     struct Entry {
@@ -80,37 +87,47 @@ class DelaunayTriangulation {
   Index locate(const double* p);
   Index locate_brute_force(const double* p);
   template <bool Filtered>
-  bool in_conflict(Index t, const double* p, Index id_p);
+  bool in_conflict(Index t, const double* p, Index id_p) const;
   template <bool Filtered>
-  bool finite_in_conflict(Index t, const double* p, Index id_p);
+  bool finite_in_conflict(Index t, const double* p, Index id_p) const;
   template <bool Filtered>
   void insert(Index v);
+  void link_new_cells();
   void make_first_tet();
   Index new_slot();
 
-  const double* point(Index v) const { return coords_ + 3 * static_cast<std::int64_t>(v); }
-  bool is_ghost(Index t) const {
-    const Index* v = &verts_[4 * static_cast<std::size_t>(t)];
-    return (v[0] | v[1] | v[2] | v[3]) < 0;
+  const double* point(Index v) const { return vertices_[v].p; }
+  static bool is_ghost(const Cell& c) { return (c.v[0] | c.v[1] | c.v[2] | c.v[3]) < 0; }
+  static int infinite_position(const Cell& c) {
+    return c.v[0] == kInfinite ? 0 : c.v[1] == kInfinite ? 1 : c.v[2] == kInfinite ? 2 : 3;
   }
-  int infinite_position(Index t) const;
+  std::uint32_t& neighbour_slot(std::uint32_t code) { return cells_[code >> 2].n[code & 3]; }
 
-  const double* coords_;
-  const Index* ids_;
-  Index vertex_count_;
+  // Coordinates in insertion order (so the walk and the cavity search touch
+  // memory in curve order), with the id and the scratch number used when
+  // linking new tets in the same cache line.
+  struct Vertex {
+    double p[3];
+    Index id;
+    Index local;  // -1 except while linking new tets
+  };
+  std::vector<Vertex> vertices_;
   bool use_filters_;
 
-  std::vector<Index> verts_;
-  std::vector<std::uint32_t> nbrs_;
-  std::vector<std::uint32_t> mark_;
+  std::vector<Cell> cells_;
+  std::vector<std::uint8_t> mark_;  // reset after each insertion
   std::vector<Index> free_;
-  std::uint32_t generation_ = 0;
   Index hint_ = 0;
   std::uint32_t walk_rng_ = 12345u;
 
+  // Per-insertion buffers, reused.
   std::vector<Index> cavity_;
   std::vector<BoundaryFace> boundary_;
   std::vector<Index> slots_;
+  // Linking the new tets: boundary vertices get small local numbers (the
+  // infinite vertex is 0) and directed edges index a local square matrix.
+  std::vector<Index> numbered_;
+  std::vector<std::uint32_t> edge_matrix_;
   EdgeTable edges_;
 };
 

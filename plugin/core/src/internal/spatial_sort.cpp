@@ -45,13 +45,12 @@ std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y, std::uint32_t z, i
   for (std::uint32_t q = top; q > 1; q >>= 1) {
     const std::uint32_t p = q - 1;
     for (int i = 0; i < 3; ++i) {
-      if (X[i] & q) {
-        X[0] ^= p;
-      } else {
-        const std::uint32_t t = (X[0] ^ X[i]) & p;
-        X[0] ^= t;
-        X[i] ^= t;
-      }
+      // Branch-free form of: if (X[i] & q) invert the low bits of X[0], else
+      // exchange the low bits of X[0] and X[i] (a no-op for i == 0).
+      const std::uint32_t set = 0u - ((X[i] & q) != 0);
+      const std::uint32_t t = (X[0] ^ X[i]) & p & ~set;
+      X[0] ^= (p & set) | t;
+      X[i] ^= t;
     }
   }
   // Gray encode.
