@@ -56,7 +56,24 @@ Expansion<96> orient3d_expansion(const double* a, const double* b, const double*
              diff(det3_exact(a, b, d), det3_exact(a, b, c)));
 }
 
+// p - o into out; true when all three differences are exact doubles, which
+// is common for the near-degenerate inputs that reach the exact path (nearby
+// points, grids): the determinant of differences is then much cheaper.
+inline bool exact_difference(const double* p, const double* o, double* out) {
+  bool exact = true;
+  for (int k = 0; k < 3; ++k) {
+    double tail;
+    internal::two_diff(p[k], o[k], out[k], tail);
+    exact &= tail == 0.0;
+  }
+  return exact;
+}
+
 int orient3d_exact(const double* a, const double* b, const double* c, const double* d) {
+  double u[3], v[3], w[3];
+  const bool e1 = exact_difference(b, a, u), e2 = exact_difference(c, a, v),
+             e3 = exact_difference(d, a, w);
+  if (e1 && e2 && e3) return det3_exact(u, v, w).sign();
   return orient3d_expansion(a, b, c, d).sign();
 }
 
@@ -66,8 +83,9 @@ Expansion<12> orient2d_expansion(double ax, double ay, double bx, double by, dou
   return sum(diff(cross2(bx, cy, cx, by), cross2(ax, cy, cx, ay)), cross2(ax, by, bx, ay));
 }
 
-// w * O where w = |p|^2, exactly (no rounding of the lift).
-Expansion<1152> lifted(const Expansion<96>& o, const double* p) {
+// |p|^2 * o, exactly (no rounding of the lift).
+template <std::size_t N>
+Expansion<12 * N> lifted(const Expansion<N>& o, const double* p) {
   return sum(sum(scale(scale(o, p[0]), p[0]), scale(scale(o, p[1]), p[1])),
              scale(scale(o, p[2]), p[2]));
 }
@@ -75,8 +93,8 @@ Expansion<1152> lifted(const Expansion<96>& o, const double* p) {
 // The 5x5 lifted determinant D = det[(p, |p|^2, 1)] for p = a..e, expanded
 // along the lift column: D = sum_k (-1)^k |p_k|^2 * orient3d(others), k = 0..4.
 // insphere = -sign(D) in the library's orientation convention.
-int insphere_det_exact(const double* a, const double* b, const double* c, const double* d,
-                       const double* e) {
+int insphere_det_homogeneous(const double* a, const double* b, const double* c,
+                             const double* d, const double* e) {
   // One 24-component minor per triple, each used by two of the five 4-subsets.
   const Expansion<24> abc = det3_exact(a, b, c), abd = det3_exact(a, b, d),
                       abe = det3_exact(a, b, e), acd = det3_exact(a, c, d),
@@ -92,6 +110,20 @@ int insphere_det_exact(const double* a, const double* b, const double* c, const 
   const auto d_ab = diff(lifted(o_bcde, a), lifted(o_acde, b));
   const auto d_cd = diff(lifted(o_abde, c), lifted(o_abce, d));
   return sum(sum(d_ab, d_cd), lifted(o_abcd, e)).sign();
+}
+
+// The same D from exact differences p - e: the 4x4 determinant of rows
+// (p - e, |p - e|^2), = -|a'|^2 [b'c'd'] + |b'|^2 [c'd'a'] - |c'|^2 [d'a'b'] + |d'|^2 [a'b'c'].
+int insphere_det_exact(const double* a, const double* b, const double* c, const double* d,
+                       const double* e) {
+  double ae[3], be[3], ce[3], de[3];
+  const bool e1 = exact_difference(a, e, ae), e2 = exact_difference(b, e, be),
+             e3 = exact_difference(c, e, ce), e4 = exact_difference(d, e, de);
+  if (!(e1 && e2 && e3 && e4)) return insphere_det_homogeneous(a, b, c, d, e);
+  const auto abc = det3_exact(ae, be, ce), bcd = det3_exact(be, ce, de),
+             cda = det3_exact(ce, de, ae), dab = det3_exact(de, ae, be);
+  return sum(diff(lifted(cda, be), lifted(bcd, ae)), diff(lifted(abc, de), lifted(dab, ce)))
+      .sign();
 }
 
 // ---- filtered paths ------------------------------------------------------
