@@ -17,7 +17,10 @@ Containment point_in_tet(const double* p, const double* a, const double* b, cons
 
 // Where a point lies relative to a closed triangle that it is coplanar with:
 // interior (open triangle), boundary (on an edge or a vertex), outside.
-// Precondition: orient3d(a,b,c,p) == 0; degenerate triangles give boundary/outside.
+// Precondition: orient3d(a,b,c,p) == 0 (not checked; for a nondegenerate triangle
+// the answer is then that of p's projection along the dominant axis); degenerate
+// triangles give boundary (p on their segment/point hull, checked exactly in 3D)
+// or outside.
 Containment point_in_coplanar_triangle(const double* p, const double* a, const double* b,
                                        const double* c);
 
@@ -34,17 +37,25 @@ enum class Contact { disjoint, touching, crossing };
 //             or, when coplanar, the open segment passes through the open triangle).
 //   touching: they meet, but not interior to interior (an endpoint on the triangle,
 //             the segment through an edge or vertex of the triangle, ...).
+// A degenerate triangle (collinear or coincident vertices) and a zero-length
+// segment have empty interiors: with either, the answer is touching or disjoint.
 Contact segment_triangle(const double* p, const double* q, const double* a, const double* b,
                          const double* c);
 
 // Closed triangle abc against closed triangle def.
 //   crossing: the open triangles share a point, or an open edge of one passes
 //             through the open interior of the other (a real intersection that a
-//             conforming surface cannot have).
+//             conforming surface cannot have). Identical triangles (in any vertex
+//             order) and coplanar triangles folded onto each other across a shared
+//             edge are crossing.
 //   touching: they meet only along boundaries (shared vertices, a shared edge, a
 //             vertex on an edge...), which is what neighbouring triangles of a
-//             surface do when they share vertices or an edge.
-// Works for coplanar and non-coplanar pairs.
+//             surface do when they share vertices or an edge. Collinear edges that
+//             overlap only partly, and edges crossing at a single point of two
+//             non-coplanar triangles, are touching too.
+// Works for coplanar and non-coplanar pairs. A degenerate (collinear) triangle has
+// no open interior, but its open edges count: a needle through the other
+// triangle's interior is crossing.
 Contact triangle_triangle(const double* a, const double* b, const double* c, const double* d,
                           const double* e, const double* f);
 
