@@ -55,6 +55,6 @@ fi
 
 lib="$(dpkg -L meshlab | grep '/libmeshlab-common\.so$' | head -n1)"
 [[ -n "$lib" ]] || { log "libmeshlab-common.so not found in the meshlab package"; exit 1; }
-log "headers: $src_dir/src/common, vcglib: $src_dir/src/vcglib, library: $lib"
+log "headers: $src_dir/src/common, vcglib: $src_dir/vcglib, library: $lib"
 export MESHLAB_SDK_DIR="$src_dir"
 echo "$src_dir"
