@@ -10,6 +10,7 @@ from ._arrays import as_materials, as_points, as_surface, as_tets
 
 __all__ = [
     "QUALITY_MEASURES",
+    "boundary_faces",
     "missing_faces",
     "missing_edges",
     "tet_quality",
@@ -48,6 +49,18 @@ def missing_faces(tets, surface) -> np.ndarray:
     tets = as_tets(tets, None)
     surface = as_surface(surface, None)
     return _core.missing_faces(tets, surface)
+
+
+def boundary_faces(tets):
+    """Faces of exactly one tet, oriented outward.
+
+    Returns
+    -------
+    faces : (k, 3) int32 array
+    owners : (k,) int32 array
+        The tet each face belongs to.
+    """
+    return _core.boundary_faces(as_tets(tets, None))
 
 
 def missing_edges(tets, surface) -> np.ndarray:

@@ -1,3 +1,4 @@
+#include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
 
 #include "arrays.h"
@@ -50,8 +51,12 @@ void bind_mesh(nb::module_& m) {
   m.def("face_adjacency", [](const TetsArray& tets) { return to_numpy(face_adjacency(rows<4>(tets))); });
   m.def("boundary_faces", [](const TetsArray& tets) {
     std::vector<Tri> faces;
-    for (const BoundaryFace& f : boundary_faces(rows<4>(tets))) faces.push_back(f.vertices);
-    return to_numpy(std::move(faces));
+    std::vector<Index> owners;
+    for (const BoundaryFace& f : boundary_faces(rows<4>(tets))) {
+      faces.push_back(f.vertices);
+      owners.push_back(f.tet);
+    }
+    return std::make_pair(to_numpy(std::move(faces)), to_numpy(std::move(owners)));
   });
   m.def("validate", [](const PointsArray& points, const TetsArray& tets, const TrisArray& surface,
                        const IndexArray& materials) {
