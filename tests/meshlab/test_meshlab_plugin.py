@@ -1,0 +1,324 @@
+"""The MeshLab 2020.09 plugin run by the real meshlabserver under Xvfb.
+
+Each test writes its own inputs (a bumpy sphere surface PLY and a Delaunay tet
+mesh of its vertices), runs an .mlx script with filter_lastresort, reads the
+saved PLY (selection flags, face quality) and compares it with the core's own
+answer for the same input, given by the C++ helper lastresort_meshlab_test_tool.
+
+Needs: meshlabserver and xvfb-run (.ci/meshlab_sdk.sh installs them), the
+plugin and the helper built (cmake -DLASTRESORT_BUILD_MESHLAB=ON ...). Found in
+build*/ under the repository, or named by LASTRESORT_MESHLAB_PLUGIN and
+LASTRESORT_MESHLAB_TEST_TOOL. When they are missing the tests are skipped,
+unless LASTRESORT_REQUIRE_MESHLAB=1 (CI), where that is a failure.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+SYSTEM_MESHLAB_LIB = Path("/usr/lib/x86_64-linux-gnu/meshlab")
+SELECTED = 0x20  # vcg::tri face/vertex flag bit SELECTED
+REQUIRED = os.environ.get("LASTRESORT_REQUIRE_MESHLAB") == "1"
+
+
+def _find(env: str, pattern: str) -> Path | None:
+    if os.environ.get(env):
+        path = Path(os.environ[env])
+        return path if path.exists() else None
+    found = sorted(ROOT.glob(pattern), key=lambda p: p.stat().st_mtime, reverse=True)
+    return found[0] if found else None
+
+
+def _missing_requirement() -> str | None:
+    if shutil.which("meshlabserver") is None or shutil.which("xvfb-run") is None:
+        return "meshlabserver or xvfb-run not installed (bash .ci/meshlab_sdk.sh)"
+    if not (SYSTEM_MESHLAB_LIB / "libmeshlab-common.so").exists():
+        return "libmeshlab-common.so not installed"
+    if _find("LASTRESORT_MESHLAB_PLUGIN", "build*/**/plugin/meshlab/libfilter_lastresort.so") is None:
+        return "plugin not built (cmake -DLASTRESORT_BUILD_MESHLAB=ON -DMESHLAB_SDK_DIR=...)"
+    if _find("LASTRESORT_MESHLAB_TEST_TOOL", "build*/**/tests/meshlab/lastresort_meshlab_test_tool") is None:
+        return "lastresort_meshlab_test_tool not built"
+    return None
+
+
+_reason = _missing_requirement()
+if _reason and REQUIRED:
+    raise RuntimeError(f"LASTRESORT_REQUIRE_MESHLAB=1 but {_reason}")
+pytestmark = pytest.mark.skipif(_reason is not None, reason=_reason or "")
+
+
+# ---------------------------------------------------------------- MeshLab
+
+
+@pytest.fixture(scope="session")
+def meshlab(tmp_path_factory) -> Path:
+    """A private MeshLab: a copy of meshlabserver in DIR/bin reads plugins from
+    DIR/lib/x86_64-linux-gnu/meshlab/plugins (found from /proc/self/exe, so a
+    symlinked binary would not do): the system plugins plus ours."""
+    root = tmp_path_factory.mktemp("meshlab")
+    (root / "bin").mkdir()
+    server = root / "bin" / "meshlabserver"
+    shutil.copy2(shutil.which("meshlabserver"), server)
+    lib = root / "lib" / "x86_64-linux-gnu" / "meshlab"
+    plugins = lib / "plugins"
+    plugins.mkdir(parents=True)
+    (lib / "libmeshlab-common.so").symlink_to(SYSTEM_MESHLAB_LIB / "libmeshlab-common.so")
+    for plugin in sorted((SYSTEM_MESHLAB_LIB / "plugins").glob("*.so")):
+        (plugins / plugin.name).symlink_to(plugin)
+    ours = _find("LASTRESORT_MESHLAB_PLUGIN", "build*/**/plugin/meshlab/libfilter_lastresort.so")
+    shutil.copy2(ours, plugins / "libfilter_lastresort.so")
+    return server
+
+
+def run_meshlab(server: Path, inputs: list[Path], script: Path, outputs: list[tuple[Path, int]],
+                cwd: Path) -> subprocess.CompletedProcess:
+    """meshlabserver -i INPUTS -s SCRIPT and, per output, -o FILE -l LAYER -m vf ff fq fc (ASCII PLY)."""
+    cmd = ["xvfb-run", "-a", str(server)]
+    for path in inputs:
+        cmd += ["-i", str(path)]
+    cmd += ["-s", str(script)]
+    for path, layer in outputs:
+        cmd += ["-o", str(path), "-l", str(layer), "-m", "vf", "ff", "fq", "fc", "sa"]
+    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=300)
+
+
+MISSING = "Select Missing Boundary Faces"
+LOW_QUALITY = "Select Low-Quality Tetrahedra"
+RECOVERY = "Tetrahedral Boundary Recovery (LAST RESORT)"
+
+
+def mlx(filter_name: str, **values) -> str:
+    """One filter of an .mlx script with every parameter (meshlabserver 2020.09
+    aborts on a script that leaves one out): the plugin's defaults, then `values`."""
+    params = {"tet_mesh_file": ("RichOpenFile", ""), "delaunay": ("RichBool", False),
+              "interior_points": ("RichMesh", 0)}
+    if filter_name != MISSING:
+        params["threshold"] = ("RichFloat", 0.1)
+    if filter_name == RECOVERY:
+        params["output_tet_mesh_file"] = ("RichSaveFile", "")
+        params["improve_after"] = ("RichBool", False)
+    for name, value in values.items():
+        assert name in params, name
+        params[name] = (params[name][0], value)
+    lines = [f' <filter name="{filter_name}">']
+    for name, (kind, value) in params.items():
+        if isinstance(value, bool):
+            value = "true" if value else "false"
+        extra = ' exts_cardinality="1" exts_val0="*.mesh"' if kind == "RichOpenFile" else ""
+        extra += ' ext="*.mesh"' if kind == "RichSaveFile" else ""
+        lines.append(f'  <Param type="{kind}" value="{value}" name="{name}"{extra}/>')
+    lines.append(" </filter>")
+    return "\n".join(lines)
+
+
+def write_script(path: Path, *filters: str) -> Path:
+    path.write_text("<!DOCTYPE FilterScript>\n<FilterScript>\n" + "\n".join(filters) + "\n</FilterScript>\n")
+    return path
+
+
+def read_ply(path: Path) -> dict:
+    """Vertices, faces and their properties from an ASCII or binary PLY."""
+    data = path.read_bytes()
+    end = data.index(b"end_header") + len(b"end_header")
+    end = data.index(b"\n", end) + 1
+    header = data[:end].decode("ascii").splitlines()
+    fmt = header[1].split()[1]
+    elements = []  # (name, count, [(prop, type) or (prop, ("list", count_type, item_type))])
+    for line in header:
+        words = line.split()
+        if words[:1] == ["element"]:
+            elements.append((words[1], int(words[2]), []))
+        elif words[:1] == ["property"]:
+            kind = ("list", words[2], words[3]) if words[1] == "list" else words[1]
+            elements[-1][2].append((words[-1], kind))
+    types = {"char": "i1", "uchar": "u1", "short": "i2", "ushort": "u2", "int": "i4", "uint": "u4",
+             "float": "f4", "double": "f8", "int8": "i1", "uint8": "u1", "int16": "i2", "uint16": "u2",
+             "int32": "i4", "uint32": "u4", "float32": "f4", "float64": "f8"}
+    out = {}
+    if fmt == "ascii":
+        tokens = data[end:].split()
+        pos = 0
+        for name, count, props in elements:
+            rows = []
+            for _ in range(count):
+                row = {}
+                for prop, kind in props:
+                    if isinstance(kind, tuple):
+                        n = int(tokens[pos]); pos += 1
+                        row[prop] = [int(t) for t in tokens[pos:pos + n]]; pos += n
+                    else:
+                        row[prop] = float(tokens[pos]); pos += 1
+                rows.append(row)
+            out[name] = rows
+    else:
+        assert fmt == "binary_little_endian", fmt
+        pos = end
+        for name, count, props in elements:
+            rows = []
+            for _ in range(count):
+                row = {}
+                for prop, kind in props:
+                    if isinstance(kind, tuple):
+                        n = int(np.frombuffer(data, "<" + types[kind[1]], 1, pos)[0])
+                        pos += np.dtype(types[kind[1]]).itemsize
+                        row[prop] = np.frombuffer(data, "<" + types[kind[2]], n, pos).astype(int).tolist()
+                        pos += n * np.dtype(types[kind[2]]).itemsize
+                    else:
+                        row[prop] = float(np.frombuffer(data, "<" + types[kind], 1, pos)[0])
+                        pos += np.dtype(types[kind]).itemsize
+                rows.append(row)
+            out[name] = rows
+    return out
+
+
+def selected(rows: list[dict]) -> list[int]:
+    return [i for i, row in enumerate(rows) if int(row["flags"]) & SELECTED]
+
+
+# ---------------------------------------------------------------- inputs
+
+
+def icosphere(subdivisions: int):
+    t = (1 + 5 ** 0.5) / 2
+    verts = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t), (0, -1, -t), (0, 1, -t),
+             (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]
+    faces = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2),
+             (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5),
+             (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+    verts = [np.array(v, float) / np.linalg.norm(v) for v in verts]
+    for _ in range(subdivisions):
+        midpoint = {}
+
+        def mid(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in midpoint:
+                m = verts[a] + verts[b]
+                verts.append(m / np.linalg.norm(m))
+                midpoint[key] = len(verts) - 1
+            return midpoint[key]
+
+        new_faces = []
+        for a, b, c in faces:
+            ab, bc, ca = mid(a, b), mid(b, c), mid(c, a)
+            new_faces += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        faces = new_faces
+    return np.array(verts), np.array(faces, dtype=np.int64)
+
+
+def bumpy_sphere():
+    """A closed, outward-oriented, non-convex surface (points are doubles that
+    float32 does not represent) whose Delaunay tetrahedralization misses faces."""
+    v, f = icosphere(2)
+    x, y, z = v.T
+    # A radial graph over the sphere (so embedded), squashed: about 50 of its 320
+    # triangles are not Delaunay faces.
+    radius = 1 + 0.4 * np.sin(5 * x + 0.4) * np.sin(5 * y + 0.1) * np.sin(5 * z + 0.7)
+    points = v * radius[:, None] * np.array([1.5, 1.0, 0.5]) * 1.2345678901 + np.array([0.1, -0.2, 0.3])
+    return points, f
+
+
+def write_surface_ply(path: Path, points: np.ndarray, faces: np.ndarray) -> None:
+    lines = ["ply", "format ascii 1.0", f"element vertex {len(points)}", "property float x",
+             "property float y", "property float z", f"element face {len(faces)}",
+             "property list uchar int vertex_indices", "end_header"]
+    lines += [" ".join(repr(float(np.float32(c))) for c in p) for p in points]
+    lines += ["3 %d %d %d" % tuple(t) for t in faces]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def write_medit(path: Path, points: np.ndarray, tets: np.ndarray) -> None:
+    lines = ["MeshVersionFormatted 2", "Dimension 3", "Vertices", str(len(points))]
+    lines += ["%.17g %.17g %.17g 0" % tuple(p) for p in points]
+    lines += ["Tetrahedra", str(len(tets))]
+    lines += ["%d %d %d %d 1" % tuple(t + 1) for t in tets]
+    lines.append("End")
+    path.write_text("\n".join(lines) + "\n")
+
+
+@pytest.fixture
+def sample(tmp_path):
+    from scipy.spatial import Delaunay
+
+    points, faces = bumpy_sphere()
+    tets = Delaunay(points).simplices.astype(np.int64)  # orientation mixed: the reader fixes it
+    write_surface_ply(tmp_path / "surface.ply", points, faces)
+    write_medit(tmp_path / "tets.mesh", points, tets)
+    (tmp_path / "surface.txt").write_text("\n".join("%d %d %d" % tuple(t) for t in faces) + "\n")
+    return {"dir": tmp_path, "points": points, "faces": faces, "tets": tets}
+
+
+def core_tool(*args) -> list[str]:
+    tool = _find("LASTRESORT_MESHLAB_TEST_TOOL", "build*/**/tests/meshlab/lastresort_meshlab_test_tool")
+    result = subprocess.run([str(tool), *map(str, args)], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    return result.stdout.split("\n")[:-1]
+
+
+# ---------------------------------------------------------------- tests
+
+
+def test_select_missing_faces_matches_core(meshlab, sample):
+    d = sample["dir"]
+    expected = [int(x) for x in core_tool("missing", d / "tets.mesh", d / "surface.txt")]
+    assert expected, "the sample must miss faces to test anything"
+    script = write_script(d / "missing.mlx", mlx(MISSING, tet_mesh_file=d / "tets.mesh"))
+    run = run_meshlab(meshlab, [d / "surface.ply"], script, [(d / "out.ply", 0)], d)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert f"{len(expected)} of {len(sample['faces'])} surface faces" in run.stdout
+
+    out = read_ply(d / "out.ply")
+    assert len(out["vertex"]) == len(sample["points"]) and len(out["face"]) == len(sample["faces"])
+    # MeshLab keeps the face order; the selection is exactly the core's missing faces.
+    assert [row["vertex_indices"] for row in out["face"]] == sample["faces"].tolist()
+    assert selected(out["face"]) == expected
+    assert selected(out["vertex"]) == sorted({int(v) for f in expected for v in sample["faces"][f]})
+
+
+def test_unrelated_tet_mesh_is_a_clear_error_with_vertices_selected(meshlab, sample):
+    d = sample["dir"]
+    points = sample["points"].copy()
+    points[[3, 17]] += 1e-3  # two vertices no longer have a tet point within float rounding
+    write_medit(d / "moved.mesh", points, sample["tets"])
+    script = write_script(d / "moved.mlx", mlx(MISSING, tet_mesh_file=d / "moved.mesh"))
+    run = run_meshlab(meshlab, [d / "surface.ply"], script, [(d / "out.ply", 0)], d)
+    assert run.returncode != 0
+    assert "2 of 162 surface vertices have no tet point within float rounding (vertices 3, 17)" in run.stdout
+    assert "unmatched_vertex" in run.stdout
+
+
+def test_corrupt_tet_file_names_file_and_line(meshlab, sample):
+    d = sample["dir"]
+    text = (d / "tets.mesh").read_text().splitlines()
+    (d / "cut.mesh").write_text("\n".join(text[:40]) + "\n")  # truncated inside Vertices
+    script = write_script(d / "cut.mlx", mlx(MISSING, tet_mesh_file=d / "cut.mesh"))
+    run = run_meshlab(meshlab, [d / "surface.ply"], script, [(d / "out.ply", 0)], d)
+    assert run.returncode != 0
+    assert re.search(re.escape(str(d / "cut.mesh")) + r":41: .*truncated", run.stdout), run.stdout
+
+
+def test_low_quality_layer_matches_core(meshlab, sample):
+    d = sample["dir"]
+    threshold = 0.2
+    expected = [(int(t), float(q)) for t, q in (line.split() for line in
+                                                 core_tool("quality", d / "tets.mesh", threshold))]
+    assert expected, "the sample must have tets below the threshold"
+    script = write_script(d / "quality.mlx", mlx(LOW_QUALITY, tet_mesh_file=d / "tets.mesh", threshold=threshold))
+    run = run_meshlab(meshlab, [d / "surface.ply"], script,
+                      [(d / "surface_out.ply", 0), (d / "low.ply", 1)], d)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert f"{len(expected)} of {len(sample['tets'])} tets have volume_ratio <= 0.2" in run.stdout
+    low = read_ply(d / "low.ply")
+    assert len(low["face"]) == 4 * len(expected)
+    assert selected(low["face"]) == list(range(len(low["face"])))
+    quality = np.array([row["quality"] for row in low["face"]])
+    np.testing.assert_allclose(quality, np.repeat([q for _, q in expected], 4), rtol=1e-6, atol=1e-7)
+    # The surface layer's selection is left alone.
+    assert selected(read_ply(d / "surface_out.ply")["face"]) == []
