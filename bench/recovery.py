@@ -1,0 +1,83 @@
+"""Boundary recovery: lastresort (Delaunay + LAST RESORT recovery) against TetGen -pYQ, same surfaces, one run.
+
+    python bench/recovery.py [--sizes 4 5 6] [--json out.json]
+
+For each surface: wall time of each (ours in total and recovery alone), the
+ratio TetGen/ours (> 2 meets the target "at most half of TetGen's time"),
+Steiner points added, faces recovered, validity and quality (volume ratio).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import numpy as np
+
+from inputs import standard_inputs
+
+
+def ours(points, triangles):
+    import lastresort
+
+    start = time.perf_counter()
+    tets = lastresort.delaunay(points)
+    middle = time.perf_counter()
+    missing_before = len(lastresort.missing_faces(tets, triangles))
+    new_tets, materials, report = lastresort.recover_boundary(points, tets, triangles)
+    end = time.perf_counter()
+    valid = lastresort.validate(points, new_tets, triangles).valid
+    q = lastresort.tet_quality(points, new_tets)
+    return {"seconds": end - start, "recovery_seconds": end - middle, "missing_before": missing_before,
+            "missing_after": report["missing_faces_after"], "steiner": report["steiner_points"],
+            "valid": bool(valid), "tets": int(len(new_tets)), "min_quality": float(q.min()),
+            "mean_quality": float(q.mean())}
+
+
+def tetgen_run(points, triangles):
+    import lastresort
+    import tetgen
+
+    start = time.perf_counter()
+    nodes, elems = tetgen.TetGen(points, triangles).tetrahedralize(switches="pYQ")[:2]
+    seconds = time.perf_counter() - start
+    q = lastresort.tet_quality(nodes, elems)
+    q = np.where(np.median(q) < 0, -q, q)  # TetGen's element orientation may be the opposite of ours
+    steiner = len(nodes) - len(points)
+    missing = len(lastresort.missing_faces(elems, triangles)) if steiner == 0 else None
+    return {"seconds": seconds, "steiner": int(steiner), "tets": int(len(elems)),
+            "missing_after": missing, "min_quality": float(q.min()), "mean_quality": float(q.mean())}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sizes", type=int, nargs="+", default=[4, 5],
+                        help="folded surfaces at 20*4^s triangles")
+    parser.add_argument("--json")
+    args = parser.parse_args()
+    rows = []
+    header = (f"{'input':>16} {'tris':>7} {'missing':>7} | {'ours s':>7} {'recov s':>7} {'us/face':>7} "
+              f"{'Steiner':>7} {'left':>4} {'valid':>5} {'qmin':>6} {'qmean':>6} | {'TetGen s':>8} "
+              f"{'Steiner':>7} {'qmin':>6} {'qmean':>6} | {'TetGen/ours':>11}")
+    print(header)
+    for name, points, triangles in standard_inputs(args.sizes):
+        a = ours(points, triangles)
+        try:
+            b = tetgen_run(points, triangles)
+        except RuntimeError as exc:  # TetGen refuses e.g. self-intersecting input
+            b = {"seconds": float("nan"), "steiner": -1, "min_quality": float("nan"),
+                 "mean_quality": float("nan"), "error": str(exc)}
+        per_face = 1e6 * a["recovery_seconds"] / max(a["missing_before"], 1)
+        print(f"{name:>16} {len(triangles):>7} {a['missing_before']:>7} | {a['seconds']:>7.3f} "
+              f"{a['recovery_seconds']:>7.3f} {per_face:>7.1f} {a['steiner']:>7} {a['missing_after']:>4} "
+              f"{str(a['valid']):>5} {a['min_quality']:>6.3f} {a['mean_quality']:>6.3f} | "
+              f"{b['seconds']:>8.3f} {b['steiner']:>7} {b['min_quality']:>6.3f} {b['mean_quality']:>6.3f} | "
+              f"{b['seconds'] / a['seconds']:>11.2f}")
+        rows.append({"input": name, "triangles": int(len(triangles)), "ours": a, "tetgen": b})
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(rows, f, indent=2)
+
+
+if __name__ == "__main__":
+    main()
