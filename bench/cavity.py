@@ -55,6 +55,13 @@ def cavities(points, tets, per_kind: int, rng):
         yield ("triangle", *ball(tets[t][:3]))
 
 
+def _manifold(shell) -> bool:
+    """Unions of balls can pinch (an edge in four shell faces); such shells are not cavities."""
+    edges = np.sort(np.concatenate([shell[:, [0, 1]], shell[:, [1, 2]], shell[:, [2, 0]]]), axis=1)
+    _, counts = np.unique(edges, axis=0, return_counts=True)
+    return bool(np.all(counts == 2))
+
+
 def main() -> None:
     import lastresort
     from lastresort.interior import auto_interior_points
@@ -69,7 +76,8 @@ def main() -> None:
     points = np.concatenate([surface_points, interior])
     tets = lastresort.delaunay(points)
     rng = np.random.default_rng(5)
-    work = [c for c in cavities(points, tets, args.per_kind, rng) if len(c[1]) <= 200]
+    work = [c for c in cavities(points, tets, args.per_kind, rng)
+            if len(c[1]) <= 200 and _manifold(c[1])]
     print(f"{len(work)} cavities from a Delaunay mesh of {len(points)} points ({len(tets)} tets)")
 
     results = {name: [] for name in CONFIGS}
