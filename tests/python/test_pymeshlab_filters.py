@@ -1,0 +1,81 @@
+"""The pymeshlab filters with real pymeshlab: selections and layers agree with the core."""
+import numpy as np
+import pymeshlab
+import pytest
+
+import lastresort
+import lastresort.pymeshlab as lrm
+
+
+@pytest.fixture
+def surface_and_tets(samples):
+    ms = pymeshlab.MeshSet()
+    ms.load_new_mesh(str(samples / "folded_sphere_small.ply"))
+    points = ms.current_mesh().vertex_matrix()
+    return ms, lastresort.TetMesh(points, lastresort.delaunay(points))
+
+
+
+def test_missing_faces_selected_on_the_surface_layer(surface_and_tets):
+    ms, tetmesh = surface_and_tets
+    surface = ms.current_mesh().face_matrix()
+    expected = lastresort.missing_faces(tetmesh.tets, surface)
+    found = lrm.compute_selection_missing_boundary_faces(ms, tetmesh)
+    m = ms.current_mesh()
+    assert found["missing_faces"] == len(expected) > 0
+    assert np.array_equal(np.flatnonzero(m.face_selection_array()), expected)
+    assert np.array_equal(np.flatnonzero(m.vertex_selection_array()), np.unique(surface[expected]))
+
+
+def test_low_quality_layer_and_touched_vertices(surface_and_tets):
+    ms, tetmesh = surface_and_tets
+    surface_id = ms.current_mesh_id()
+    quality = lastresort.tet_quality(tetmesh.points, tetmesh.tets)
+    result = lrm.compute_selection_low_quality_tetrahedra(ms, tetmesh, threshold=0.05)
+    poor = np.flatnonzero(quality <= 0.05)
+    assert result["count"] == len(poor) > 0 and np.array_equal(result["low_quality_tets"], poor)
+    layer = ms.mesh(ms.mesh_number() - 1)
+    assert layer.face_number() == 4 * len(poor)
+    assert layer.selected_face_number() == 4 * len(poor)
+    assert np.allclose(np.sort(layer.face_scalar_array()), np.sort(np.repeat(quality[poor], 4)))
+    assert ms.current_mesh_id() == surface_id
+    touched = np.flatnonzero(ms.current_mesh().vertex_selection_array())
+    assert np.array_equal(touched, np.intersect1d(np.arange(len(tetmesh.points)), tetmesh.tets[poor]))
+
+
+def test_recovery_filter_returns_mesh_report_and_layers(surface_and_tets):
+    ms, tetmesh = surface_and_tets
+    surface = ms.current_mesh().face_matrix()
+    before = ms.mesh_number()
+    recovered, report = lrm.meshing_tetrahedral_boundary_recovery(ms, tetmesh)
+    assert report["missing_faces_after"] == 0 and report["valid"]
+    assert lastresort.validate(recovered.points, recovered.tets, surface).valid
+    assert ms.mesh_number() == before + 2
+    after_layer = ms.mesh(ms.mesh_number() - 1)
+    assert after_layer.face_number() == len(surface)  # the boundary is exactly the surface
+    assert ms.current_mesh().selected_face_number() == 0
+
+
+def test_unmatched_vertices_raise_and_stay_selected(surface_and_tets):
+    ms, tetmesh = surface_and_tets
+    moved = tetmesh.points.copy()
+    moved[[3, 9]] += 1e-7
+    with pytest.raises(lastresort.UnmatchedVertexError) as info:
+        lrm.compute_selection_missing_boundary_faces(ms, lastresort.TetMesh(moved, tetmesh.tets))
+    assert info.value.elements == [(3,), (9,)]
+    assert np.flatnonzero(ms.current_mesh().vertex_selection_array()).tolist() == [3, 9]
+
+
+def test_install_binds_filters_as_meshset_methods(surface_and_tets):
+    ms, tetmesh = surface_and_tets
+    lrm.install()
+    found = ms.compute_selection_missing_boundary_faces(tetmesh=tetmesh)
+    assert ms.current_mesh().selected_face_number() == found["missing_faces"]
+
+
+def test_generate_boundary_surface_layer(surface_and_tets):
+    ms, tetmesh = surface_and_tets
+    faces, _ = lastresort.boundary_faces(tetmesh.tets)
+    lrm.generate_tetrahedral_boundary_surface(ms, tetmesh)
+    assert ms.current_mesh().face_number() == len(faces)
+    assert ms.current_mesh().has_face_scalar()
