@@ -35,6 +35,7 @@ def test_low_quality_layer_and_touched_vertices(surface_and_tets):
     poor = np.flatnonzero(quality <= 0.05)
     assert result["count"] == len(poor) > 0 and np.array_equal(result["low_quality_tets"], poor)
     layer = ms.mesh(ms.mesh_number() - 1)
+    assert layer.label() == lrm.LAYER_LOW_QUALITY
     assert layer.face_number() == 4 * len(poor)
     assert layer.selected_face_number() == 4 * len(poor)
     assert np.allclose(np.sort(layer.face_scalar_array()), np.sort(np.repeat(quality[poor], 4)))
@@ -51,6 +52,8 @@ def test_recovery_filter_returns_mesh_report_and_layers(surface_and_tets):
     assert report["missing_faces_after"] == 0 and report["valid"]
     assert lastresort.validate(recovered.points, recovered.tets, surface).valid
     assert ms.mesh_number() == before + 2
+    labels = [ms.mesh(i).label() for i in range(ms.mesh_number())]
+    assert labels[-2:] == [lrm.LAYER_BOUNDARY_BEFORE, lrm.LAYER_BOUNDARY_AFTER]
     after_layer = ms.mesh(ms.mesh_number() - 1)
     assert after_layer.face_number() == len(surface)  # the boundary is exactly the surface
     assert ms.current_mesh().selected_face_number() == 0
