@@ -20,6 +20,8 @@ from .io import match_vertices, read_surface, read_tetmesh, write_tetmesh
 from .report import quality_summary, write_json
 from .tetmesh import TetMesh
 
+_DEFAULT_SAMPLE = Path(__file__).resolve().parent / "samples" / "folded_sphere.ply"
+
 EXIT_OK, EXIT_INCOMPLETE, EXIT_USAGE, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3, 4
 
 
@@ -91,6 +93,15 @@ def _parser() -> argparse.ArgumentParser:
                    "already the volume inside the surface; auto: decided from the mesh")
     _quality_options(p)
     p.set_defaults(run=_recover)
+
+    p = sub.add_parser("demo", help="the main job on a bundled sample, into a folder",
+                       description="Tetrahedralizes a bundled sample surface (with interior "
+                       "points), checks it, recovers every missing face, and writes the repaired "
+                       "mesh, a JSON report and a before/after picture into a folder.")
+    p.add_argument("--sample", default=str(_DEFAULT_SAMPLE),
+                   help="surface to use (default: the bundled folded_sphere.ply)")
+    p.add_argument("--out", default="demo_out", help="output folder (default: demo_out)")
+    p.set_defaults(run=_demo)
     return parser
 
 
@@ -189,6 +200,43 @@ def _recover(args) -> int:
           f"{report['steiner_points']} Steiner points, valid={report['valid']} -> {args.output}")
     for u in report["unrecovered"]:
         print(f"unrecovered face {u['index']} {u['face']}: {u['reason']}")
+    return EXIT_OK if report["missing_faces_after"] == 0 and report["valid"] else EXIT_INCOMPLETE
+
+
+def _demo(args) -> int:
+    from .plots import plot_recovery
+
+    out = Path(args.out)
+    start = time.perf_counter()
+    surface_points, triangles = read_surface(args.sample)
+    interior = auto_interior_points(surface_points, triangles)
+    points = _unique_rows(np.concatenate([_unique_rows(surface_points), interior]))
+    surface = match_vertices(surface_points, points)[triangles]
+    raw = meshing.delaunay(points)
+    write_tetmesh(out / "delaunay.mesh", TetMesh(points, raw))
+    missing = analysis.missing_faces(raw, surface)
+    tets, materials, report = meshing.recover_boundary(points, raw, surface)
+    report.pop("points")
+    result = TetMesh(points, tets, materials)
+    write_tetmesh(out / "recovered.mesh", result)
+    write_tetmesh(out / "recovered.vtu", result)
+    report["seconds"] = time.perf_counter() - start
+    report["sample"] = str(args.sample)
+    report["interior_points"] = int(len(interior))
+    write_json(out / "report.json", report)
+    plot_recovery(out / "recovery.png", points, surface, missing,
+                  analysis.tet_quality(points, raw), analysis.tet_quality(points, tets),
+                  analysis.missing_faces(tets, surface),
+                  title=f"{Path(args.sample).name}: LAST RESORT boundary recovery, no new vertex")
+    q = report["quality_after"]
+    print(f"{Path(args.sample).name}: {len(triangles)} surface triangles, {len(points)} points "
+          f"({len(interior)} interior)")
+    print(f"Delaunay: {len(raw)} tets, {len(missing)} surface triangles missing")
+    print(f"recovered {report['recovered_faces']}, left {report['missing_faces_after']}, "
+          f"Steiner points {report['steiner_points']}, valid {report['valid']}; "
+          f"{len(tets)} tets inside, volume ratio min {q['min']:.3f} mean {q['mean']:.3f}")
+    print(f"wrote {out}/: delaunay.mesh recovered.mesh recovered.vtu report.json recovery.png "
+          f"({report['seconds']:.2f} s)")
     return EXIT_OK if report["missing_faces_after"] == 0 and report["valid"] else EXIT_INCOMPLETE
 
 

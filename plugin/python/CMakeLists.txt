@@ -8,3 +8,10 @@ file(GLOB LASTRESORT_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 nanobind_add_module(_core NB_STATIC ${LASTRESORT_BINDING_SOURCES})
 target_link_libraries(_core PRIVATE lastresort::core)
 install(TARGETS _core LIBRARY DESTINATION lastresort)
+# The bundled samples travel with the package, so `lastresort demo` works from a wheel.
+install(FILES ${PROJECT_SOURCE_DIR}/sample_meshes/folded_sphere.ply
+              ${PROJECT_SOURCE_DIR}/sample_meshes/folded_sphere_small.ply
+              ${PROJECT_SOURCE_DIR}/sample_meshes/nested_shells.ply
+              ${PROJECT_SOURCE_DIR}/sample_meshes/twin_boxes.ply
+              ${PROJECT_SOURCE_DIR}/sample_meshes/schonhardt.ply
+        DESTINATION lastresort/samples)
