@@ -2,15 +2,18 @@
 // differences in double precision, accepted when its magnitude exceeds the
 // a-priori forward error bound of Shewchuk's paper (constant * permanent of
 // the absolute values, each term computed from the same rounded values).
-// Exact path: the determinant of the homogeneous matrix of the *original*
-// coordinates (no rounded differences), expanded by minors with expansion
-// arithmetic; its sign is the exact sign.
+// Exact path: when all coordinate differences are exact doubles, the same
+// determinant of differences in expansion arithmetic; otherwise the
+// determinant of the homogeneous matrix of the *original* coordinates (no
+// rounded differences), expanded by minors. Either gives the exact sign.
+// The filters live in internal/predicates_inline.h so hot loops can inline them.
 #include "lastresort/predicates.h"
 
 #include <atomic>
 #include <cmath>
 
 #include "internal/expansion.h"
+#include "internal/predicates_inline.h"
 
 namespace lastresort {
 namespace {
@@ -21,22 +24,8 @@ using internal::Expansion;
 using internal::scale;
 using internal::sum;
 
-constexpr double kEps = 1.1102230246251565e-16;  // 2^-53, half an ulp of 1
-constexpr double kOrient2dBound = (3.0 + 16.0 * kEps) * kEps;
-constexpr double kOrient3dBound = (7.0 + 56.0 * kEps) * kEps;
-constexpr double kInsphereBound = (16.0 + 224.0 * kEps) * kEps;
-
-// Relaxed load+store instead of fetch_add: a plain increment (no locked
-// instruction) that is race-free; concurrent increments may be lost, which a
-// diagnostic counter tolerates.
-struct Counter {
-  std::atomic<long long> value{0};
-  void bump() { value.store(value.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed); }
-  long long get() const { return value.load(std::memory_order_relaxed); }
-};
-Counter g_orient3d_calls, g_orient3d_exact, g_insphere_calls, g_insphere_exact;
-
-inline int sign_of(double x) { return (x > 0.0) - (x < 0.0); }
+using internal::certified_sign;
+using internal::kOrient2dBound;
 
 // ---- exact paths ---------------------------------------------------------
 
@@ -49,11 +38,28 @@ Expansion<24> det3_exact(const double* q, const double* r, const double* s) {
   return sum(diff(scale(rs, q[2]), scale(qs, r[2])), scale(qr, s[2]));
 }
 
+// The 2x2 (x, y) minors of n points, computed once and shared by the 3x3
+// minors of the homogeneous determinants.
+template <int N>
+struct XyMinors {
+  Expansion<4> m[N][N];  // m[i][j] for i < j
+  const double* const* p;
+  explicit XyMinors(const double* const* pts) : p(pts) {
+    for (int i = 0; i < N; ++i)
+      for (int j = i + 1; j < N; ++j) m[i][j] = cross2(p[i][0], p[j][1], p[j][0], p[i][1]);
+  }
+  // det[p_i; p_j; p_k] for i < j < k, expanded along z.
+  Expansion<24> det3(int i, int j, int k) const {
+    return sum(diff(scale(m[j][k], p[i][2]), scale(m[i][k], p[j][2])), scale(m[i][j], p[k][2]));
+  }
+};
+
 // orient3d = -det[(a,1);(b,1);(c,1);(d,1)], expanded along the column of ones.
 Expansion<96> orient3d_expansion(const double* a, const double* b, const double* c,
                                  const double* d) {
-  return sum(diff(det3_exact(b, c, d), det3_exact(a, c, d)),
-             diff(det3_exact(a, b, d), det3_exact(a, b, c)));
+  const double* pts[4] = {a, b, c, d};
+  const XyMinors<4> m(pts);
+  return sum(diff(m.det3(1, 2, 3), m.det3(0, 2, 3)), diff(m.det3(0, 1, 3), m.det3(0, 1, 2)));
 }
 
 // p - o into out; true when all three differences are exact doubles, which
@@ -69,13 +75,18 @@ inline bool exact_difference(const double* p, const double* o, double* out) {
   return exact;
 }
 
-int orient3d_exact(const double* a, const double* b, const double* c, const double* d) {
+}  // namespace
+
+int internal::orient3d_exact(const double* a, const double* b, const double* c,
+                             const double* d) {
   double u[3], v[3], w[3];
   const bool e1 = exact_difference(b, a, u), e2 = exact_difference(c, a, v),
              e3 = exact_difference(d, a, w);
   if (e1 && e2 && e3) return det3_exact(u, v, w).sign();
   return orient3d_expansion(a, b, c, d).sign();
 }
+
+namespace {
 
 // orient2d = det[(a,1);(b,1);(c,1)] expanded along the column of ones.
 Expansion<12> orient2d_expansion(double ax, double ay, double bx, double by, double cx,
@@ -96,11 +107,12 @@ Expansion<12 * N> lifted(const Expansion<N>& o, const double* p) {
 int insphere_det_homogeneous(const double* a, const double* b, const double* c,
                              const double* d, const double* e) {
   // One 24-component minor per triple, each used by two of the five 4-subsets.
-  const Expansion<24> abc = det3_exact(a, b, c), abd = det3_exact(a, b, d),
-                      abe = det3_exact(a, b, e), acd = det3_exact(a, c, d),
-                      ace = det3_exact(a, c, e), ade = det3_exact(a, d, e),
-                      bcd = det3_exact(b, c, d), bce = det3_exact(b, c, e),
-                      bde = det3_exact(b, d, e), cde = det3_exact(c, d, e);
+  const double* pts[5] = {a, b, c, d, e};
+  const XyMinors<5> m(pts);
+  const Expansion<24> abc = m.det3(0, 1, 2), abd = m.det3(0, 1, 3), abe = m.det3(0, 1, 4),
+                      acd = m.det3(0, 2, 3), ace = m.det3(0, 2, 4), ade = m.det3(0, 3, 4),
+                      bcd = m.det3(1, 2, 3), bce = m.det3(1, 2, 4), bde = m.det3(1, 3, 4),
+                      cde = m.det3(2, 3, 4);
   // orient(p,q,r,s) = [qrs] - [prs] + [pqs] - [pqr]
   const Expansion<96> o_bcde = sum(diff(cde, bde), diff(bce, bcd));
   const Expansion<96> o_acde = sum(diff(cde, ade), diff(ace, acd));
@@ -112,10 +124,12 @@ int insphere_det_homogeneous(const double* a, const double* b, const double* c,
   return sum(sum(d_ab, d_cd), lifted(o_abcd, e)).sign();
 }
 
-// The same D from exact differences p - e: the 4x4 determinant of rows
+}  // namespace
+
+// With exact differences p - e, D is the 4x4 determinant of rows
 // (p - e, |p - e|^2), = -|a'|^2 [b'c'd'] + |b'|^2 [c'd'a'] - |c'|^2 [d'a'b'] + |d'|^2 [a'b'c'].
-int insphere_det_exact(const double* a, const double* b, const double* c, const double* d,
-                       const double* e) {
+int internal::insphere_det_exact(const double* a, const double* b, const double* c,
+                                 const double* d, const double* e) {
   double ae[3], be[3], ce[3], de[3];
   const bool e1 = exact_difference(a, e, ae), e2 = exact_difference(b, e, be),
              e3 = exact_difference(c, e, ce), e4 = exact_difference(d, e, de);
@@ -126,92 +140,26 @@ int insphere_det_exact(const double* a, const double* b, const double* c, const 
       .sign();
 }
 
+namespace {
+
 // ---- filtered paths ------------------------------------------------------
-
-// Sign of the floating-point value if certified by the bound, else 2.
-inline int certified_sign(double det, double bound) {
-  if (det > bound) return 1;
-  if (-det > bound) return -1;
-  return 2;
-}
-
-inline int orient3d_filtered(const double* a, const double* b, const double* c,
-                             const double* d) {
-  const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
-  const double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
-  const double wx = d[0] - a[0], wy = d[1] - a[1], wz = d[2] - a[2];
-  const double vywz = vy * wz, vzwy = vz * wy;
-  const double vzwx = vz * wx, vxwz = vx * wz;
-  const double vxwy = vx * wy, vywx = vy * wx;
-  const double det = ux * (vywz - vzwy) + uy * (vzwx - vxwz) + uz * (vxwy - vywx);
-  const double permanent = std::fabs(ux) * (std::fabs(vywz) + std::fabs(vzwy)) +
-                           std::fabs(uy) * (std::fabs(vzwx) + std::fabs(vxwz)) +
-                           std::fabs(uz) * (std::fabs(vxwy) + std::fabs(vywx));
-  return certified_sign(det, kOrient3dBound * permanent);
-}
 
 inline int orient2d_coords(double ax, double ay, double bx, double by, double cx, double cy) {
   const double left = (bx - ax) * (cy - ay);
   const double right = (by - ay) * (cx - ax);
   const double det = left - right;
   const int s = certified_sign(det, kOrient2dBound * (std::fabs(left) + std::fabs(right)));
-  if (s != 2) return s;
+  if (s != 0) return s;
   return orient2d_expansion(ax, ay, bx, by, cx, cy).sign();
-}
-
-// Returns the sign of D (the 5x5 lifted determinant, see above) if certified, else 2.
-inline int insphere_det_filtered(const double* a, const double* b, const double* c,
-                                 const double* d, const double* e) {
-  const double aex = a[0] - e[0], aey = a[1] - e[1], aez = a[2] - e[2];
-  const double bex = b[0] - e[0], bey = b[1] - e[1], bez = b[2] - e[2];
-  const double cex = c[0] - e[0], cey = c[1] - e[1], cez = c[2] - e[2];
-  const double dex = d[0] - e[0], dey = d[1] - e[1], dez = d[2] - e[2];
-
-  const double aexbey = aex * bey, bexaey = bex * aey;
-  const double bexcey = bex * cey, cexbey = cex * bey;
-  const double cexdey = cex * dey, dexcey = dex * cey;
-  const double dexaey = dex * aey, aexdey = aex * dey;
-  const double aexcey = aex * cey, cexaey = cex * aey;
-  const double bexdey = bex * dey, dexbey = dex * bey;
-  const double ab = aexbey - bexaey, bc = bexcey - cexbey, cd = cexdey - dexcey;
-  const double da = dexaey - aexdey, ac = aexcey - cexaey, bd = bexdey - dexbey;
-
-  // 3x3 minors of the (x,y,z) rows: bcd = det[b;c;d], cda = det[c;d;a], ...
-  const double abc = aez * bc - bez * ac + cez * ab;
-  const double bcd = bez * cd - cez * bd + dez * bc;
-  const double cda = cez * da + dez * ac + aez * cd;
-  const double dab = dez * ab + aez * bd + bez * da;
-
-  const double alift = aex * aex + aey * aey + aez * aez;
-  const double blift = bex * bex + bey * bey + bez * bez;
-  const double clift = cex * cex + cey * cey + cez * cez;
-  const double dlift = dex * dex + dey * dey + dez * dez;
-
-  const double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
-
-  const double f_ab = std::fabs(aexbey) + std::fabs(bexaey);
-  const double f_bc = std::fabs(bexcey) + std::fabs(cexbey);
-  const double f_cd = std::fabs(cexdey) + std::fabs(dexcey);
-  const double f_da = std::fabs(dexaey) + std::fabs(aexdey);
-  const double f_ac = std::fabs(aexcey) + std::fabs(cexaey);
-  const double f_bd = std::fabs(bexdey) + std::fabs(dexbey);
-  const double aezp = std::fabs(aez), bezp = std::fabs(bez), cezp = std::fabs(cez),
-               dezp = std::fabs(dez);
-  const double permanent = (aezp * f_bc + bezp * f_ac + cezp * f_ab) * dlift +
-                           (dezp * f_ab + aezp * f_bd + bezp * f_da) * clift +
-                           (cezp * f_da + dezp * f_ac + aezp * f_cd) * blift +
-                           (bezp * f_cd + cezp * f_bd + dezp * f_bc) * alift;
-  return certified_sign(det, kInsphereBound * permanent);
 }
 
 }  // namespace
 
+internal::PredicateCounter internal::g_orient3d_calls, internal::g_orient3d_exact,
+    internal::g_insphere_calls, internal::g_insphere_exact;
+
 int orient3d(const double* a, const double* b, const double* c, const double* d) {
-  g_orient3d_calls.bump();
-  const int s = orient3d_filtered(a, b, c, d);
-  if (s != 2) return s;
-  g_orient3d_exact.bump();
-  return orient3d_exact(a, b, c, d);
+  return internal::orient3d_inline(a, b, c, d);
 }
 
 int orient2d(const double* a, const double* b, const double* c) {
@@ -275,11 +223,7 @@ int dominant_axis(const double* a, const double* b, const double* c) {
 
 int insphere(const double* a, const double* b, const double* c, const double* d,
              const double* e) {
-  g_insphere_calls.bump();
-  const int s = insphere_det_filtered(a, b, c, d, e);
-  if (s != 2) return -s;
-  g_insphere_exact.bump();
-  return -insphere_det_exact(a, b, c, d, e);
+  return internal::insphere_inline(a, b, c, d, e);
 }
 
 int insphere_sos(const double* a, const double* b, const double* c, const double* d,
@@ -312,8 +256,8 @@ int insphere_sos(const double* a, const double* b, const double* c, const double
 }
 
 PredicateCounters predicate_counters() {
-  return {g_orient3d_calls.get(), g_orient3d_exact.get(), g_insphere_calls.get(),
-          g_insphere_exact.get()};
+  return {internal::g_orient3d_calls.get(), internal::g_orient3d_exact.get(),
+          internal::g_insphere_calls.get(), internal::g_insphere_exact.get()};
 }
 
 }  // namespace lastresort

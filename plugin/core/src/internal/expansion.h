@@ -94,60 +94,63 @@ Expansion<N> negated(const Expansion<N>& e) {
   return r;
 }
 
-// Exact e + f (Fast-Expansion-Sum with zero elimination, Theorem 13 of the
-// paper): merge the components by magnitude, then sweep them into one
-// running sum, emitting each roundoff tail that is nonzero.
-template <std::size_t M, std::size_t K>
-Expansion<M + K> sum(const Expansion<M>& e, const Expansion<K>& f) {
+// Exact e + sign*f (Fast-Expansion-Sum with zero elimination, Theorem 13 of
+// the paper): take the components of both in increasing magnitude and sweep
+// them into one running sum, emitting each nonzero roundoff tail.
+template <int Sign, std::size_t M, std::size_t K>
+Expansion<M + K> signed_sum(const Expansion<M>& e, const Expansion<K>& f) {
+  static_assert(Sign == 1 || Sign == -1, "sign");
   Expansion<M + K> h;
-  if (e.n == 0) {
-    h.n = f.n;
-    for (int i = 0; i < f.n; ++i) h.v[i] = f.v[i];
-    return h;
-  }
   if (f.n == 0) {
     h.n = e.n;
     for (int i = 0; i < e.n; ++i) h.v[i] = e.v[i];
     return h;
   }
-  // Merge into h.v (temporarily) in increasing magnitude.
-  double g[M + K];
-  int ie = 0, jf = 0, ng = 0;
-  while (ie < e.n && jf < f.n) {
-    const double ev = e.v[ie], fv = f.v[jf];
-    if ((fv > ev) == (fv > -ev)) {  // |ev| < |fv|, or equal magnitudes
-      g[ng++] = ev;
-      ++ie;
+  if (e.n == 0) {
+    h.n = f.n;
+    for (int i = 0; i < f.n; ++i) h.v[i] = Sign * f.v[i];
+    return h;
+  }
+  int ie = 0, jf = 0;
+  double ev = e.v[0], fv = Sign * f.v[0];
+  // Next component in increasing magnitude (ties: e first).
+  const auto next = [&]() {
+    double g;
+    if (jf >= f.n || (ie < e.n && ((fv > ev) == (fv > -ev)))) {
+      g = ev;
+      if (++ie < e.n) ev = e.v[ie];
     } else {
-      g[ng++] = fv;
-      ++jf;
+      g = fv;
+      if (++jf < f.n) fv = Sign * f.v[jf];
     }
-  }
-  while (ie < e.n) g[ng++] = e.v[ie++];
-  while (jf < f.n) g[ng++] = f.v[jf++];
-
-  double q = g[0];
+    return g;
+  };
+  const int total = e.n + f.n;
+  double q = next();
   double q_new, tail;
-  int k = 1;
-  if (ng > 1) {
-    fast_two_sum(g[1], q, q_new, tail);
-    q = q_new;
-    if (tail != 0.0) h.v[h.n++] = tail;
-    k = 2;
-  }
-  for (; k < ng; ++k) {
-    two_sum(q, g[k], q_new, tail);
+  {
+    const double g = next();
+    fast_two_sum(g, q, q_new, tail);
     q = q_new;
     if (tail != 0.0) h.v[h.n++] = tail;
   }
-  if (q != 0.0 || h.n == 0) h.v[h.n++] = q;
-  if (h.n == 1 && h.v[0] == 0.0) h.n = 0;
+  for (int k = 2; k < total; ++k) {
+    two_sum(q, next(), q_new, tail);
+    q = q_new;
+    if (tail != 0.0) h.v[h.n++] = tail;
+  }
+  if (q != 0.0) h.v[h.n++] = q;
   return h;
 }
 
 template <std::size_t M, std::size_t K>
+Expansion<M + K> sum(const Expansion<M>& e, const Expansion<K>& f) {
+  return signed_sum<1>(e, f);
+}
+
+template <std::size_t M, std::size_t K>
 Expansion<M + K> diff(const Expansion<M>& e, const Expansion<K>& f) {
-  return sum(e, negated(f));
+  return signed_sum<-1>(e, f);
 }
 
 // Exact e * b (Scale-Expansion with zero elimination, Theorem 19).
@@ -167,8 +170,7 @@ Expansion<2 * N> scale(const Expansion<N>& e, double b) {
     fast_two_sum(p_hi, s, q, t);
     if (t != 0.0) h.v[h.n++] = t;
   }
-  if (q != 0.0 || h.n == 0) h.v[h.n++] = q;
-  if (h.n == 1 && h.v[0] == 0.0) h.n = 0;
+  if (q != 0.0) h.v[h.n++] = q;
   return h;
 }
 
