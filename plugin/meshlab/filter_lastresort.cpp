@@ -38,6 +38,17 @@ LayerArrays read_layer(CMeshO& cm) {
   return a;
 }
 
+// The default tet mesh: a .mesh (or TetGen .node) file beside the layer's file with its name.
+QString tet_file_beside(const MeshModel* mm) {
+  if (mm == nullptr || mm->fullName().isEmpty()) return "";
+  const QFileInfo layer_file(mm->fullName());
+  for (const char* ext : {".mesh", ".node"}) {
+    const QFileInfo candidate(layer_file.dir(), layer_file.completeBaseName() + ext);
+    if (candidate.exists()) return candidate.absoluteFilePath();
+  }
+  return "";
+}
+
 std::vector<lr::FloatPoint> read_points(CMeshO& cm) {
   std::vector<lr::FloatPoint> points;
   for (CVertexO& v : cm.vert)
@@ -152,9 +163,11 @@ int FilterLastResortPlugin::postCondition(QAction*) const {
 }
 
 void FilterLastResortPlugin::initParameterSet(QAction* a, MeshDocument& md, RichParameterList& par) {
-  par.addParam(RichOpenFile("tet_mesh_file", "", QStringList("Tet meshes (*.mesh *.node *.ele)"), "Tet mesh file",
-                            "Medit .mesh or TetGen .node/.ele file of the tet mesh (over this layer's vertices). "
-                            "Not used when the Delaunay option is checked."));
+  par.addParam(RichOpenFile("tet_mesh_file", tet_file_beside(md.mm()), QStringList("Tet meshes (*.mesh *.node *.ele)"),
+                            "Tet mesh file",
+                            "Medit .mesh or TetGen .node/.ele file of the tet mesh (over this layer's vertices); "
+                            "by default the one beside the layer's file with its name. Not used when the "
+                            "Delaunay option is checked."));
   par.addParam(RichBool("delaunay", false, "Tetrahedralize this layer's vertices (Delaunay)",
                         "Use the Delaunay tetrahedralization of this layer's vertices (and of the interior "
                         "points layer) instead of a tet mesh file."));

@@ -23,6 +23,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from sample_inputs import bumpy_sphere, write_medit, write_surface_ply
+
 ROOT = Path(__file__).resolve().parents[2]
 SYSTEM_MESHLAB_LIB = Path("/usr/lib/x86_64-linux-gnu/meshlab")
 SELECTED = 0x20  # vcg::tri face/vertex flag bit SELECTED
@@ -60,22 +62,12 @@ pytestmark = pytest.mark.skipif(_reason is not None, reason=_reason or "")
 
 @pytest.fixture(scope="session")
 def meshlab(tmp_path_factory) -> Path:
-    """A private MeshLab: a copy of meshlabserver in DIR/bin reads plugins from
-    DIR/lib/x86_64-linux-gnu/meshlab/plugins (found from /proc/self/exe, so a
-    symlinked binary would not do): the system plugins plus ours."""
+    """A private MeshLab with the system plugins plus ours (plugin/meshlab/private_meshlab.sh)."""
     root = tmp_path_factory.mktemp("meshlab")
-    (root / "bin").mkdir()
-    server = root / "bin" / "meshlabserver"
-    shutil.copy2(shutil.which("meshlabserver"), server)
-    lib = root / "lib" / "x86_64-linux-gnu" / "meshlab"
-    plugins = lib / "plugins"
-    plugins.mkdir(parents=True)
-    (lib / "libmeshlab-common.so").symlink_to(SYSTEM_MESHLAB_LIB / "libmeshlab-common.so")
-    for plugin in sorted((SYSTEM_MESHLAB_LIB / "plugins").glob("*.so")):
-        (plugins / plugin.name).symlink_to(plugin)
     ours = _find("LASTRESORT_MESHLAB_PLUGIN", "build*/**/plugin/meshlab/libfilter_lastresort.so")
-    shutil.copy2(ours, plugins / "libfilter_lastresort.so")
-    return server
+    subprocess.run(["bash", str(ROOT / "plugin/meshlab/private_meshlab.sh"), str(root), str(ours)],
+                   check=True, capture_output=True)
+    return root / "bin" / "meshlabserver"
 
 
 def run_meshlab(server: Path, inputs: list[Path], script: Path, outputs: list[tuple[Path, int]],
@@ -184,63 +176,6 @@ def selected(rows: list[dict]) -> list[int]:
 
 
 # ---------------------------------------------------------------- inputs
-
-
-def icosphere(subdivisions: int):
-    t = (1 + 5 ** 0.5) / 2
-    verts = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t), (0, -1, -t), (0, 1, -t),
-             (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]
-    faces = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2),
-             (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5),
-             (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
-    verts = [np.array(v, float) / np.linalg.norm(v) for v in verts]
-    for _ in range(subdivisions):
-        midpoint = {}
-
-        def mid(a, b):
-            key = (min(a, b), max(a, b))
-            if key not in midpoint:
-                m = verts[a] + verts[b]
-                verts.append(m / np.linalg.norm(m))
-                midpoint[key] = len(verts) - 1
-            return midpoint[key]
-
-        new_faces = []
-        for a, b, c in faces:
-            ab, bc, ca = mid(a, b), mid(b, c), mid(c, a)
-            new_faces += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
-        faces = new_faces
-    return np.array(verts), np.array(faces, dtype=np.int64)
-
-
-def bumpy_sphere():
-    """A closed, outward-oriented, non-convex surface (points are doubles that
-    float32 does not represent) whose Delaunay tetrahedralization misses faces."""
-    v, f = icosphere(2)
-    x, y, z = v.T
-    # A radial graph over the sphere (so embedded), squashed: about 50 of its 320
-    # triangles are not Delaunay faces.
-    radius = 1 + 0.4 * np.sin(5 * x + 0.4) * np.sin(5 * y + 0.1) * np.sin(5 * z + 0.7)
-    points = v * radius[:, None] * np.array([1.5, 1.0, 0.5]) * 1.2345678901 + np.array([0.1, -0.2, 0.3])
-    return points, f
-
-
-def write_surface_ply(path: Path, points: np.ndarray, faces: np.ndarray) -> None:
-    lines = ["ply", "format ascii 1.0", f"element vertex {len(points)}", "property float x",
-             "property float y", "property float z", f"element face {len(faces)}",
-             "property list uchar int vertex_indices", "end_header"]
-    lines += [" ".join(repr(float(np.float32(c))) for c in p) for p in points]
-    lines += ["3 %d %d %d" % tuple(t) for t in faces]
-    path.write_text("\n".join(lines) + "\n")
-
-
-def write_medit(path: Path, points: np.ndarray, tets: np.ndarray) -> None:
-    lines = ["MeshVersionFormatted 2", "Dimension 3", "Vertices", str(len(points))]
-    lines += ["%.17g %.17g %.17g 0" % tuple(p) for p in points]
-    lines += ["Tetrahedra", str(len(tets))]
-    lines += ["%d %d %d %d 1" % tuple(t + 1) for t in tets]
-    lines.append("End")
-    path.write_text("\n".join(lines) + "\n")
 
 
 @pytest.fixture
