@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -132,6 +133,34 @@ inline Mesh two_cubes() {
       m.surface.push_back(outward(m.points, {mirror[t[0]], mirror[t[1]], mirror[t[2]]}, center_b));
   }
   for (const Tri& t : interface) m.surface.push_back(t);
+  return m;
+}
+
+// A closed latitude-longitude sphere of radius 1 around the origin, outward:
+// `rings` latitude rings of `segments` points plus the two poles.
+inline Mesh uv_sphere(int rings, int segments) {
+  Mesh m;
+  const double pi = 3.14159265358979323846;
+  m.points.push_back({0, 0, 1});
+  for (int r = 1; r <= rings; ++r) {
+    const double theta = pi * r / (rings + 1);
+    for (int s = 0; s < segments; ++s) {
+      const double phi = 2 * pi * s / segments;
+      m.points.push_back({std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)});
+    }
+  }
+  m.points.push_back({0, 0, -1});
+  const Index south = static_cast<Index>(m.points.size()) - 1;
+  auto ring = [&](int r, int s) { return Index(1 + (r - 1) * segments + (s % segments)); };
+  const Point centre{0, 0, 0};
+  for (int s = 0; s < segments; ++s) {
+    m.surface.push_back(outward(m.points, {0, ring(1, s), ring(1, s + 1)}, centre));
+    m.surface.push_back(outward(m.points, {south, ring(rings, s), ring(rings, s + 1)}, centre));
+    for (int r = 1; r < rings; ++r) {
+      m.surface.push_back(outward(m.points, {ring(r, s), ring(r + 1, s), ring(r + 1, s + 1)}, centre));
+      m.surface.push_back(outward(m.points, {ring(r, s), ring(r + 1, s + 1), ring(r, s + 1)}, centre));
+    }
+  }
   return m;
 }
 

@@ -9,6 +9,7 @@
 namespace lastresort {
 
 struct SurfaceReport {
+  // All index lists are ascending; edge lists hold sorted pairs, ascending.
   std::vector<Index> degenerate_triangles;  // repeated vertex, or zero area (exactly collinear)
   std::vector<Index> duplicate_triangles;   // same vertex triple as an earlier triangle
   std::vector<Index> out_of_range_triangles;  // a vertex index outside [0, #P)
@@ -17,8 +18,11 @@ struct SurfaceReport {
   // Edges whose two triangles use them in the same direction (inconsistent
   // orientation). Only meaningful at edge-manifold edges.
   std::vector<Edge> misoriented_edges;
-  // Pairs of triangle indices that cross or overlap (exact), excluding the
-  // touching that neighbours sharing vertices or an edge do.
+  // Pairs (i < j, ascending) of triangle indices that cross, overlap or touch
+  // (exact), excluding the contact that neighbours must have: triangles sharing
+  // an edge may meet only in that edge, triangles sharing one vertex only in
+  // that vertex, others not at all. Degenerate and duplicate triangles are
+  // reported above and left out of this test.
   std::vector<std::array<Index, 2>> intersecting_pairs;
 
   bool closed() const { return border_edges.empty(); }
@@ -35,13 +39,17 @@ struct SurfaceCheckOptions {
   // Self-intersection search is O(n log n) with a bounding-box tree; it can be
   // skipped when the caller only needs topology.
   bool self_intersections = true;
-  // Multi-material surfaces have interface triangles shared by two shells: an
-  // edge may then be in up to 2 + (number of interfaces meeting there) triangles.
-  // When true, edges in an even number (>= 4) of triangles are not reported as
-  // non-manifold, and orientation is not checked at them.
+  // Multi-material surfaces have interface triangles shared by two shells,
+  // listed once (as recover_boundary expects): an edge where k interface sheets
+  // meet the outer shells is then in 2 + k triangles (3 where one interface
+  // meets the outer surface). When true, edges in 3 or more triangles are not
+  // reported as non-manifold, and orientation is not checked at them; edges in
+  // two triangles are still checked.
   bool allow_interfaces = false;
 };
 
+// Throws Error(non_finite) naming the vertices when a triangle uses a point with
+// a NaN or infinite coordinate.
 SurfaceReport check_surface(PointsView points, const std::vector<Tri>& surface,
                             const SurfaceCheckOptions& options = {});
 

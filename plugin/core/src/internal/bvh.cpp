@@ -1,0 +1,78 @@
+#include "internal/bvh.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace lastresort::internal {
+
+Box Box::of_points(const double* a, const double* b, const double* c) {
+  Box box;
+  for (int k = 0; k < 3; ++k) {
+    box.lo[k] = std::min({a[k], b[k], c[k]});
+    box.hi[k] = std::max({a[k], b[k], c[k]});
+  }
+  return box;
+}
+
+void Box::expand(const Box& other) {
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = std::min(lo[k], other.lo[k]);
+    hi[k] = std::max(hi[k], other.hi[k]);
+  }
+}
+
+BoxTree::BoxTree(std::vector<Box> boxes) : boxes_(std::move(boxes)) {
+  const Index n = static_cast<Index>(boxes_.size());
+  if (n == 0) return;
+  order_.resize(n);
+  std::iota(order_.begin(), order_.end(), 0);
+  nodes_.reserve(2 * static_cast<std::size_t>(n / kLeafSize + 1));
+  build();
+}
+
+// Top-down median split with an explicit work list (no recursion depth limit).
+// Children are allocated as a pair so that the right child is always first + 1.
+void BoxTree::build() {
+  nodes_.push_back({});
+  std::vector<std::array<Index, 3>> work = {{0, 0, static_cast<Index>(boxes_.size())}};
+  while (!work.empty()) {
+    const auto [node, lo, hi] = work.back();
+    work.pop_back();
+    Box box = boxes_[order_[lo]];
+    for (Index p = lo + 1; p < hi; ++p) box.expand(boxes_[order_[p]]);
+    nodes_[node].box = box;
+    if (hi - lo <= kLeafSize) {
+      nodes_[node].first = lo;
+      nodes_[node].count = hi - lo;
+      continue;
+    }
+    // Split at the median of box centres along the widest axis of the centres.
+    std::array<double, 3> cmin{}, cmax{};
+    for (int k = 0; k < 3; ++k) cmin[k] = cmax[k] = boxes_[order_[lo]].lo[k] + boxes_[order_[lo]].hi[k];
+    for (Index p = lo + 1; p < hi; ++p)
+      for (int k = 0; k < 3; ++k) {
+        const double c = boxes_[order_[p]].lo[k] + boxes_[order_[p]].hi[k];
+        cmin[k] = std::min(cmin[k], c);
+        cmax[k] = std::max(cmax[k], c);
+      }
+    int axis = 0;
+    for (int k = 1; k < 3; ++k)
+      if (cmax[k] - cmin[k] > cmax[axis] - cmin[axis]) axis = k;
+    const Index mid = lo + (hi - lo) / 2;
+    std::nth_element(order_.begin() + lo, order_.begin() + mid, order_.begin() + hi,
+                     [&](Index x, Index y) {
+                       const double cx = boxes_[x].lo[axis] + boxes_[x].hi[axis];
+                       const double cy = boxes_[y].lo[axis] + boxes_[y].hi[axis];
+                       return cx != cy ? cx < cy : x < y;  // total order: deterministic
+                     });
+    const Index left = static_cast<Index>(nodes_.size());
+    nodes_.push_back({});
+    nodes_.push_back({});
+    nodes_[node].first = left;
+    nodes_[node].count = 0;
+    work.push_back({left + 1, mid, hi});
+    work.push_back({left, lo, mid});
+  }
+}
+
+}  // namespace lastresort::internal

@@ -1,0 +1,116 @@
+// A static bounding-box tree for culling candidate pairs before exact tests.
+//
+// Boxes are in double and must be *conservative*: computed from the exact
+// input coordinates (min/max of doubles is exact) and compared with <=, never
+// with an epsilon, so that every pair of objects that touches has overlapping
+// boxes. The tree only culls; exact predicates decide.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "lastresort/types.h"
+
+namespace lastresort::internal {
+
+struct Box {
+  std::array<double, 3> lo, hi;
+  static Box of_points(const double* a, const double* b, const double* c);
+  void expand(const Box& other);
+};
+
+inline bool boxes_overlap(const Box& a, const Box& b) {
+  return a.lo[0] <= b.hi[0] && b.lo[0] <= a.hi[0] && a.lo[1] <= b.hi[1] && b.lo[1] <= a.hi[1] &&
+         a.lo[2] <= b.hi[2] && b.lo[2] <= a.hi[2];
+}
+
+class BoxTree {
+ public:
+  // Builds the tree over boxes[0..n); item ids are the indices into `boxes`.
+  // Deterministic: depends only on the boxes.
+  explicit BoxTree(std::vector<Box> boxes);
+
+  // Calls f(i, j) with i < j once for every pair of items whose boxes overlap.
+  template <class F>
+  void for_each_overlapping_pair(F&& f) const;
+
+  // Calls f(i) for every item whose box overlaps `query`.
+  template <class F>
+  void for_each_overlapping(const Box& query, F&& f) const;
+
+  Index size() const { return static_cast<Index>(boxes_.size()); }
+
+ private:
+  struct Node {
+    Box box;
+    Index first;  // leaf: first position in order_; inner: left child (right = first + 1)
+    Index count;  // leaf: number of items (> 0); inner: 0
+  };
+  static constexpr Index kLeafSize = 4;
+
+  void build();
+
+  std::vector<Box> boxes_;
+  std::vector<Index> order_;  // item ids, grouped by leaf
+  std::vector<Node> nodes_;   // nodes_[0] is the root (when not empty)
+};
+
+template <class F>
+void BoxTree::for_each_overlapping_pair(F&& f) const {
+  if (nodes_.empty()) return;
+  auto report = [&](Index i, Index j) {
+    if (boxes_overlap(boxes_[i], boxes_[j])) i < j ? f(i, j) : f(j, i);
+  };
+  // Explicit stack of node pairs; (a, a) means pairs within the subtree of a.
+  std::vector<std::array<Index, 2>> stack = {{0, 0}};
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    const Node& na = nodes_[a];
+    const Node& nb = nodes_[b];
+    if (a == b) {
+      if (na.count > 0) {
+        for (Index p = na.first; p < na.first + na.count; ++p)
+          for (Index q = p + 1; q < na.first + na.count; ++q) report(order_[p], order_[q]);
+      } else {
+        stack.push_back({na.first, na.first});
+        stack.push_back({na.first + 1, na.first + 1});
+        stack.push_back({na.first, na.first + 1});
+      }
+      continue;
+    }
+    if (!boxes_overlap(na.box, nb.box)) continue;
+    if (na.count > 0 && nb.count > 0) {
+      for (Index p = na.first; p < na.first + na.count; ++p)
+        for (Index q = nb.first; q < nb.first + nb.count; ++q) report(order_[p], order_[q]);
+    } else if (nb.count > 0 || (na.count == 0 && a < b)) {
+      // Descend into the inner node (the shallower one first: smaller index is nearer the root).
+      stack.push_back({na.first, b});
+      stack.push_back({na.first + 1, b});
+    } else {
+      stack.push_back({a, nb.first});
+      stack.push_back({a, nb.first + 1});
+    }
+  }
+}
+
+template <class F>
+void BoxTree::for_each_overlapping(const Box& query, F&& f) const {
+  if (nodes_.empty()) return;
+  std::vector<Index> stack = {0};
+  while (!stack.empty()) {
+    const Node& n = nodes_[stack.back()];
+    stack.pop_back();
+    if (!boxes_overlap(n.box, query)) continue;
+    if (n.count > 0) {
+      for (Index p = n.first; p < n.first + n.count; ++p)
+        if (boxes_overlap(boxes_[order_[p]], query)) f(order_[p]);
+    } else {
+      stack.push_back(n.first + 1);
+      stack.push_back(n.first);
+    }
+  }
+}
+
+}  // namespace lastresort::internal
