@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "internal/delaunay_predicates.h"
+#include "internal/delaunay_triangulation.h"
 #include "internal/spatial_sort.h"
 #include "lastresort/errors.h"
 #include "lastresort/predicates.h"
@@ -338,15 +339,25 @@ TEST(Delaunay, NonFiniteCoordinatesAreNamed) {
   EXPECT_EQ(elements, (std::vector<std::vector<Index>>{{7}, {13}}));
 }
 
-TEST(Delaunay, TinyAndHugeCoordinatesUseExactPath) {
-  // Outside the filters' safe range: the exact predicates decide everything.
-  auto pts = random_points(200, 9);
-  for (auto& p : pts)
-    for (double& c : p) c = std::ldexp(c, -160);
-  ASSERT_FALSE(internal::filters_are_safe(pts.front().data(), 3 * 200));
-  const DelaunayResult r = delaunay(view(pts));
-  auto ref = random_points(200, 9);
-  EXPECT_EQ(canonical(r.tets), canonical(delaunay(view(ref)).tets));  // scaling by 2^k is exact
+TEST(Delaunay, ExactPathWithoutFiltersGivesTheSameTriangulation) {
+  // Used when coordinates are outside the filters' safe range.
+  EXPECT_FALSE(internal::filters_are_safe(std::array<double, 3>{1, std::ldexp(1.0, -120), 0}.data(), 3));
+  EXPECT_TRUE(internal::filters_are_safe(std::array<double, 3>{1, -1e-20, 0}.data(), 3));
+  auto run = [](const std::vector<Point>& pts, const std::vector<Index>& order, bool filters) {
+    internal::DelaunayTriangulation t(view(pts), order, filters);
+    t.build();
+    return canonical(t.finite_tets());
+  };
+  const auto pts = random_points(300, 9);
+  std::vector<Index> order(pts.size());
+  for (Index i = 0; i < static_cast<Index>(order.size()); ++i) order[i] = i;
+  EXPECT_EQ(run(pts, order, false), run(pts, order, true));
+  EXPECT_EQ(run(pts, order, false), canonical(delaunay(view(pts)).tets));
+  const auto lattice = grid(4);  // indices 0, 1, 4, 16 span a tet
+  std::vector<Index> lattice_order = {0, 1, 4, 16};
+  for (Index i = 0; i < 64; ++i)
+    if (i != 0 && i != 1 && i != 4 && i != 16) lattice_order.push_back(i);
+  EXPECT_EQ(run(lattice, lattice_order, false), canonical(delaunay(view(lattice)).tets));
 }
 
 // ---- spatial sort ---------------------------------------------------------
