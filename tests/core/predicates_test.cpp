@@ -377,5 +377,55 @@ TEST(Predicates, DominantAxisAgainstOracle) {
   }
 }
 
+// Extremes of the documented range: scaling by a power of two keeps every
+// sign (the determinants are homogeneous), and mixed exponents still agree
+// with the oracle.
+TEST(Predicates, ExtremeScalesAgainstOracle) {
+  std::mt19937_64 rng(announce_seed(0x5eed0007));
+  std::uniform_int_distribution<int> expo(-100, 90);
+  std::uniform_real_distribution<double> mant(1.0, 2.0);
+  std::uniform_int_distribution<int> coin(0, 1);
+  for (int it = 0; it < 1500; ++it) {
+    P3 p[5];
+    const double f = it % 2 ? 0.1 : 1.0;
+    for (auto& q : p) q = lattice_point(rng, 2, f);
+    const int o = orient3d(p[0].data(), p[1].data(), p[2].data(), p[3].data());
+    const int s = insphere(p[0].data(), p[1].data(), p[2].data(), p[3].data(), p[4].data());
+    for (int scale : {-90, 90}) {
+      P3 t[5];
+      for (int i = 0; i < 5; ++i)
+        for (int k = 0; k < 3; ++k) t[i][k] = std::ldexp(p[i][k], scale);
+      ASSERT_EQ(orient3d(t[0].data(), t[1].data(), t[2].data(), t[3].data()), o);
+      ASSERT_EQ(insphere(t[0].data(), t[1].data(), t[2].data(), t[3].data(), t[4].data()), s);
+    }
+    // Mixed magnitudes: each coordinate 0 or mantissa * 2^k, k in [-100, 90].
+    P3 m[5];
+    for (auto& q : m)
+      for (auto& x : q)
+        x = coin(rng) ? 0.0 : (coin(rng) ? 1 : -1) * std::ldexp(mant(rng), expo(rng) / (1 + it % 4));
+    ASSERT_EQ(orient3d(m[0].data(), m[1].data(), m[2].data(), m[3].data()),
+              oracle_orient3d(m[0], m[1], m[2], m[3]));
+    ASSERT_EQ(insphere(m[0].data(), m[1].data(), m[2].data(), m[3].data(), m[4].data()),
+              oracle_insphere(m[0], m[1], m[2], m[3], m[4]));
+    ASSERT_EQ(orient2d(m[0].data(), m[1].data(), m[2].data()),
+              oracle_orient2d(m[0].data(), m[1].data(), m[2].data()));
+  }
+}
+
+TEST(Predicates, Orient2dNearDegenerateAgainstOracle) {
+  std::mt19937_64 rng(announce_seed(0x5eed0008));
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> expo(40, 52);
+  for (int it = 0; it < 4000; ++it) {
+    const double a[2] = {unit(rng), unit(rng)}, b[2] = {unit(rng), unit(rng)};
+    const double t = unit(rng) * 3;
+    double c[2] = {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])};
+    if (it % 2) c[1] += std::ldexp(unit(rng), -expo(rng));
+    ASSERT_EQ(orient2d(a, b, c), oracle_orient2d(a, b, c));
+    const P3 a3{a[0], a[1], unit(rng)}, b3{b[0], b[1], unit(rng)}, c3{c[0], c[1], unit(rng)};
+    ASSERT_EQ(orient2d_projected(a3.data(), b3.data(), c3.data(), 2), oracle_orient2d(a, b, c));
+  }
+}
+
 }  // namespace
 }  // namespace lastresort

@@ -49,6 +49,18 @@ inline void split(double a, double& hi, double& lo) {
   lo = a - hi;
 }
 
+// two_product with b already split (b == b_hi + b_lo), for scaling by one b.
+inline void two_product_presplit(double a, double b, double b_hi, double b_lo, double& x,
+                                 double& y) {
+  x = a * b;
+  double a_hi, a_lo;
+  split(a, a_hi, a_lo);
+  const double err1 = x - a_hi * b_hi;
+  const double err2 = err1 - a_lo * b_hi;
+  const double err3 = err2 - a_hi * b_lo;
+  y = a_lo * b_lo - err3;
+}
+
 // x + y == a * b exactly, with x = fl(a * b) (Dekker/Veltkamp, no FMA).
 inline void two_product(double a, double b, double& x, double& y) {
   x = a * b;
@@ -158,12 +170,14 @@ template <std::size_t N>
 Expansion<2 * N> scale(const Expansion<N>& e, double b) {
   Expansion<2 * N> h;
   if (e.n == 0 || b == 0.0) return h;
+  double b_hi, b_lo;
+  split(b, b_hi, b_lo);
   double q, tail;
-  two_product(e.v[0], b, q, tail);
+  two_product_presplit(e.v[0], b, b_hi, b_lo, q, tail);
   if (tail != 0.0) h.v[h.n++] = tail;
   for (int i = 1; i < e.n; ++i) {
     double p_hi, p_lo;
-    two_product(e.v[i], b, p_hi, p_lo);
+    two_product_presplit(e.v[i], b, b_hi, b_lo, p_hi, p_lo);
     double s, t;
     two_sum(q, p_lo, s, t);
     if (t != 0.0) h.v[h.n++] = t;
