@@ -31,27 +31,28 @@ BoxTree::BoxTree(std::vector<Box> boxes) : boxes_(std::move(boxes)) {
 }
 
 // Top-down median split with an explicit work list (no recursion depth limit).
-// Children are allocated as a pair so that the right child is always first + 1.
+// Children are allocated as a pair so that the right child is always first + 1,
+// and after their parent, so node boxes can be filled bottom-up afterwards.
 void BoxTree::build() {
+  const Index n = static_cast<Index>(boxes_.size());
+  std::vector<std::array<double, 3>> centre(n);  // doubled centres: lo + hi
+  for (Index i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) centre[i][k] = boxes_[i].lo[k] + boxes_[i].hi[k];
   nodes_.push_back({});
-  std::vector<std::array<Index, 3>> work = {{0, 0, static_cast<Index>(boxes_.size())}};
+  std::vector<std::array<Index, 3>> work = {{0, 0, n}};
   while (!work.empty()) {
     const auto [node, lo, hi] = work.back();
     work.pop_back();
-    Box box = boxes_[order_[lo]];
-    for (Index p = lo + 1; p < hi; ++p) box.expand(boxes_[order_[p]]);
-    nodes_[node].box = box;
     if (hi - lo <= kLeafSize) {
       nodes_[node].first = lo;
       nodes_[node].count = hi - lo;
       continue;
     }
     // Split at the median of box centres along the widest axis of the centres.
-    std::array<double, 3> cmin{}, cmax{};
-    for (int k = 0; k < 3; ++k) cmin[k] = cmax[k] = boxes_[order_[lo]].lo[k] + boxes_[order_[lo]].hi[k];
+    std::array<double, 3> cmin = centre[order_[lo]], cmax = cmin;
     for (Index p = lo + 1; p < hi; ++p)
       for (int k = 0; k < 3; ++k) {
-        const double c = boxes_[order_[p]].lo[k] + boxes_[order_[p]].hi[k];
+        const double c = centre[order_[p]][k];
         cmin[k] = std::min(cmin[k], c);
         cmax[k] = std::max(cmax[k], c);
       }
@@ -61,8 +62,7 @@ void BoxTree::build() {
     const Index mid = lo + (hi - lo) / 2;
     std::nth_element(order_.begin() + lo, order_.begin() + mid, order_.begin() + hi,
                      [&](Index x, Index y) {
-                       const double cx = boxes_[x].lo[axis] + boxes_[x].hi[axis];
-                       const double cy = boxes_[y].lo[axis] + boxes_[y].hi[axis];
+                       const double cx = centre[x][axis], cy = centre[y][axis];
                        return cx != cy ? cx < cy : x < y;  // total order: deterministic
                      });
     const Index left = static_cast<Index>(nodes_.size());
@@ -72,6 +72,16 @@ void BoxTree::build() {
     nodes_[node].count = 0;
     work.push_back({left + 1, mid, hi});
     work.push_back({left, lo, mid});
+  }
+  for (Index i = static_cast<Index>(nodes_.size()) - 1; i >= 0; --i) {
+    Node& node = nodes_[i];
+    if (node.count > 0) {
+      node.box = boxes_[order_[node.first]];
+      for (Index p = node.first + 1; p < node.first + node.count; ++p) node.box.expand(boxes_[order_[p]]);
+    } else {
+      node.box = nodes_[node.first].box;
+      node.box.expand(nodes_[node.first + 1].box);
+    }
   }
 }
 
