@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <random>
 
 #include "internal/bvh.h"
@@ -38,6 +41,40 @@ void add_tetra(Mesh& m, const Point& a, const Point& b, const Point& c, const Po
   for (Tri t : {Tri{0, 1, 2}, Tri{0, 1, 3}, Tri{0, 2, 3}, Tri{1, 2, 3}})
     m.surface.push_back(
         meshcore_fixtures::outward(m.points, {base + t[0], base + t[1], base + t[2]}, centre));
+}
+
+// Reads the ASCII PLY files of sample_meshes/ (vertices x y z first, then
+// triangles as "3 i j k"), enough for the bundled samples.
+Mesh read_sample(const std::string& name) {
+  std::string dir = __FILE__;
+  dir = dir.substr(0, dir.rfind("/tests/core/"));
+  std::ifstream in(dir + "/sample_meshes/" + name);
+  Mesh m;
+  if (!in) return m;
+  std::string line;
+  long vertices = 0, faces = 0;
+  while (std::getline(in, line) && line != "end_header") {
+    std::istringstream words(line);
+    std::string a, b;
+    long count = 0;
+    words >> a >> b >> count;
+    if (a == "element" && b == "vertex") vertices = count;
+    if (a == "element" && b == "face") faces = count;
+  }
+  for (long v = 0; v < vertices && std::getline(in, line); ++v) {
+    std::istringstream words(line);
+    Point p;
+    words >> p[0] >> p[1] >> p[2];
+    m.points.push_back(p);
+  }
+  for (long f = 0; f < faces && std::getline(in, line); ++f) {
+    std::istringstream words(line);
+    int n = 0;
+    Tri t;
+    words >> n >> t[0] >> t[1] >> t[2];
+    if (n == 3) m.surface.push_back(t);
+  }
+  return m;
 }
 
 }  // namespace
@@ -292,4 +329,24 @@ TEST(Surface, SphereIsCleanAndDentedSphereIsNot) {
     const bool involves = std::count(a.begin(), a.end(), moved) + std::count(b.begin(), b.end(), moved) > 0;
     EXPECT_TRUE(involves);
   }
+}
+
+TEST(Surface, BundledSampleSurfaces) {
+  for (const char* name : {"folded_sphere_small.ply", "folded_sphere.ply", "nested_shells.ply",
+                           "schonhardt.ply"}) {
+    const Mesh m = read_sample(name);
+    ASSERT_FALSE(m.surface.empty()) << name;
+    const auto r = check(m);
+    EXPECT_TRUE(r.ok()) << name << ": " << r.border_edges.size() << " border, "
+                        << r.non_manifold_edges.size() << " non-manifold, "
+                        << r.misoriented_edges.size() << " misoriented, "
+                        << r.intersecting_pairs.size() << " intersecting";
+  }
+  // Two boxes with their interface listed once: fine only with allow_interfaces.
+  const Mesh twins = read_sample("twin_boxes.ply");
+  ASSERT_FALSE(twins.surface.empty());
+  EXPECT_TRUE(check(twins, true).ok());
+  const auto strict = check(twins, false);
+  EXPECT_FALSE(strict.non_manifold_edges.empty());
+  EXPECT_TRUE(strict.intersecting_pairs.empty());
 }

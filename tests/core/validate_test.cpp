@@ -230,3 +230,18 @@ TEST(Validate, GridWithItsBoundaryIsValidAndFast) {
   EXPECT_FALSE(broken.valid());
   EXPECT_EQ(broken.extra_boundary_faces.size() + broken.missing_surface_faces.size(), 4u);
 }
+
+TEST(Validate, NoTetsAtAll) {
+  const auto m = cube5();
+  const auto r = validate(view(m.points), {}, m.surface);
+  EXPECT_EQ(r.missing_surface_faces.size(), 12u);
+  EXPECT_EQ(r.missing_vertices, (std::vector<Index>{0, 1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_TRUE(validate(view(m.points), {}, {}).valid());
+}
+
+TEST(Validate, SummaryNamesAFewElementsPerProblem) {
+  auto m = cube5();
+  for (int k = 0; k < 7; ++k) m.tets.push_back({0, 1, 2, 100 + k});
+  const std::string s = run(m).summary();
+  EXPECT_EQ(s, "7 tets with a vertex index out of range: 5 6 7 8 9 ...");
+}
