@@ -3,6 +3,8 @@
 //   missing TETS SURFACE         indices of SURFACE's triangles that are not tet faces
 //   quality TETS THRESHOLD       "tet quality" for each tet with quality <= THRESHOLD
 //   recover TETS SURFACE THRESHOLD   a line of counts, then the unrecovered faces
+//   delaunay POINTS OUT.mesh     writes the Delaunay tetrahedralization of POINTS ("x y z" lines)
+//   features                     the core parts in this build: delaunay, recover, improve
 // TETS is .mesh/.node/.ele; SURFACE is a text file of triangles "i j k" over TETS's points.
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +14,7 @@
 
 #include "lastresort/analysis.h"
 #include "lastresort/boundary_recovery.h"
+#include "lastresort/delaunay.h"
 #include "lastresort/errors.h"
 #include "lastresort/medit_io.h"
 #include "lastresort/quality.h"
@@ -28,16 +31,34 @@ std::vector<lastresort::Tri> read_triangles(const std::string& path) {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: missing TETS SURFACE | quality TETS THRESHOLD | recover TETS SURFACE THRESHOLD\n");
+  std::fprintf(stderr,
+               "usage: missing TETS SURFACE | quality TETS THRESHOLD | recover TETS SURFACE THRESHOLD | "
+               "delaunay POINTS OUT.mesh | features\n");
   return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "features") {
+    std::printf("%s%s%s\n", LASTRESORT_HAS_DELAUNAY ? "delaunay " : "", LASTRESORT_HAS_BOUNDARY_RECOVERY ? "recover " : "",
+                LASTRESORT_HAS_IMPROVE ? "improve" : "");
+    return 0;
+  }
   if (argc < 4) return usage();
   const std::string command = argv[1];
   try {
+#if LASTRESORT_HAS_DELAUNAY
+    if (command == "delaunay") {
+      std::ifstream in(argv[2]);
+      lastresort::TetMeshFile file;
+      lastresort::Point p;
+      while (in >> p[0] >> p[1] >> p[2]) file.mesh.points.push_back(p);
+      file.mesh.tets = lastresort::delaunay(lastresort::view(file.mesh.points)).tets;
+      lastresort::write_medit(argv[3], file);
+      return 0;
+    }
+#endif
     lastresort::TetMesh mesh = lastresort::read_tet_mesh_file(argv[2]).mesh;
     lastresort::orient_tets_positive(mesh);
     if (command == "missing") {

@@ -257,3 +257,69 @@ def test_low_quality_layer_matches_core(meshlab, sample):
     np.testing.assert_allclose(quality, np.repeat([q for _, q in expected], 4), rtol=1e-6, atol=1e-7)
     # The surface layer's selection is left alone.
     assert selected(read_ply(d / "surface_out.ply")["face"]) == []
+
+
+def core_features() -> set[str]:
+    return set(core_tool("features")[0].split()) if _reason is None else set()
+
+
+def needs(feature: str):
+    return pytest.mark.skipif(feature not in core_features(),
+                              reason=f"the core in this build has no '{feature}' yet")
+
+
+def write_points_ply(path: Path, points: np.ndarray) -> None:
+    lines = ["ply", "format ascii 1.0", f"element vertex {len(points)}", "property float x",
+             "property float y", "property float z", "element face 0",
+             "property list uchar int vertex_indices", "end_header"]
+    lines += [" ".join(repr(float(np.float32(c))) for c in p) for p in points]
+    path.write_text("\n".join(lines) + "\n")
+
+
+@needs("delaunay")
+def test_delaunay_option_with_interior_points_matches_core(meshlab, sample):
+    """'Tetrahedralize this layer's vertices' with a point-cloud layer inside:
+    the core's Delaunay of the same float32 points must miss the same faces."""
+    d = sample["dir"]
+    rng = np.random.default_rng(7)
+    interior = rng.uniform(-0.3, 0.3, size=(40, 3)) + np.array([0.1, -0.2, 0.3])
+    write_points_ply(d / "inside.ply", interior)
+    all_points = np.vstack([sample["points"], interior]).astype(np.float32).astype(np.float64)
+    (d / "points.txt").write_text("\n".join("%.17g %.17g %.17g" % tuple(p) for p in all_points) + "\n")
+    core_tool("delaunay", d / "points.txt", d / "core_delaunay.mesh")
+    expected = [int(x) for x in core_tool("missing", d / "core_delaunay.mesh", d / "surface.txt")]
+    assert expected
+
+    current = ' <filter name="Change the current layer">\n  <Param type="RichMesh" value="0" name="layer"/>\n </filter>'
+    script = write_script(d / "delaunay.mlx", current, mlx(MISSING, delaunay=True, interior_points=1))
+    run = run_meshlab(meshlab, [d / "surface.ply", d / "inside.ply"], script, [(d / "out.ply", 0)], d)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert f"Delaunay tetrahedralization of {len(all_points)} points" in run.stdout
+    assert selected(read_ply(d / "out.ply")["face"]) == expected
+
+
+@needs("recover")
+def test_boundary_recovery_matches_core_and_writes_the_mesh(meshlab, sample):
+    d = sample["dir"]
+    missing = [int(x) for x in core_tool("missing", d / "tets.mesh", d / "surface.txt")]
+    counts, *unrecovered = core_tool("recover", d / "tets.mesh", d / "surface.txt", 0.0)
+    words = counts.split()
+    before, after, tets = int(words[1]), int(words[3]), int(words[5])
+    assert before == len(missing)
+
+    script = write_script(d / "recover.mlx", mlx(RECOVERY, tet_mesh_file=d / "tets.mesh", threshold=0.0,
+                                                 output_tet_mesh_file=d / "recovered.mesh"))
+    run = run_meshlab(meshlab, [d / "surface.ply"], script,
+                      [(d / "out.ply", 0), (d / "before.ply", 1), (d / "after.ply", 2)], d)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert f"{before} faces missing before, {after} after" in run.stdout
+    assert f"wrote {tets} tets to {d / 'recovered.mesh'}" in run.stdout
+    # The selection is the core's unrecovered faces (none when all came back).
+    assert selected(read_ply(d / "out.ply")["face"]) == sorted(int(f) for f in unrecovered)
+    # The written mesh has exactly the faces the core says are still missing.
+    assert [int(x) for x in core_tool("missing", d / "recovered.mesh", d / "surface.txt")] == \
+        sorted(int(f) for f in unrecovered)
+    # "boundary before" is the Delaunay hull; "boundary after" is the surface once all faces are back.
+    assert len(read_ply(d / "before.ply")["face"]) < len(sample["faces"])
+    if after == 0:
+        assert len(read_ply(d / "after.ply")["face"]) == len(sample["faces"])
