@@ -190,6 +190,21 @@ Outcome failure(const std::string& filter, const Error& e, const SurfaceLayer& l
     }
     return vs;
   };
+  // Layer faces by sorted vertex triple and by edge, to find named faces and edges in O(log n).
+  std::vector<std::pair<Tri, Index>> face_keys;
+  std::vector<std::pair<Edge, Index>> edge_keys;
+  if (p.matched) {
+    for (Index f = 0; f < nf; ++f) {
+      face_keys.push_back({sorted_face(p.surface[f]), f});
+      for (int k = 0; k < 3; ++k) edge_keys.push_back({sorted_edge(p.surface[f][k], p.surface[f][(k + 1) % 3]), f});
+    }
+    std::sort(face_keys.begin(), face_keys.end());
+    std::sort(edge_keys.begin(), edge_keys.end());
+  }
+  auto faces_with = [](const auto& keys, const auto& key, std::vector<Index>& faces) {
+    auto it = std::lower_bound(keys.begin(), keys.end(), std::make_pair(key, Index(-1)));
+    for (; it != keys.end() && it->first == key; ++it) faces.push_back(it->second);
+  };
   std::vector<Index> faces, vertices;
   std::vector<Tri> tet_faces;
   for (const std::vector<Index>& el : e.elements()) {
@@ -197,18 +212,13 @@ Outcome failure(const std::string& filter, const Error& e, const SurfaceLayer& l
       case ElementKind::face:
         if (el.size() == 1 && el[0] >= 0 && el[0] < nf) {
           faces.push_back(el[0]);
-        } else if (el.size() == 3 && p.matched) {
-          const Tri key = sorted_face({el[0], el[1], el[2]});
-          for (Index f = 0; f < nf; ++f)
-            if (sorted_face(p.surface[f]) == key) faces.push_back(f);
+        } else if (el.size() == 3) {
+          faces_with(face_keys, sorted_face({el[0], el[1], el[2]}), faces);
         }
         break;
       case ElementKind::edge:
-        if (el.size() == 2 && p.matched) {
-          const Edge key = sorted_edge(el[0], el[1]);
-          for (Index f = 0; f < nf; ++f)
-            for (int k = 0; k < 3; ++k)
-              if (sorted_edge(p.surface[f][k], p.surface[f][(k + 1) % 3]) == key) faces.push_back(f);
+        if (el.size() == 2) {
+          faces_with(edge_keys, sorted_edge(el[0], el[1]), faces);
           for (Index i : el)
             for (Index v : layer_vertices(i)) vertices.push_back(v);
         }
