@@ -439,7 +439,7 @@ int oracle_insphere(const double* a, const double* b, const double* c, const dou
 TEST(DelaunayFilters, AgreeWithExactPredicates) {
   std::mt19937_64 rng(10);
   std::uniform_real_distribution<double> u(-1, 1);
-  int checked_near = 0;
+  int checked_near = 0, uncertified_generic = 0, uncertified_near = 0;
   for (int trial = 0; trial < 20000; ++trial) {
     Point p[5];
     for (auto& q : p) q = {u(rng), u(rng), u(rng)};
@@ -460,8 +460,49 @@ TEST(DelaunayFilters, AgreeWithExactPredicates) {
     ASSERT_EQ(internal::insphere_sos_filtered<true>(p[0].data(), p[1].data(), p[2].data(),
                                                     p[3].data(), p[4].data(), 0, 1, 2, 3, 4),
               exact);
+    // The filter itself: a certified sign is the exact one.
+    const int filtered =
+        internal::insphere_filter(p[0].data(), p[1].data(), p[2].data(), p[3].data(), p[4].data());
+    if (filtered != 0) ASSERT_EQ(filtered, exact);
+    if (trial % 2 == 0 && filtered == 0) ++uncertified_generic;
+    // Nearly cospherical e: on the circumsphere up to rounding of its construction.
+    const double* q[4] = {p[0].data(), p[1].data(), p[2].data(), p[3].data()};
+    {
+      // A nearly cospherical point: on the circumsphere up to rounding.
+      double m[3][3], r[3];
+      for (int i = 0; i < 3; ++i) {
+        double sq = 0;
+        for (int k = 0; k < 3; ++k) {
+          m[i][k] = q[i + 1][k] - q[0][k];
+          sq += m[i][k] * m[i][k];
+        }
+        r[i] = sq / 2;
+      }
+      auto det3 = [](double x[3][3]) {
+        return x[0][0] * (x[1][1] * x[2][2] - x[1][2] * x[2][1]) -
+               x[0][1] * (x[1][0] * x[2][2] - x[1][2] * x[2][0]) +
+               x[0][2] * (x[1][0] * x[2][1] - x[1][1] * x[2][0]);
+      };
+      const double dm = det3(m);
+      double center[3];
+      for (int k = 0; k < 3; ++k) {  // Cramer's rule
+        double mk[3][3];
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) mk[i][j] = j == k ? r[i] : m[i][j];
+        center[k] = q[0][k] + det3(mk) / dm;
+      }
+      const double radius = std::sqrt((center[0] - q[0][0]) * (center[0] - q[0][0]) +
+                                      (center[1] - q[0][1]) * (center[1] - q[0][1]) +
+                                      (center[2] - q[0][2]) * (center[2] - q[0][2]));
+      Point on = {center[0] + radius, center[1], center[2]};
+      const int f = internal::insphere_filter(q[0], q[1], q[2], q[3], on.data());
+      if (f != 0) ASSERT_EQ(f, insphere(q[0], q[1], q[2], q[3], on.data()));
+      else ++uncertified_near;
+    }
   }
   EXPECT_GT(checked_near, 0);
+  EXPECT_LT(uncertified_generic, 20);  // the filter almost always certifies generic input
+  EXPECT_GT(uncertified_near, 1000);   // and defers on nearly degenerate input
   // Exactly cospherical: the filter must defer to the perturbation.
   const double a[3] = {1, 0, 0}, b[3] = {0, 1, 0}, c[3] = {0, 0, 1}, d[3] = {-1, 0, 0},
                e[3] = {0, -1, 0};

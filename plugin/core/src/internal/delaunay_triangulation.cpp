@@ -245,6 +245,12 @@ void DelaunayTriangulation::insert(Index v) {
         if (in_conflict<Filtered>(n, p, id_p)) {
           mark_[n] = kInCavity;
           cavity_.push_back(n);
+          // Its neighbours are tested later in the search: start loading them.
+          for (int j = 0; j < 4; ++j) {
+            const std::uint32_t next = cells_[n].n[j] >> 2;
+            __builtin_prefetch(&cells_[next]);
+            __builtin_prefetch(&mark_[next]);
+          }
           continue;
         }
         mark_[n] = kOutside;

@@ -77,7 +77,9 @@ std::vector<std::uint64_t> hilbert_keys(PointsView points) {
   // affects locality, never correctness, so rounding here is harmless.
   double extent = 0;
   for (int k = 0; k < 3; ++k) extent = std::max(extent, 0.5 * hi[k] - 0.5 * lo[k]);
-  const double cells = static_cast<double>(1u << kHilbertBits);
+  int bits = 5;
+  while (bits < kHilbertBits && (std::int64_t{1} << (3 * (bits - 5))) < points.count) ++bits;
+  const double cells = static_cast<double>(1u << bits);
   const double scale = extent > 0 ? cells / extent : 0.0;
   const double max_cell = cells - 1;
   for (Index i = 0; i < points.count; ++i) {
@@ -88,7 +90,7 @@ std::vector<std::uint64_t> hilbert_keys(PointsView points) {
       if (t > max_cell) t = max_cell;
       c[k] = static_cast<std::uint32_t>(t);
     }
-    keys[i] = hilbert_index(c[0], c[1], c[2], kHilbertBits);
+    keys[i] = hilbert_index(c[0], c[1], c[2], bits);
   }
   return keys;
 }

@@ -12,7 +12,7 @@
 
 namespace lastresort::internal {
 
-// Bits per axis of the keys returned by hilbert_keys (keys have 3x as many bits).
+// Most bits per axis of the keys returned by hilbert_keys (keys have 3x as many bits).
 inline constexpr int kHilbertBits = 16;
 
 // Position of the integer cell (x, y, z), each coordinate < 2^bits, along the
@@ -20,8 +20,10 @@ inline constexpr int kHilbertBits = 16;
 // with consecutive indices share a face; the result has 3*bits bits.
 std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y, std::uint32_t z, int bits);
 
-// Hilbert keys (kHilbertBits per axis) of the points, quantized over the
-// bounding cube of all points. Coordinates must be finite.
+// Hilbert keys of the points, quantized over the bounding cube of all points
+// with about 2^5 cells per point along each axis (at most kHilbertBits bits per
+// axis): fine enough that equal keys are rare for distinct points. Coordinates
+// must be finite.
 std::vector<std::uint64_t> hilbert_keys(PointsView points);
 
 // Indices 0..#keys-1 sorted by key (stable: equal keys keep index order).
