@@ -2,6 +2,8 @@
 // and exactly degenerate (lattice) inputs.
 #include "lastresort/predicates.h"
 
+#include "internal/predicates_inline.h"
+
 #include <gmpxx.h>
 #include <gtest/gtest.h>
 
@@ -424,6 +426,39 @@ TEST(Predicates, Orient2dNearDegenerateAgainstOracle) {
     ASSERT_EQ(orient2d(a, b, c), oracle_orient2d(a, b, c));
     const P3 a3{a[0], a[1], unit(rng)}, b3{b[0], b[1], unit(rng)}, c3{c[0], c[1], unit(rng)};
     ASSERT_EQ(orient2d_projected(a3.data(), b3.data(), c3.data(), 2), oracle_orient2d(a, b, c));
+  }
+}
+
+// The exact paths on their own (not only where the filter fails), including
+// the homogeneous fallback of insphere that ordinary inputs never reach.
+TEST(Predicates, ExactPathsDirectlyAgainstOracle) {
+  std::mt19937_64 rng(announce_seed(0x5eed0009));
+  std::uniform_int_distribution<int> expo(-60, 60);
+  std::uniform_int_distribution<int> coin(0, 3);
+  for (int it = 0; it < 1500; ++it) {
+    P3 p[5];
+    for (auto& q : p) {
+      switch (coin(rng)) {
+        case 0: q = random_point(rng); break;
+        case 1: q = lattice_point(rng, 3, 0.1); break;
+        case 2: q = lattice_point(rng, 2, 1.0); break;
+        default: {
+          q = random_point(rng);
+          for (auto& x : q) x = std::ldexp(x, expo(rng));
+        }
+      }
+    }
+    if (it % 3 == 0) p[4] = p[it % 4];  // repeated point: D == 0
+    const int o = oracle_orient3d(p[0], p[1], p[2], p[3]);
+    ASSERT_EQ(internal::orient3d_exact(p[0].data(), p[1].data(), p[2].data(), p[3].data()), o);
+    // D has the opposite sign of insphere.
+    const int s = -oracle_insphere(p[0], p[1], p[2], p[3], p[4]);
+    ASSERT_EQ(internal::insphere_det_exact(p[0].data(), p[1].data(), p[2].data(), p[3].data(),
+                                           p[4].data()),
+              s);
+    ASSERT_EQ(internal::insphere_det_homogeneous(p[0].data(), p[1].data(), p[2].data(),
+                                                 p[3].data(), p[4].data()),
+              s);
   }
 }
 

@@ -29,17 +29,49 @@ using internal::kOrient2dBound;
 
 // ---- exact paths ---------------------------------------------------------
 
-// Exact det[q;r;s] of three 3-vectors (rows), expanded along z from the
-// 2x2 minors of (x, y): 24 components at most.
-Expansion<24> det3_exact(const double* q, const double* r, const double* s) {
-  const Expansion<4> rs = cross2(r[0], s[1], s[0], r[1]);
-  const Expansion<4> qs = cross2(q[0], s[1], s[0], q[1]);
-  const Expansion<4> qr = cross2(q[0], r[1], r[0], q[1]);
-  return sum(diff(scale(rs, q[2]), scale(qs, r[2])), scale(qr, s[2]));
+// A coordinate difference as an exact expansion (1 or 2 components).
+using Diff = Expansion<2>;
+struct DiffVector {
+  Diff c[3];
+  DiffVector(const double* p, const double* o) {
+    for (int k = 0; k < 3; ++k) c[k] = internal::difference(p[k], o[k]);
+  }
+};
+
+// Exact x_q y_r - x_r y_q of two difference vectors.
+Expansion<16> minor_xy(const DiffVector& q, const DiffVector& r) {
+  Expansion<16> m = diff(internal::mul(q.c[0], r.c[1]), internal::mul(r.c[0], q.c[1]));
+  internal::compress(m);
+  return m;
+}
+
+// Exact det[q;r;s] of difference vectors, expanded along z; when every
+// difference is a single double (the common case) all lengths stay short.
+// Exact det[q;r;s] of difference vectors from their xy minors, expanded
+// along z; compressed, because insphere multiplies it again.
+Expansion<192> det3_from_minors(const Expansion<16>& rs, const Expansion<16>& qs,
+                                const Expansion<16>& qr, const DiffVector& q,
+                                const DiffVector& r, const DiffVector& s) {
+  Expansion<192> d = sum(diff(internal::mul(rs, q.c[2]), internal::mul(qs, r.c[2])),
+                         internal::mul(qr, s.c[2]));
+  internal::compress(d);
+  return d;
+}
+
+Expansion<192> det3_diffs(const DiffVector& q, const DiffVector& r, const DiffVector& s) {
+  return det3_from_minors(minor_xy(r, s), minor_xy(q, s), minor_xy(q, r), q, r, s);
+}
+
+// Exact |q|^2 of a difference vector.
+Expansion<24> lift_diffs(const DiffVector& q) {
+  Expansion<24> l = sum(sum(internal::mul(q.c[0], q.c[0]), internal::mul(q.c[1], q.c[1])),
+                        internal::mul(q.c[2], q.c[2]));
+  internal::compress(l);
+  return l;
 }
 
 // The 2x2 (x, y) minors of n points, computed once and shared by the 3x3
-// minors of the homogeneous determinants.
+// minors of the homogeneous determinant.
 template <int N>
 struct XyMinors {
   Expansion<4> m[N][N];  // m[i][j] for i < j
@@ -53,40 +85,6 @@ struct XyMinors {
     return sum(diff(scale(m[j][k], p[i][2]), scale(m[i][k], p[j][2])), scale(m[i][j], p[k][2]));
   }
 };
-
-// orient3d = -det[(a,1);(b,1);(c,1);(d,1)], expanded along the column of ones.
-Expansion<96> orient3d_expansion(const double* a, const double* b, const double* c,
-                                 const double* d) {
-  const double* pts[4] = {a, b, c, d};
-  const XyMinors<4> m(pts);
-  return sum(diff(m.det3(1, 2, 3), m.det3(0, 2, 3)), diff(m.det3(0, 1, 3), m.det3(0, 1, 2)));
-}
-
-// p - o into out; true when all three differences are exact doubles, which
-// is common for the near-degenerate inputs that reach the exact path (nearby
-// points, grids): the determinant of differences is then much cheaper.
-inline bool exact_difference(const double* p, const double* o, double* out) {
-  bool exact = true;
-  for (int k = 0; k < 3; ++k) {
-    double tail;
-    internal::two_diff(p[k], o[k], out[k], tail);
-    exact &= tail == 0.0;
-  }
-  return exact;
-}
-
-}  // namespace
-
-int internal::orient3d_exact(const double* a, const double* b, const double* c,
-                             const double* d) {
-  double u[3], v[3], w[3];
-  const bool e1 = exact_difference(b, a, u), e2 = exact_difference(c, a, v),
-             e3 = exact_difference(d, a, w);
-  if (e1 && e2 && e3) return det3_exact(u, v, w).sign();
-  return orient3d_expansion(a, b, c, d).sign();
-}
-
-namespace {
 
 // orient2d = det[(a,1);(b,1);(c,1)] expanded along the column of ones.
 Expansion<12> orient2d_expansion(double ax, double ay, double bx, double by, double cx,
@@ -103,9 +101,15 @@ Expansion<12 * N> lifted(const Expansion<N>& o, const double* p) {
 
 // The 5x5 lifted determinant D = det[(p, |p|^2, 1)] for p = a..e, expanded
 // along the lift column: D = sum_k (-1)^k |p_k|^2 * orient3d(others), k = 0..4.
-// insphere = -sign(D) in the library's orientation convention.
-int insphere_det_homogeneous(const double* a, const double* b, const double* c,
-                             const double* d, const double* e) {
+// Statically bounded (no rounded differences at all), but slow and with a
+// large stack frame (~140 KB): only the fallback of the fallback.
+}  // namespace
+
+__attribute__((noinline)) int internal::insphere_det_homogeneous(const double* a,
+                                                                 const double* b,
+                                                                 const double* c,
+                                                                 const double* d,
+                                                                 const double* e) {
   // One 24-component minor per triple, each used by two of the five 4-subsets.
   const double* pts[5] = {a, b, c, d, e};
   const XyMinors<5> m(pts);
@@ -124,20 +128,41 @@ int insphere_det_homogeneous(const double* a, const double* b, const double* c,
   return sum(sum(d_ab, d_cd), lifted(o_abcd, e)).sign();
 }
 
-}  // namespace
+// det[b-a, c-a, d-a] with each difference as an exact 1-2 component
+// expansion: at most 192 components, usually a handful.
+int internal::orient3d_exact(const double* a, const double* b, const double* c,
+                             const double* d) {
+  return det3_diffs(DiffVector(b, a), DiffVector(c, a), DiffVector(d, a)).sign();
+}
 
-// With exact differences p - e, D is the 4x4 determinant of rows
-// (p - e, |p - e|^2), = -|a'|^2 [b'c'd'] + |b'|^2 [c'd'a'] - |c'|^2 [d'a'b'] + |d'|^2 [a'b'c'].
+// D as the 4x4 determinant of rows (p - e, |p - e|^2) with exact differences:
+// D = -|a'|^2 [b'c'd'] + |b'|^2 [c'd'a'] - |c'|^2 [d'a'b'] + |d'|^2 [a'b'c'].
+// The products' worst-case sizes are large, so they are checked against the
+// actual lengths; on the (rare) overflow the homogeneous form decides.
 int internal::insphere_det_exact(const double* a, const double* b, const double* c,
                                  const double* d, const double* e) {
-  double ae[3], be[3], ce[3], de[3];
-  const bool e1 = exact_difference(a, e, ae), e2 = exact_difference(b, e, be),
-             e3 = exact_difference(c, e, ce), e4 = exact_difference(d, e, de);
-  if (!(e1 && e2 && e3 && e4)) return insphere_det_homogeneous(a, b, c, d, e);
-  const auto abc = det3_exact(ae, be, ce), bcd = det3_exact(be, ce, de),
-             cda = det3_exact(ce, de, ae), dab = det3_exact(de, ae, be);
-  return sum(diff(lifted(cda, be), lifted(bcd, ae)), diff(lifted(abc, de), lifted(dab, ce)))
-      .sign();
+  const DiffVector u[4] = {DiffVector(a, e), DiffVector(b, e), DiffVector(c, e),
+                           DiffVector(d, e)};
+  Expansion<16> m[4][4];  // xy minors m[i][j], i < j, shared by the 3x3 minors
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) m[i][j] = minor_xy(u[i], u[j]);
+  // The 3x3 minor of the rows other than `skip` in cyclic order after it
+  // (bcd, cda, dab, abc) equals that of the same rows in increasing order
+  // (a cyclic shift of 3 rows keeps the determinant).
+  Expansion<1536> acc;
+  for (int skip = 0; skip < 4; ++skip) {
+    int t[3], k = 0;
+    for (int i = 0; i < 4; ++i)
+      if (i != skip) t[k++] = i;
+    const Expansion<192> minor = det3_from_minors(m[t[1]][t[2]], m[t[0]][t[2]], m[t[0]][t[1]],
+                                                  u[t[0]], u[t[1]], u[t[2]]);
+    const Expansion<24> lift = lift_diffs(u[skip]);
+    Expansion<768> term;
+    if (!internal::mul_checked(minor, lift, term) ||
+        !internal::accumulate_checked(acc, term, skip % 2 == 0 ? -1.0 : 1.0))
+      return insphere_det_homogeneous(a, b, c, d, e);
+  }
+  return acc.sign();
 }
 
 namespace {

@@ -32,6 +32,10 @@ extern PredicateCounter g_orient3d_calls, g_orient3d_exact, g_insphere_calls, g_
 int orient3d_exact(const double* a, const double* b, const double* c, const double* d);
 int insphere_det_exact(const double* a, const double* b, const double* c, const double* d,
                        const double* e);
+// The statically bounded form of insphere_det_exact that it falls back to when
+// its products would not fit (exposed so tests can check it directly).
+int insphere_det_homogeneous(const double* a, const double* b, const double* c,
+                             const double* d, const double* e);
 
 // Sign of det if |det| > bound, else 0 ("not certified": det may be 0 only
 // when the exact value could be anything within the bound).
