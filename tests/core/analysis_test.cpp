@@ -34,3 +34,18 @@ TEST(Analysis, OrientationIgnoredAndUnknownVerticesMissing) {
   EXPECT_EQ(missing_faces(m.tets, surface), (std::vector<Index>{2, 3}));
   EXPECT_EQ(missing_edges(m.tets, surface), (std::vector<Edge>{{0, 7}, {0, 99}, {1, 99}}));
 }
+
+TEST(Analysis, HugeVertexIds) {
+  const auto five = meshcore_fixtures::cube5();
+  const auto six = meshcore_fixtures::cube6();
+  const Index shift = 2000000000;
+  auto shifted = [&](auto items) {
+    for (auto& item : items)
+      for (auto& v : item) v += shift;
+    return items;
+  };
+  EXPECT_EQ(missing_faces(shifted(six.tets), shifted(five.surface)), missing_faces(six.tets, five.surface));
+  EXPECT_EQ(missing_edges(shifted(six.tets), shifted(five.surface)),
+            shifted(missing_edges(six.tets, five.surface)));
+  EXPECT_EQ(missing_faces(shifted(six.tets), five.surface).size(), 12u);  // nothing in common
+}

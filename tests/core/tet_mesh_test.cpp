@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include "lastresort/errors.h"
 #include "meshcore_fixtures.h"
@@ -211,4 +212,30 @@ TEST(TetMesh, GridTopologyCountsAndSpeed) {
   EXPECT_EQ(V - static_cast<long long>(edges.size()) + static_cast<long long>(faces.size()) - T, 1);
   EXPECT_LT(seconds, 2.0);
   EXPECT_TRUE(check_conformity(m.tets, static_cast<Index>(V)).ok());
+}
+
+TEST(TetMesh, FewTetsWithHugeVertexIdsUseCompactTables) {
+  // A local patch with global ids from a huge range: same topology, shifted ids
+  // (and no allocation proportional to the largest id).
+  const auto m = cube5();
+  const Index shift = 1500000000;
+  std::vector<Tet> far = m.tets;
+  for (Tet& t : far)
+    for (Index& v : t) v += shift;
+  EXPECT_EQ(face_adjacency(far), face_adjacency(m.tets));
+  auto faces = all_faces(m.tets);
+  for (Tri& f : faces)
+    for (Index& v : f) v += shift;
+  EXPECT_EQ(all_faces(far), faces);
+  auto edges = all_edges(m.tets);
+  for (Edge& e : edges)
+    for (Index& v : e) v += shift;
+  EXPECT_EQ(all_edges(far), edges);
+  const auto boundary = boundary_faces(far);
+  ASSERT_EQ(boundary.size(), 12u);
+  EXPECT_GE(boundary[0].vertices[0], shift);
+  auto bad = far;
+  std::swap(bad[3][0], bad[3][1]);
+  const auto r = check_conformity(bad, std::numeric_limits<Index>::max());
+  EXPECT_EQ(r.misoriented_faces, (std::vector<Tri>{{1 + shift, 4 + shift, 7 + shift}}));
 }

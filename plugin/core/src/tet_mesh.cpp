@@ -127,9 +127,10 @@ std::vector<Edge> all_edges(const std::vector<Tet>& tets) {
   const internal::EdgeTable table = internal::build_edge_table(tets, bound);
   std::vector<Edge> edges;
   edges.reserve(table.others.size());
-  for (Index a = 0; a < bound; ++a)
+  const Index buckets = static_cast<Index>(table.offsets.size()) - 1;
+  for (Index a = 0; a < buckets; ++a)
     for (std::size_t k = table.offsets[a]; k < table.offsets[a + 1]; ++k)
-      edges.push_back({a, table.others[k]});
+      edges.push_back(table.edge(a, k));
   return edges;
 }
 

@@ -29,11 +29,43 @@ void counts_to_offsets(std::vector<std::size_t>& offsets) {
   }
 }
 
+// A few tets with ids from a huge range would make the per-vertex buckets cost
+// O(#P) per call: then renumber the used vertices compactly (see VertexIds).
+// Returns the tets to index (the input itself, or `local` filled with local ids).
+const std::vector<Tet>& compact_if_sparse(const std::vector<Tet>& tets, const std::vector<char>& skip,
+                                          Index& vertex_bound, VertexIds& ids,
+                                          std::vector<Tet>& local) {
+  const std::size_t slack = 64;
+  if (static_cast<std::size_t>(vertex_bound) <= 8 * tets.size() + slack) return tets;
+  ids.remapped = true;
+  std::vector<Index>& global = ids.global;
+  global.reserve(4 * tets.size());
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    if (skip.empty() || !skip[t]) global.insert(global.end(), tets[t].begin(), tets[t].end());
+  std::sort(global.begin(), global.end());
+  global.erase(std::unique(global.begin(), global.end()), global.end());
+  local.resize(tets.size());
+  for (std::size_t t = 0; t < tets.size(); ++t) {
+    if (!skip.empty() && skip[t]) continue;
+    for (int k = 0; k < 4; ++k) local[t][k] = ids.to_local(tets[t][k]);
+  }
+  vertex_bound = static_cast<Index>(global.size());
+  return local;
+}
+
 }  // namespace
 
-FaceTable build_face_table(const std::vector<Tet>& tets, Index vertex_bound,
+Index VertexIds::to_local(Index v) const {
+  if (!remapped) return v;
+  const auto it = std::lower_bound(global.begin(), global.end(), v);
+  return it != global.end() && *it == v ? static_cast<Index>(it - global.begin()) : -1;
+}
+
+FaceTable build_face_table(const std::vector<Tet>& input, Index vertex_bound,
                            const std::vector<char>& skip) {
   FaceTable table;
+  std::vector<Tet> local;
+  const std::vector<Tet>& tets = compact_if_sparse(input, skip, vertex_bound, table.ids, local);
   table.offsets.assign(static_cast<std::size_t>(vertex_bound) + 1, 0);
   auto included = [&](std::size_t t) { return skip.empty() || !skip[t]; };
   for (std::size_t t = 0; t < tets.size(); ++t) {
@@ -71,11 +103,12 @@ FaceTable build_face_table(const std::vector<Tet>& tets, Index vertex_bound,
   return table;
 }
 
-std::pair<const FaceUse*, const FaceUse*> FaceTable::find(const Tri& key) const {
-  const Index a = key[0];
-  if (a < 0 || static_cast<std::size_t>(a) + 1 >= offsets.size() || key[1] < 0 || key[2] < 0)
+std::pair<const FaceUse*, const FaceUse*> FaceTable::find(const Tri& global_key) const {
+  const Index a = ids.to_local(global_key[0]);
+  const Index b = ids.to_local(global_key[1]), c = ids.to_local(global_key[2]);
+  if (a < 0 || static_cast<std::size_t>(a) + 1 >= offsets.size() || b < 0 || c < 0)
     return {nullptr, nullptr};
-  const std::uint64_t bc = pack_pair(key[1], key[2]);
+  const std::uint64_t bc = pack_pair(b, c);
   const FaceUse* first = uses.data() + offsets[a];
   const FaceUse* last = uses.data() + offsets[a + 1];
   const FaceUse* lo = std::lower_bound(first, last, bc, [](const FaceUse& u, std::uint64_t k) { return u.bc < k; });
@@ -84,8 +117,11 @@ std::pair<const FaceUse*, const FaceUse*> FaceTable::find(const Tri& key) const 
   return {lo, hi};
 }
 
-EdgeTable build_edge_table(const std::vector<Tet>& tets, Index vertex_bound) {
+EdgeTable build_edge_table(const std::vector<Tet>& input, Index vertex_bound) {
   static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  VertexIds ids;
+  std::vector<Tet> local;
+  const std::vector<Tet>& tets = compact_if_sparse(input, {}, vertex_bound, ids, local);
   std::vector<std::size_t> offsets(static_cast<std::size_t>(vertex_bound) + 1, 0);
   for (const Tet& v : tets)
     for (const auto& e : kEdges) ++offsets[std::min(v[e[0]], v[e[1]])];
@@ -112,10 +148,13 @@ EdgeTable build_edge_table(const std::vector<Tet>& tets, Index vertex_bound) {
   table.offsets[vertex_bound] = out;
   others.resize(out);
   table.others = std::move(others);
+  table.ids = std::move(ids);
   return table;
 }
 
 bool EdgeTable::contains(Index a, Index b) const {
+  a = ids.to_local(a);
+  b = ids.to_local(b);
   if (a > b) std::swap(a, b);
   if (a < 0 || static_cast<std::size_t>(a) + 1 >= offsets.size()) return false;
   const auto first = others.begin() + offsets[a], last = others.begin() + offsets[a + 1];

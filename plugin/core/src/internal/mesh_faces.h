@@ -35,17 +35,29 @@ inline std::uint64_t pack_pair(Index b, Index c) {
 // Sorts three indices ascending; returns true when that took an odd number of swaps.
 bool sort_triple(Index& a, Index& b, Index& c);
 
+// Vertex ids of a table. When the tets use few vertices out of a large index
+// range (a local patch of a big mesh), the table works on compact local ids,
+// the ranks of the used vertices; the mapping is monotone, so sorted order and
+// orientation parity are the same in both numberings.
+struct VertexIds {
+  bool remapped = false;
+  std::vector<Index> global;  // when remapped: local id → global id, ascending
+  Index to_global(Index v) const { return remapped ? global[v] : v; }
+  Index to_local(Index v) const;  // -1 when v is not a vertex of the table
+};
+
 struct FaceTable {
-  // Uses of the faces whose smallest vertex is a: uses[offsets[a] .. offsets[a+1]),
+  // Uses of the faces whose smallest (local) vertex is a: uses[offsets[a] .. offsets[a+1]),
   // sorted by (bc, tet, local).
   std::vector<std::size_t> offsets;
   std::vector<FaceUse> uses;
+  VertexIds ids;
 
-  // The uses of the face with sorted vertices key (empty range when absent or out of range).
+  // The uses of the face with sorted (global) vertices key; empty when absent.
   std::pair<const FaceUse*, const FaceUse*> find(const Tri& key) const;
 
   // Calls f(Tri sorted_key, const FaceUse* first, const FaceUse* last) for each
-  // distinct face, in ascending key order.
+  // distinct face, in ascending key order; keys are global vertex ids.
   template <class F>
   void for_each_face(F&& f) const {
     const Index vertex_bound = static_cast<Index>(offsets.size()) - 1;
@@ -55,7 +67,8 @@ struct FaceTable {
       while (it != end) {
         const FaceUse* run = it;
         while (run != end && run->bc == it->bc) ++run;
-        f(Tri{a, high_vertex(it->bc), low_vertex(it->bc)}, it, run);
+        f(Tri{ids.to_global(a), ids.to_global(high_vertex(it->bc)), ids.to_global(low_vertex(it->bc))},
+          it, run);
         it = run;
       }
     }
@@ -71,9 +84,13 @@ FaceTable build_face_table(const std::vector<Tet>& tets, Index vertex_bound,
 // Distinct edges: the larger vertices of the edges whose smaller vertex is a are
 // others[offsets[a] .. offsets[a+1]), ascending.
 struct EdgeTable {
-  std::vector<std::size_t> offsets;
-  std::vector<Index> others;
-  bool contains(Index a, Index b) const;  // a, b in any order; false when out of range
+  std::vector<std::size_t> offsets;  // by local id, as in FaceTable
+  std::vector<Index> others;         // local ids
+  VertexIds ids;
+  bool contains(Index a, Index b) const;  // global a, b in any order; false when absent
+  Edge edge(Index local_a, std::size_t k) const {
+    return {ids.to_global(local_a), ids.to_global(others[k])};
+  }
 };
 
 EdgeTable build_edge_table(const std::vector<Tet>& tets, Index vertex_bound);
