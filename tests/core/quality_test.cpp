@@ -150,3 +150,17 @@ TEST(Quality, StatsOfEmptyMeshAndBadInput) {
     EXPECT_EQ(e.elements()[0], std::vector<Index>{1});
   }
 }
+
+TEST(Quality, SignIsTheExactOrientation) {
+  // Nearly flat: d is 1e-17 above the plane z = x·2^-30 of a, b, c; the rounded
+  // determinant cannot be trusted but the sign comes from orient3d.
+  const double h = std::ldexp(1.0, -30);
+  const Point above[4] = {{{0, 0, 0}}, {{1, 0, h}}, {{0, 1, 0}}, {{0.5, 0.5, 0.5 * h + 1e-17}}};
+  const Point below[4] = {{{0, 0, 0}}, {{1, 0, h}}, {{0, 1, 0}}, {{0.5, 0.5, 0.5 * h - 1e-17}}};
+  for (QualityMeasure m : kAllMeasures) {
+    EXPECT_GE(quality(above, m), 0.0) << to_string(m);
+    EXPECT_LE(quality(below, m), 0.0) << to_string(m);
+  }
+  const Point nan[4] = {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, std::nan("")}}};
+  for (QualityMeasure m : kAllMeasures) EXPECT_TRUE(std::isnan(quality(nan, m))) << to_string(m);
+}

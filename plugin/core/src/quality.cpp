@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "lastresort/errors.h"
+#include "lastresort/predicates.h"
 #include "internal/vec3.h"
 
 namespace lastresort {
@@ -21,7 +22,9 @@ const double kRegularDihedral = std::acos(1.0 / 3.0);
 
 struct TetGeometry {
   Vec3 p[4];
-  double det;  // det[b-a, c-a, d-a] = 6·signed volume
+  double volume6;  // |det[b-a, c-a, d-a]| = 6·volume, in floating point
+  int sign;        // exact orientation (orient3d): the sign of every measure
+  bool finite;     // all coordinates finite; otherwise every measure is NaN
 };
 
 TetGeometry load(const double* a, const double* b, const double* c, const double* d) {
@@ -30,7 +33,14 @@ TetGeometry load(const double* a, const double* b, const double* c, const double
   g.p[1] = Vec3::of(b);
   g.p[2] = Vec3::of(c);
   g.p[3] = Vec3::of(d);
-  g.det = internal::dot(g.p[1] - g.p[0], internal::cross(g.p[2] - g.p[0], g.p[3] - g.p[0]));
+  g.volume6 = std::fabs(
+      internal::dot(g.p[1] - g.p[0], internal::cross(g.p[2] - g.p[0], g.p[3] - g.p[0])));
+  // The sign is exact so that "q > 0" agrees with the validator's orientation
+  // test even for nearly flat tets, where the rounded determinant may lie.
+  g.finite = true;
+  for (const double* p : {a, b, c, d})
+    for (int k = 0; k < 3; ++k) g.finite = g.finite && std::isfinite(p[k]);
+  g.sign = g.finite ? orient3d(a, b, c, d) : 0;
   return g;
 }
 
@@ -42,20 +52,18 @@ double sum_squared_edges(const TetGeometry& g) {
   return s;
 }
 
-double sign_of(double det) { return det > 0 ? 1.0 : -1.0; }
-
 double volume_ratio(const TetGeometry& g) {
   const double l2 = sum_squared_edges(g) / 6.0;
   if (!(l2 > 0)) return 0.0;
-  // 6√2·V with V = det/6.
-  return std::sqrt(2.0) * g.det / (l2 * std::sqrt(l2));
+  // 6√2·V with V = volume6/6.
+  return g.sign * std::sqrt(2.0) * g.volume6 / (l2 * std::sqrt(l2));
 }
 
 double mean_ratio(const TetGeometry& g) {
   const double s = sum_squared_edges(g);
   if (!(s > 0)) return 0.0;
-  const double three_v = std::fabs(g.det) / 2.0;
-  return sign_of(g.det) * 12.0 * std::cbrt(three_v * three_v) / s;
+  const double three_v = g.volume6 / 2.0;
+  return g.sign * 12.0 * std::cbrt(three_v * three_v) / s;
 }
 
 // 3r/R = 216·V² / (A·√P), with A the total face area and
@@ -71,8 +79,8 @@ double radius_ratio(const TetGeometry& g) {
   const double z = len(0, 3) * len(1, 2);
   const double p = (x + y + z) * (x + y - z) * (x - y + z) * (-x + y + z);
   if (!(p > 0) || !(area > 0)) return 0.0;
-  const double v = g.det / 6.0;
-  return sign_of(g.det) * 216.0 * v * v / (area * std::sqrt(p));
+  const double v = g.volume6 / 6.0;
+  return g.sign * 216.0 * v * v / (area * std::sqrt(p));
 }
 
 // The six dihedral angles in radians. The edge shared by the faces opposite
@@ -95,11 +103,12 @@ std::array<double, 6> dihedral_angles(const TetGeometry& g) {
 
 double min_dihedral(const TetGeometry& g) {
   const auto angles = dihedral_angles(g);
-  return sign_of(g.det) * *std::min_element(angles.begin(), angles.end()) / kRegularDihedral;
+  return g.sign * *std::min_element(angles.begin(), angles.end()) / kRegularDihedral;
 }
 
 double quality_of(const TetGeometry& g, QualityMeasure measure) {
-  if (g.det == 0) return 0.0;  // flat: every measure is 0 by definition
+  if (!g.finite) return std::numeric_limits<double>::quiet_NaN();
+  if (g.sign == 0) return 0.0;  // exactly flat: every measure is 0 by definition
   switch (measure) {
     case QualityMeasure::volume_ratio: return volume_ratio(g);
     case QualityMeasure::radius_ratio: return radius_ratio(g);
