@@ -56,5 +56,9 @@ target_link_libraries(filter_lastresort PRIVATE lastresort_meshlab_glue ${MESHLA
 target_link_options(filter_lastresort PRIVATE -Wl,--no-undefined)
 install(TARGETS filter_lastresort LIBRARY DESTINATION ${MESHLAB_PLUGIN_INSTALL_DIR} COMPONENT meshlab)
 
-# The test helper for tests/meshlab (core results to compare the plugin's output with).
+# The test helper and the glue's GoogleTest suite in tests/meshlab (testing is
+# enabled here too: the top level enables it only after this directory).
+if(LASTRESORT_BUILD_TESTS)
+  enable_testing()
+endif()
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/meshlab ${PROJECT_BINARY_DIR}/tests/meshlab)
