@@ -47,9 +47,12 @@ def as_indices(array, columns: int | None, name: str, bound: int | None = None,
     if raw.ndim != (1 if columns is None else 2) or raw.shape[1:] != expected:
         want = "(m,)" if columns is None else f"(m, {columns})"
         raise InputError(f"{name} must have shape {want}, got {raw.shape}")
-    rows = raw.reshape(len(raw), -1)
     upper = _INT32_MAX if bound is None else bound
-    bad = np.flatnonzero(((rows < 0) | (rows >= upper)).any(axis=1)) if len(raw) else np.empty(0, int)
+    if raw.size:
+        rows = raw.reshape(len(raw), -1)
+        bad = np.flatnonzero(((rows < 0) | (rows >= upper)).any(axis=1))
+    else:
+        bad = np.empty(0, dtype=int)
     if bad.size:
         raise InputError(f"{name} has indices out of range [0, {upper}) in rows {_few(bad)}",
                          element_kind=kind, elements=[(int(i),) for i in bad])

@@ -26,7 +26,7 @@ def test_missing_edges_match_set_comparison(samples):
 
 def test_quality_of_regular_and_flat_tets():
     regular = np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]], float)
-    tets = np.array([[0, 1, 2, 3], [0, 2, 1, 3]])
+    tets = np.array([[0, 2, 1, 3], [0, 1, 2, 3]])  # positive, then inverted
     for measure in lastresort.QUALITY_MEASURES:
         q = lastresort.tet_quality(regular, tets, measure)
         assert q[0] == pytest.approx(1.0) and q[1] < 0

@@ -26,7 +26,8 @@ def orient3d_exact(a, b, c, d):
 
 
 def insphere_exact(a, b, c, d, e):
-    """+1 when e is inside the circumsphere of the positive tet abcd (sign flips for negative)."""
+    """+1 when e is inside the circumsphere of abcd if abcd is positive; the determinant's
+    sign flips with the tet's orientation, as lastresort's insphere is specified."""
     rows = []
     for p in (a, b, c, d):
         q = [Fraction(p[i]) - Fraction(e[i]) for i in range(3)]
@@ -86,7 +87,7 @@ def test_insphere_random_near_and_cospherical(seed):
     rng = print_seed(seed)
     for _ in range(CASES):
         a, b, c, d, e = rng.uniform(-1, 1, (5, 3))
-        assert core.insphere(a, b, c, d, e) == insphere_exact(a, b, c, d, e) * orient3d_exact(a, b, c, d)
+        assert core.insphere(a, b, c, d, e) == insphere_exact(a, b, c, d, e)
     # Cospherical: integer points on the sphere x²+y²+z² = 9·25 (exact), perturbed or not.
     sphere = [p for p in np.ndindex(31, 31, 31)]
     sphere = np.array([np.array(p) - 15 for p in sphere if sum((np.array(p) - 15) ** 2) == 225], float)
@@ -95,8 +96,7 @@ def test_insphere_random_near_and_cospherical(seed):
         a, b, c, d, e = sphere[rng.choice(len(sphere), 5, replace=False)] * 0.3
         if rng.random() < 0.5:
             e = e + rng.uniform(-1, 1, 3) * 2.0 ** -rng.integers(40, 51)
-        o = orient3d_exact(a, b, c, d)
-        expected = insphere_exact(a, b, c, d, e) * o
+        expected = insphere_exact(a, b, c, d, e)
         assert core.insphere(a, b, c, d, e) == expected
-        zeros += expected == 0 and o != 0
+        zeros += expected == 0 and orient3d_exact(a, b, c, d) != 0
     assert zeros > 0
