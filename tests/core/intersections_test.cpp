@@ -457,5 +457,39 @@ TEST(Intersections, CoplanarRandomAgainstOracle) {
   }
 }
 
+// Floating-point points on a slanted plane (so coplanarity holds only up to
+// rounding, sometimes exactly) and segments between them: the filters fail
+// often and every decision must still match the exact oracle.
+TEST(Intersections, NearCoplanarFloatsAgainstOracle) {
+  std::mt19937_64 rng(announce_seed(0x1a7e0003));
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> small(-2, 2);
+  for (int it = 0; it < 400; ++it) {
+    const P3 origin{unit(rng), unit(rng), unit(rng)};
+    const P3 du{unit(rng), unit(rng), unit(rng)}, dv{unit(rng), unit(rng), unit(rng)};
+    P3 v[7];
+    for (auto& p : v) {
+      const double s = small(rng) / 3.0, t = small(rng) / 3.0;
+      for (int k = 0; k < 3; ++k) p[k] = origin[k] + s * du[k] + t * dv[k];
+    }
+    const double* t1[3] = {v[0].data(), v[1].data(), v[2].data()};
+    const double* t2[3] = {v[3].data(), v[4].data(), v[5].data()};
+    ASSERT_EQ(name(triangle_triangle(t1[0], t1[1], t1[2], t2[0], t2[1], t2[2])),
+              name(oracle_triangle_triangle(t1, t2)))
+        << "iteration " << it;
+    ASSERT_EQ(name(segment_triangle(t2[0], t2[1], t1[0], t1[1], t1[2])),
+              name(oracle_segment_triangle(t2[0], t2[1], t1[0], t1[1], t1[2])))
+        << "iteration " << it;
+    const double* k[4] = {v[3].data(), v[4].data(), v[5].data(), v[6].data()};
+    const bool flat = oracle_flat(k[0], k[1], k[2], k[3]);
+    ASSERT_EQ(triangle_meets_open_tet(t1[0], t1[1], t1[2], k[0], k[1], k[2], k[3]),
+              !flat && hulls_meet({t1[0], t1[1], t1[2]}, false, {k[0], k[1], k[2], k[3]}, true))
+        << "iteration " << it;
+    ASSERT_EQ(name(point_in_tet(t1[0], k[0], k[1], k[2], k[3])),
+              name(oracle_point_in_tet(t1[0], k[0], k[1], k[2], k[3])))
+        << "iteration " << it;
+  }
+}
+
 }  // namespace
 }  // namespace lastresort

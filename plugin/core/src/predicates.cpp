@@ -149,7 +149,7 @@ int internal::insphere_det_exact(const double* a, const double* b, const double*
   // The 3x3 minor of the rows other than `skip` in cyclic order after it
   // (bcd, cda, dab, abc) equals that of the same rows in increasing order
   // (a cyclic shift of 3 rows keeps the determinant).
-  Expansion<1536> acc;
+  Expansion<512> acc;
   for (int skip = 0; skip < 4; ++skip) {
     int t[3], k = 0;
     for (int i = 0; i < 4; ++i)
@@ -157,7 +157,7 @@ int internal::insphere_det_exact(const double* a, const double* b, const double*
     const Expansion<192> minor = det3_from_minors(m[t[1]][t[2]], m[t[0]][t[2]], m[t[0]][t[1]],
                                                   u[t[0]], u[t[1]], u[t[2]]);
     const Expansion<24> lift = lift_diffs(u[skip]);
-    Expansion<768> term;
+    Expansion<256> term;
     if (!internal::mul_checked(minor, lift, term) ||
         !internal::accumulate_checked(acc, term, skip % 2 == 0 ? -1.0 : 1.0))
       return insphere_det_homogeneous(a, b, c, d, e);
