@@ -201,8 +201,9 @@ def check_surface(points, surface, self_intersections: bool = True,
     self_intersections : bool
         Also search for crossing/overlapping triangle pairs (exact).
     allow_interfaces : bool
-        Multi-material surfaces: an edge in an even number (>= 4) of triangles,
-        where interface triangles meet, is not reported as non-manifold.
+        Multi-material surfaces (interface triangles listed once): an edge in three
+        or more triangles, where an interface meets other shells, is not reported as
+        non-manifold, and orientation is not checked there.
     """
     points = as_points(points)
     surface = as_surface(surface, None)
