@@ -65,7 +65,9 @@ def read_tetmesh(path) -> TetMesh:
         raise MeshFileError(f"{path}: no such file", code="io_error")
     try:
         mesh = meshio.read(str(path))
-    except Exception as exc:  # meshio raises many types (ReadError, ValueError, IndexError...)
+    # meshio raises many types (ReadError, ValueError, IndexError...) and, for some
+    # unreadable files, calls sys.exit: a library must not end the user's program.
+    except (Exception, SystemExit) as exc:
         raise MeshFileError(f"{path}: cannot read the tet mesh ({type(exc).__name__}: {exc})",
                             code="parse_error") from None
     try:
