@@ -14,10 +14,16 @@
 //    (edge/plane crossings) are located without constructing them.
 #include "lastresort/intersections.h"
 
+#include "internal/predicates_inline.h"
 #include "lastresort/predicates.h"
 
 namespace lastresort {
 namespace {
+
+// orient3d with its filter inlined into these loops (same results).
+inline int orient(const double* a, const double* b, const double* c, const double* d) {
+  return internal::orient3d_inline(a, b, c, d);
+}
 
 bool same_point(const double* a, const double* b) {
   return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
@@ -62,7 +68,7 @@ bool proj_less(const double* a, const double* b, int axis) {
 bool segments_meet(const double* p, const double* q, const double* u, const double* v) {
   if (same_point(p, q)) return point_on_segment(p, u, v);
   if (same_point(u, v)) return point_on_segment(u, p, q);
-  if (orient3d(p, q, u, v) != 0) return false;
+  if (orient(p, q, u, v) != 0) return false;
   // Coplanar: work in a projection that is injective on their common plane
   // (or line).
   int axis;
@@ -137,13 +143,13 @@ bool coplanar_interiors_overlap(const double* const* t1, const double* const* t2
 // alone strictly above plane 2 and p2 alone strictly above plane 1, the chords
 // [I, J] (I on p1q1, J on p1r1) and [M, K] (K on p2q2, M on p2r2) run the
 // same way along L and overlap with positive length iff
-// orient3d(p1,q1,p2,q2) < 0 and orient3d(p1,r1,r2,p2) < 0 (by fact 2, each
+// orient(p1,q1,p2,q2) < 0 and orient(p1,r1,r2,p2) < 0 (by fact 2, each
 // sign places one chord end relative to the other chord's end).
 bool noncoplanar_interiors_overlap(const double* a, const double* b, const double* c,
                                    const double* d, const double* e, const double* f) {
   const double* t1[3] = {a, b, c};
   int s1[3], s2[3];
-  for (int k = 0; k < 3; ++k) s1[k] = orient3d(d, e, f, t1[k]);
+  for (int k = 0; k < 3; ++k) s1[k] = orient(d, e, f, t1[k]);
   // Rotate t1 so its first vertex is strictly on one side and the others on
   // the closed other side, with at least one strictly there.
   const auto pick_alone = [](const int* s) {
@@ -163,7 +169,7 @@ bool noncoplanar_interiors_overlap(const double* a, const double* b, const doubl
     r2 = e;
   }
   const double* t2n[3] = {p2, q2, r2};
-  for (int k = 0; k < 3; ++k) s2[k] = orient3d(p1, q1, r1, t2n[k]);
+  for (int k = 0; k < 3; ++k) s2[k] = orient(p1, q1, r1, t2n[k]);
   const int k2 = pick_alone(s2);
   if (k2 < 0) return false;
   p2 = t2n[k2];
@@ -174,7 +180,7 @@ bool noncoplanar_interiors_overlap(const double* a, const double* b, const doubl
     q1 = r1;
     r1 = t;
   }
-  return orient3d(p1, q1, p2, q2) < 0 && orient3d(p1, r1, r2, p2) < 0;
+  return orient(p1, q1, p2, q2) < 0 && orient(p1, r1, r2, p2) < 0;
 }
 
 // Does the closed segment xy meet the open interior of the tet `v` (oriented
@@ -187,9 +193,9 @@ bool segment_meets_open_tet(const double* x, const double* y, const double* cons
   for (int i = 0; i < 4; ++i) {
     const double* w[4] = {v[0], v[1], v[2], v[3]};
     w[i] = x;
-    gx[i] = orientation * orient3d(w[0], w[1], w[2], w[3]);
+    gx[i] = orientation * orient(w[0], w[1], w[2], w[3]);
     w[i] = y;
-    gy[i] = orientation * orient3d(w[0], w[1], w[2], w[3]);
+    gy[i] = orientation * orient(w[0], w[1], w[2], w[3]);
     if (gx[i] <= 0 && gy[i] <= 0) return false;
   }
   if (same_point(x, y)) return true;  // gx > 0 for all faces
@@ -203,8 +209,8 @@ bool segment_meets_open_tet(const double* x, const double* y, const double* cons
       for (int t = 0; t < 4; ++t)
         if (t != i && t != j) kl[m++] = t;
       const double *k = v[kl[0]], *l = v[kl[1]], *vj = v[j];
-      const int dir = crossing_direction(orient3d(k, l, vj, x), orient3d(k, l, vj, y));
-      if (orient3d(k, l, x, y) * dir <= 0) return false;
+      const int dir = crossing_direction(orient(k, l, vj, x), orient(k, l, vj, y));
+      if (orient(k, l, x, y) * dir <= 0) return false;
     }
   }
   return true;
@@ -231,7 +237,7 @@ Containment point_in_coplanar_triangle(const double* p, const double* a, const d
 
 Containment point_in_tet(const double* p, const double* a, const double* b, const double* c,
                          const double* d) {
-  const int o = orient3d(a, b, c, d);
+  const int o = orient(a, b, c, d);
   if (o == 0) {
     // Flat: the closed hull of 4 coplanar points is the union of the four
     // triangles on 3 of them (Caratheodory), all lying in the common plane.
@@ -240,15 +246,15 @@ Containment point_in_tet(const double* p, const double* a, const double* b, cons
       const double* t[3];
       for (int i = 0, m = 0; i < 4; ++i)
         if (i != skip) t[m++] = v[i];
-      if (!collinear(t[0], t[1], t[2]) && orient3d(t[0], t[1], t[2], p) != 0)
+      if (!collinear(t[0], t[1], t[2]) && orient(t[0], t[1], t[2], p) != 0)
         return Containment::outside;  // p is off the common plane
       if (point_in_coplanar_triangle(p, t[0], t[1], t[2]) != Containment::outside)
         return Containment::boundary;
     }
     return Containment::outside;
   }
-  const int s0 = orient3d(p, b, c, d) * o, s1 = orient3d(a, p, c, d) * o,
-            s2 = orient3d(a, b, p, d) * o, s3 = orient3d(a, b, c, p) * o;
+  const int s0 = orient(p, b, c, d) * o, s1 = orient(a, p, c, d) * o,
+            s2 = orient(a, b, p, d) * o, s3 = orient(a, b, c, p) * o;
   if (s0 < 0 || s1 < 0 || s2 < 0 || s3 < 0) return Containment::outside;
   if (s0 == 0 || s1 == 0 || s2 == 0 || s3 == 0) return Containment::boundary;
   return Containment::interior;
@@ -261,7 +267,7 @@ Contact segment_triangle(const double* p, const double* q, const double* a, cons
                      segments_meet(p, q, c, a);
     return met ? Contact::touching : Contact::disjoint;
   }
-  const int op = orient3d(a, b, c, p), oq = orient3d(a, b, c, q);
+  const int op = orient(a, b, c, p), oq = orient(a, b, c, q);
   if (op * oq > 0) return Contact::disjoint;
   if (op == 0 && oq == 0) return coplanar_segment_triangle(p, q, a, b, c);
   if (op == 0 || oq == 0) {  // exactly one endpoint on the plane
@@ -271,7 +277,7 @@ Contact segment_triangle(const double* p, const double* q, const double* a, cons
   }
   // The open segment crosses the plane at one point; locate it by the
   // orientations of line pq around the three edges.
-  const int s1 = orient3d(p, q, a, b), s2 = orient3d(p, q, b, c), s3 = orient3d(p, q, c, a);
+  const int s1 = orient(p, q, a, b), s2 = orient(p, q, b, c), s3 = orient(p, q, c, a);
   if ((s1 > 0 || s2 > 0 || s3 > 0) && (s1 < 0 || s2 < 0 || s3 < 0)) return Contact::disjoint;
   return (s1 != 0 && s2 != 0 && s3 != 0) ? Contact::crossing : Contact::touching;
 }
@@ -281,11 +287,11 @@ Contact triangle_triangle(const double* a, const double* b, const double* c, con
   const bool degenerate1 = collinear(a, b, c), degenerate2 = collinear(d, e, f);
   // Quick rejection: one triangle strictly on one side of the other's plane.
   if (!degenerate2) {
-    const int sa = orient3d(d, e, f, a), sb = orient3d(d, e, f, b), sc = orient3d(d, e, f, c);
+    const int sa = orient(d, e, f, a), sb = orient(d, e, f, b), sc = orient(d, e, f, c);
     if ((sa > 0 && sb > 0 && sc > 0) || (sa < 0 && sb < 0 && sc < 0)) return Contact::disjoint;
   }
   if (!degenerate1) {
-    const int sd = orient3d(a, b, c, d), se = orient3d(a, b, c, e), sf = orient3d(a, b, c, f);
+    const int sd = orient(a, b, c, d), se = orient(a, b, c, e), sf = orient(a, b, c, f);
     if ((sd > 0 && se > 0 && sf > 0) || (sd < 0 && se < 0 && sf < 0)) return Contact::disjoint;
   }
   // Closed triangles meet iff an edge of one meets the other (an extreme
@@ -309,7 +315,7 @@ Contact triangle_triangle(const double* a, const double* b, const double* c, con
   // entering the other's interior (identical triangles, or chords that
   // coincide between shared boundary points).
   const bool coplanar =
-      orient3d(a, b, c, d) == 0 && orient3d(a, b, c, e) == 0 && orient3d(a, b, c, f) == 0;
+      orient(a, b, c, d) == 0 && orient(a, b, c, e) == 0 && orient(a, b, c, f) == 0;
   const bool overlap = coplanar ? coplanar_interiors_overlap(t1, t2, dominant_axis(a, b, c))
                                 : noncoplanar_interiors_overlap(a, b, c, d, e, f);
   return overlap ? Contact::crossing : Contact::touching;
@@ -317,7 +323,7 @@ Contact triangle_triangle(const double* a, const double* b, const double* c, con
 
 bool triangle_meets_open_tet(const double* a, const double* b, const double* c, const double* p,
                              const double* q, const double* r, const double* s) {
-  const int orientation = orient3d(p, q, r, s);
+  const int orientation = orient(p, q, r, s);
   if (orientation == 0) return false;
   const double* v[4] = {p, q, r, s};
   if (collinear(a, b, c)) {
@@ -335,14 +341,14 @@ bool triangle_meets_open_tet(const double* a, const double* b, const double* c, 
     bool all_outside = true;
     for (int k = 0; k < 3 && all_outside; ++k) {
       w[i] = t[k];
-      all_outside = orientation * orient3d(w[0], w[1], w[2], w[3]) <= 0;
+      all_outside = orientation * orient(w[0], w[1], w[2], w[3]) <= 0;
     }
     if (all_outside) return false;
   }
   int h[4];
   bool above = false, below = false;
   for (int i = 0; i < 4; ++i) {
-    h[i] = orient3d(a, b, c, v[i]);
+    h[i] = orient(a, b, c, v[i]);
     above = above || h[i] > 0;
     below = below || h[i] < 0;
   }
@@ -359,7 +365,7 @@ bool triangle_meets_open_tet(const double* a, const double* b, const double* c, 
       for (int j = i + 1; j < 4 && !inner; ++j) {
         if (h[i] * h[j] >= 0) continue;  // edge does not cross the plane strictly
         // (u,w,x) is a rotation of (a,b,c): h[j] is the crossing direction.
-        inner = orient3d(u, w, v[i], v[j]) * h[j] > 0;
+        inner = orient(u, w, v[i], v[j]) * h[j] > 0;
       }
     if (!inner) return false;
   }
@@ -369,7 +375,7 @@ bool triangle_meets_open_tet(const double* a, const double* b, const double* c, 
 bool coplanar_triangles_overlap(const double* a, const double* b, const double* c, const double* d,
                                 const double* e, const double* f) {
   if (collinear(a, b, c) || collinear(d, e, f)) return false;
-  if (orient3d(a, b, c, d) != 0 || orient3d(a, b, c, e) != 0 || orient3d(a, b, c, f) != 0)
+  if (orient(a, b, c, d) != 0 || orient(a, b, c, e) != 0 || orient(a, b, c, f) != 0)
     return false;
   const double* t1[3] = {a, b, c};
   const double* t2[3] = {d, e, f};
