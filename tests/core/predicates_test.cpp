@@ -2,6 +2,8 @@
 // and exactly degenerate (lattice) inputs.
 #include "lastresort/predicates.h"
 
+#include "internal/predicates_inline.h"
+
 #include <gmpxx.h>
 #include <gtest/gtest.h>
 
@@ -374,6 +376,89 @@ TEST(Predicates, DominantAxisAgainstOracle) {
       const bool all_equal = a == b && a == c;
       ASSERT_TRUE(!projected_equal || all_equal);
     }
+  }
+}
+
+// Extremes of the documented range: scaling by a power of two keeps every
+// sign (the determinants are homogeneous), and mixed exponents still agree
+// with the oracle.
+TEST(Predicates, ExtremeScalesAgainstOracle) {
+  std::mt19937_64 rng(announce_seed(0x5eed0007));
+  std::uniform_int_distribution<int> expo(-100, 90);
+  std::uniform_real_distribution<double> mant(1.0, 2.0);
+  std::uniform_int_distribution<int> coin(0, 1);
+  for (int it = 0; it < 1500; ++it) {
+    P3 p[5];
+    const double f = it % 2 ? 0.1 : 1.0;
+    for (auto& q : p) q = lattice_point(rng, 2, f);
+    const int o = orient3d(p[0].data(), p[1].data(), p[2].data(), p[3].data());
+    const int s = insphere(p[0].data(), p[1].data(), p[2].data(), p[3].data(), p[4].data());
+    for (int scale : {-90, 90}) {
+      P3 t[5];
+      for (int i = 0; i < 5; ++i)
+        for (int k = 0; k < 3; ++k) t[i][k] = std::ldexp(p[i][k], scale);
+      ASSERT_EQ(orient3d(t[0].data(), t[1].data(), t[2].data(), t[3].data()), o);
+      ASSERT_EQ(insphere(t[0].data(), t[1].data(), t[2].data(), t[3].data(), t[4].data()), s);
+    }
+    // Mixed magnitudes: each coordinate 0 or mantissa * 2^k, k in [-100, 90].
+    P3 m[5];
+    for (auto& q : m)
+      for (auto& x : q)
+        x = coin(rng) ? 0.0 : (coin(rng) ? 1 : -1) * std::ldexp(mant(rng), expo(rng) / (1 + it % 4));
+    ASSERT_EQ(orient3d(m[0].data(), m[1].data(), m[2].data(), m[3].data()),
+              oracle_orient3d(m[0], m[1], m[2], m[3]));
+    ASSERT_EQ(insphere(m[0].data(), m[1].data(), m[2].data(), m[3].data(), m[4].data()),
+              oracle_insphere(m[0], m[1], m[2], m[3], m[4]));
+    ASSERT_EQ(orient2d(m[0].data(), m[1].data(), m[2].data()),
+              oracle_orient2d(m[0].data(), m[1].data(), m[2].data()));
+  }
+}
+
+TEST(Predicates, Orient2dNearDegenerateAgainstOracle) {
+  std::mt19937_64 rng(announce_seed(0x5eed0008));
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> expo(40, 52);
+  for (int it = 0; it < 4000; ++it) {
+    const double a[2] = {unit(rng), unit(rng)}, b[2] = {unit(rng), unit(rng)};
+    const double t = unit(rng) * 3;
+    double c[2] = {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])};
+    if (it % 2) c[1] += std::ldexp(unit(rng), -expo(rng));
+    ASSERT_EQ(orient2d(a, b, c), oracle_orient2d(a, b, c));
+    const P3 a3{a[0], a[1], unit(rng)}, b3{b[0], b[1], unit(rng)}, c3{c[0], c[1], unit(rng)};
+    ASSERT_EQ(orient2d_projected(a3.data(), b3.data(), c3.data(), 2), oracle_orient2d(a, b, c));
+  }
+}
+
+// The exact paths on their own (not only where the filter fails), including
+// the homogeneous fallback of insphere that ordinary inputs never reach.
+TEST(Predicates, ExactPathsDirectlyAgainstOracle) {
+  std::mt19937_64 rng(announce_seed(0x5eed0009));
+  std::uniform_int_distribution<int> expo(-60, 60);
+  std::uniform_int_distribution<int> coin(0, 3);
+  for (int it = 0; it < 1500; ++it) {
+    P3 p[5];
+    for (auto& q : p) {
+      switch (coin(rng)) {
+        case 0: q = random_point(rng); break;
+        case 1: q = lattice_point(rng, 3, 0.1); break;
+        case 2: q = lattice_point(rng, 2, 1.0); break;
+        default: {
+          q = random_point(rng);
+          for (auto& x : q) x = std::ldexp(x, expo(rng));
+        }
+      }
+    }
+    if (it % 3 == 0) p[4] = p[it % 4];  // repeated point: D == 0
+    const int o = oracle_orient3d(p[0], p[1], p[2], p[3]);
+    ASSERT_EQ(internal::orient3d_exact(p[0].data(), p[1].data(), p[2].data(), p[3].data()), o);
+    // D has the opposite sign of insphere.
+    const int s = -oracle_insphere(p[0], p[1], p[2], p[3], p[4]);
+    ASSERT_EQ(internal::insphere_det_exact(p[0].data(), p[1].data(), p[2].data(), p[3].data(),
+                                           p[4].data()),
+              s);
+    ASSERT_EQ(internal::insphere_det_homogeneous(p[0].data(), p[1].data(), p[2].data(),
+                                                 p[3].data(), p[4].data()),
+              s);
   }
 }
 
