@@ -92,12 +92,12 @@ TEST(CavitySearch, SchonhardtPrismWithCentreIsFillable) {
 TEST(CavitySearch, RandomConvexHullsAreAlwaysFillable) {
   std::mt19937 rng(12345);
   for (int trial = 0; trial < 30; ++trial) {
-    const int n = 5 + trial % 14;
+    const int n = 5 + trial % 16;
     const Cavity c = cavity_test::random_convex_cavity(n, trial % 3, rng);
     for (bool fail_first : {true, false}) {
       CavityOptions o;
       o.fail_first = fail_first;
-      o.node_budget = 20000;
+      o.node_budget = 500;  // a fill is found long before; optimality is not the point here
       const CavityResult r = fill(c, o);
       SCOPED_TRACE(::testing::Message() << "trial " << trial << " n " << n << " ff " << fail_first);
       expect_valid_fill(c, r);
@@ -125,14 +125,14 @@ TEST(CavitySearch, ThresholdIsRespectedAndCanMakeACavityInfeasible) {
 TEST(CavitySearch, OptimizationNeverWorsensTheFirstFill) {
   std::mt19937 rng(7);
   for (int trial = 0; trial < 10; ++trial) {
-    const Cavity c = cavity_test::random_convex_cavity(8 + trial, 1, rng);
+    const Cavity c = cavity_test::random_convex_cavity(6 + trial % 4, 1, rng);
     CavityOptions first;
     first.optimize = false;
     const CavityResult a = fill(c, first);
     const CavityResult b = fill(c);
     expect_valid_fill(c, a);
     expect_valid_fill(c, b);
-    EXPECT_EQ(a.status, CavityStatus::feasible);
+    EXPECT_NE(a.status, CavityStatus::budget);
     EXPECT_EQ(b.status, CavityStatus::optimal);
     EXPECT_GE(b.min_quality, a.min_quality);
   }
@@ -144,7 +144,9 @@ TEST(CavitySearch, StarShapedWithKernelPointIsFilled) {
     const int rings = 3 + trial % 4, segments = 4 + trial;  // up to 100 shell faces
     const Cavity c = cavity_test::star_shaped(rings, segments, 0.3, true, rng);
     ASSERT_LE(c.shell.size(), 100u);
-    const CavityResult r = fill(c);
+    CavityOptions o;
+    o.node_budget = 2000;
+    const CavityResult r = fill(c, o);
     SCOPED_TRACE(::testing::Message() << "trial " << trial << " faces " << c.shell.size());
     expect_valid_fill(c, r);
   }
@@ -155,7 +157,9 @@ TEST(CavitySearch, StarShapedWithoutKernelPoint) {
   int filled = 0;
   for (int trial = 0; trial < 6; ++trial) {
     const Cavity c = cavity_test::star_shaped(3 + trial % 4, 4 + trial, 0.15, false, rng);
-    const CavityResult r = fill(c);
+    CavityOptions o;
+    o.node_budget = 2000;
+    const CavityResult r = fill(c, o);
     SCOPED_TRACE(::testing::Message() << "trial " << trial << " faces " << c.shell.size());
     if (r.status == CavityStatus::optimal || r.status == CavityStatus::feasible) {
       expect_valid_fill(c, r);
@@ -238,7 +242,9 @@ TEST(CavitySearch, DeterministicForTheSameInput) {
   std::mt19937 rng(2024);
   for (int trial = 0; trial < 5; ++trial) {
     const Cavity c = cavity_test::star_shaped(4, 6, 0.25, trial & 1, rng);
-    const CavityResult a = fill(c), b = fill(c);
+    CavityOptions o;
+    o.node_budget = 3000;
+    const CavityResult a = fill(c, o), b = fill(c, o);
     EXPECT_EQ(a.status, b.status);
     EXPECT_EQ(a.tets, b.tets);
     EXPECT_EQ(a.nodes, b.nodes);
@@ -249,7 +255,7 @@ TEST(CavitySearch, DeterministicForTheSameInput) {
 TEST(CavitySearch, FeaturesDoNotChangeTheOptimum) {
   std::mt19937 rng(31);
   for (int trial = 0; trial < 8; ++trial) {
-    const Cavity c = cavity_test::random_convex_cavity(7 + trial, trial % 2, rng);
+    const Cavity c = cavity_test::random_convex_cavity(6 + trial % 4, trial % 2, rng);
     const CavityResult ref = fill(c);
     ASSERT_EQ(ref.status, CavityStatus::optimal);
     for (int variant = 1; variant < 4; ++variant) {

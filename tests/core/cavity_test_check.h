@@ -12,6 +12,7 @@
 #include "lastresort/cavity_search.h"
 #include "lastresort/predicates.h"
 #include "lastresort/quality.h"
+#include "lastresort/validate.h"
 
 namespace lastresort::cavity_test {
 
@@ -65,6 +66,11 @@ inline void expect_valid_fill(const Cavity& c, const CavityResult& r,
   }
   for (Index v : cavity_vertices) EXPECT_TRUE(used.count(v)) << "cavity vertex " << v << " unused";
   EXPECT_EQ(r.min_quality, worst);
+  // The library's exact validator agrees: the shell is the boundary, constraints are faces.
+  std::vector<Tri> surface = c.shell;
+  surface.insert(surface.end(), c.constraints.begin(), c.constraints.end());
+  const ValidationReport report = validate(view(c.points), r.tets, surface);
+  EXPECT_TRUE(report.valid()) << report.summary();
   EXPECT_NEAR(r.mean_quality, sum / r.tets.size(), 1e-12);
 }
 

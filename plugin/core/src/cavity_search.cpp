@@ -47,11 +47,16 @@ class Search {
 
   CavityResult run() {
     CavityResult result;
-    if (front_.start(bound_)) expand();
+    if (front_.start(bound_)) {
+      // No fill beats the worst face's best tet: reaching it proves optimality.
+      for (int s = 0; s < front_.face_slots(); ++s)
+        root_upper_bound_ = std::min(root_upper_bound_, front_.face(s).candidates.front().quality);
+      expand(std::numeric_limits<double>::infinity());
+    }
     result.nodes = nodes_;
     if (found_) {
-      result.status = (budget_hit_ || !options_.optimize) ? CavityStatus::feasible
-                                                          : CavityStatus::optimal;
+      const bool proven = proven_ || (options_.optimize && !budget_hit_);
+      result.status = proven ? CavityStatus::optimal : CavityStatus::feasible;
       result.tets = best_tets_;
       result.min_quality = best_min_;
       result.mean_quality = best_mean_;
@@ -115,17 +120,22 @@ class Search {
     }
     // Branch and bound: from now on only strictly better worst elements count.
     bound_ = std::max(bound_, worst);
+    proven_ = worst >= root_upper_bound_;
   }
 
-  Outcome expand() {
+  // Searches the completions of the current front; `path_worst` is the worst
+  // quality of the tets placed so far.
+  Outcome expand(double path_worst) {
     if (front_.active_count() == 0) {
       record_fill();
-      return options_.optimize ? Outcome::exhausted : Outcome::stopped;
+      return options_.optimize && !proven_ ? Outcome::exhausted : Outcome::stopped;
     }
     const int slot = choose_face();
     if (slot < 0) return Outcome::exhausted;
     const std::size_t candidate_count = front_.face(slot).candidates.size();
     for (std::size_t i = 0; i < candidate_count; ++i) {
+      // No fill through this node beats the incumbent any more.
+      if (path_worst <= bound_) break;
       // Re-read each time: the face pool may have grown and moved meanwhile.
       const Candidate c = front_.face(slot).candidates[i];
       if (c.quality <= bound_) break;  // best first, and the bound may have risen
@@ -137,13 +147,17 @@ class Search {
       ++nodes_;
       front_.place(slot, c.apex, c.quality);
       const std::uint64_t hash = front_.hash(), check = front_.check();
+      const double child_worst = std::min(path_worst, c.quality);
       Outcome outcome = Outcome::exhausted;
       const bool known_dead =
           options_.transposition_table && dead_states_.dead(hash, check, bound_);
       if (!known_dead) {
-        if (front_.refresh(bound_)) outcome = expand();
-        // Exhausted: no fill of this front has every quality above the bound.
-        if (outcome == Outcome::exhausted && options_.transposition_table)
+        if (front_.refresh(bound_)) outcome = expand(child_worst);
+        // Exhausted with the path still better than the bound: no completion of
+        // this front has every quality above the bound. (When the path itself
+        // fell to the bound, a good completion may exist: it was the incumbent.)
+        if (outcome == Outcome::exhausted && options_.transposition_table &&
+            child_worst > bound_)
           dead_states_.insert(hash, check, bound_);
       }
       front_.undo();
@@ -160,6 +174,8 @@ class Search {
   std::vector<std::uint32_t> apex_stamp_;
   std::uint32_t stamp_ = 0;
   double bound_;
+  double root_upper_bound_ = std::numeric_limits<double>::infinity();
+  bool proven_ = false;  // the incumbent reached the root upper bound
   std::int64_t nodes_ = 0;
   bool found_ = false, budget_hit_ = false;
   std::vector<Tet> best_tets_;

@@ -72,21 +72,17 @@ bool Front::has_candidate_above(const FrontFace& f, double bound) const {
   return false;
 }
 
-bool Front::tet_conflicts_with_face(const Tet& tet, const FrontFace& h) const {
-  if (geometry_.triangle_meets_open_tet(h.v.data(), tet.data())) return true;
+bool Front::tet_conflicts_with_face(const Tet& tet, const FrontFace& h) {
+  if (geometry_.face_blocks_tet(h.v.data(), tet.data())) return true;
   // The three faces of the tet other than its base (outward orientation).
   for (int i = 0; i < 3; ++i) {
     const auto& lf = kTetFaces[i];
     const Index e[3] = {tet[lf[0]], tet[lf[1]], tet[lf[2]]};
-    if (same_vertex_set(e, h.v.data())) {
-      // Same orientation as h: the tet lies on h's closed side, allowed only
-      // when h's reverse is active too (a two-sided constraint), which the tet
-      // then closes. The reverse of h: the tet closes h, as intended.
-      if (oriented_key(e[0], e[1], e[2]) == h.key && !active_.count(oriented_key(e[0], e[2], e[1])))
-        return true;
-      continue;
-    }
-    if (geometry_.coplanar_overlap(e, h.v.data())) return true;
+    // Same vertices and orientation as h: the tet lies on h's closed side,
+    // allowed only when h's reverse is active too (a two-sided constraint),
+    // which the tet then closes. The reverse of h: the tet closes h, as intended.
+    if (same_vertex_set(e, h.v.data()))
+      return oriented_key(e[0], e[1], e[2]) == h.key && !active_.count(oriented_key(e[0], e[2], e[1]));
   }
   return false;
 }
@@ -140,7 +136,7 @@ void Front::place(int face, Index apex, double quality) {
   placed_.push_back({tet, quality});
 }
 
-bool Front::conflicts_with_new_faces(const Tet& tet, const Level& level) const {
+bool Front::conflicts_with_new_faces(const Tet& tet, const Level& level) {
   for (int s = level.first_new_face; s < face_count_; ++s)
     if (tet_conflicts_with_face(tet, faces_[s])) return true;
   return false;

@@ -76,8 +76,8 @@ class Front {
   void build_candidates(int slot, double bound);
   bool has_candidate_above(const FrontFace& f, double bound) const;
   // The tet on `tet` (base face first) may not be placed next to the new faces.
-  bool conflicts_with_new_faces(const Tet& tet, const Level& level) const;
-  bool tet_conflicts_with_face(const Tet& tet, const FrontFace& h) const;
+  bool conflicts_with_new_faces(const Tet& tet, const Level& level);
+  bool tet_conflicts_with_face(const Tet& tet, const FrontFace& h);
 
   const CavityProblem& problem_;
   CavityGeometry& geometry_;

@@ -31,7 +31,7 @@ std::uint64_t tet_key(const Tet& sorted_ids) {
 
 CavityGeometry::CavityGeometry(const CavityProblem& problem, QualityMeasure measure,
                                double threshold)
-    : problem_(problem), measure_(measure), threshold_(threshold) {}
+    : problem_(problem), measure_(measure), threshold_(threshold), orient_(problem.xyz.data()) {}
 
 Box CavityGeometry::box_of(const Index* v, int count) const {
   Box b;
@@ -47,28 +47,32 @@ Box CavityGeometry::box_of(const Index* v, int count) const {
   return b;
 }
 
-bool CavityGeometry::empty_of_other_points(const Tet& t) const {
+bool CavityGeometry::empty_of_other_points(const Tet& t) {
   const Box b = box_of(t.data(), 4);
-  const double *pa = point(t[0]), *pb = point(t[1]), *pc = point(t[2]), *pd = point(t[3]);
   for (Index i = 0; i < problem_.size(); ++i) {
     if (i == t[0] || i == t[1] || i == t[2] || i == t[3]) continue;
     const double* p = point(i);
     if (p[0] < b.lo[0] || p[0] > b.hi[0] || p[1] < b.lo[1] || p[1] > b.hi[1] || p[2] < b.lo[2] ||
         p[2] > b.hi[2])
       continue;
-    if (point_in_tet(p, pa, pb, pc, pd) != Containment::outside) return false;
+    // In the closed positive tet: on the inner closed side of every outward face.
+    bool inside = true;
+    for (int f = 0; f < 4 && inside; ++f) {
+      const auto& lf = kTetFaces[f];
+      inside = orient_(t[lf[0]], t[lf[1]], t[lf[2]], i) <= 0;
+    }
+    if (inside) return false;
   }
   return true;
 }
 
 CavityGeometry::TetInfo CavityGeometry::compute(const Tet& s) {
   TetInfo info{0, kUnusable};
-  info.sorted_sign =
-      static_cast<std::int8_t>(orient3d(point(s[0]), point(s[1]), point(s[2]), point(s[3])));
+  info.sorted_sign = static_cast<std::int8_t>(orient_(s[0], s[1], s[2], s[3]));
   if (info.sorted_sign == 0) return info;
   const Tet c = info.sorted_sign > 0 ? s : Tet{s[1], s[0], s[2], s[3]};
   const double q = tet_quality(point(c[0]), point(c[1]), point(c[2]), point(c[3]), measure_);
-  if (q > threshold_ && empty_of_other_points(s)) info.quality = q;
+  if (q > threshold_ && empty_of_other_points(c)) info.quality = q;
   return info;
 }
 
@@ -89,17 +93,69 @@ Tet CavityGeometry::canonical_order(Index a, Index b, Index c, Index d) const {
   return s;
 }
 
-bool CavityGeometry::triangle_meets_open_tet(const Index* tri, const Index* tet) const {
-  if (box_of(tri, 3).disjoint(box_of(tet, 4))) return false;
-  return lastresort::triangle_meets_open_tet(point(tri[0]), point(tri[1]), point(tri[2]),
-                                             point(tet[0]), point(tet[1]), point(tet[2]),
-                                             point(tet[3]));
+static std::uint64_t sorted_key(const Index* v, int count) {
+  Index s[4];
+  std::copy(v, v + count, s);
+  std::sort(s, s + count);
+  std::uint64_t key = 0;
+  for (int i = 0; i < count; ++i) key = key << 16 | static_cast<std::uint64_t>(s[i]);
+  return key;
 }
 
-bool CavityGeometry::coplanar_overlap(const Index* t, const Index* u) const {
-  if (box_of(t, 3).disjoint(box_of(u, 3))) return false;
-  return lastresort::coplanar_triangles_overlap(point(t[0]), point(t[1]), point(t[2]),
-                                                point(u[0]), point(u[1]), point(u[2]));
+bool CavityGeometry::library_meets(const Index* tri, const Index* tet) {
+  const PairKey key{sorted_key(tri, 3), sorted_key(tet, 4)};
+  const auto it = meets_memo_.find(key);
+  if (it != meets_memo_.end()) return it->second;
+  const bool meets = lastresort::triangle_meets_open_tet(point(tri[0]), point(tri[1]), point(tri[2]),
+                                                         point(tet[0]), point(tet[1]),
+                                                         point(tet[2]), point(tet[3]));
+  meets_memo_.emplace(key, meets);
+  return meets;
+}
+
+bool CavityGeometry::library_overlap(const Index* t, const Index* u) {
+  std::uint64_t kt = sorted_key(t, 3), ku = sorted_key(u, 3);
+  if (kt > ku) std::swap(kt, ku);
+  const PairKey key{kt, ku};
+  const auto it = overlap_memo_.find(key);
+  if (it != overlap_memo_.end()) return it->second;
+  const bool overlap = lastresort::coplanar_triangles_overlap(
+      point(t[0]), point(t[1]), point(t[2]), point(u[0]), point(u[1]), point(u[2]));
+  overlap_memo_.emplace(key, overlap);
+  return overlap;
+}
+
+bool CavityGeometry::face_blocks_tet(const Index* tri, const Index* tet) {
+  auto in_tet = [&](Index v) { return v == tet[0] || v == tet[1] || v == tet[2] || v == tet[3]; };
+  const int shared = in_tet(tri[0]) + in_tet(tri[1]) + in_tet(tri[2]);
+  if (shared == 3) return false;  // a face of the tet; the caller decides about its sides
+  const Box tri_box = box_of(tri, 3);
+  if (tri_box.disjoint(box_of(tet, 4))) return false;
+  // o[f][j]: the triangle's vertex j against the outward face f of the tet.
+  bool separated = false;
+  for (int f = 0; f < 4; ++f) {
+    const auto& lf = kTetFaces[f];
+    const Index face[3] = {tet[lf[0]], tet[lf[1]], tet[lf[2]]};
+    int positive = 0, zero = 0;
+    for (int j = 0; j < 3; ++j) {
+      const int o = orient_(face[0], face[1], face[2], tri[j]);
+      positive += o > 0, zero += o == 0;
+    }
+    if (positive + zero < 3) continue;
+    separated = true;  // the triangle is on the closed outer side of this face's plane
+    // Coplanar with a new face of the tet (not the base, which is a front face).
+    if (zero == 3 && f < 3 && !box_of(face, 3).disjoint(tri_box) && library_overlap(face, tri))
+      return true;
+  }
+  if (separated) return false;
+  // Separated by the triangle's plane: the tet on one closed side.
+  int above = 0, below = 0;
+  for (int i = 0; i < 4; ++i) {
+    const int o = orient_(tri[0], tri[1], tri[2], tet[i]);
+    above += o > 0, below += o < 0;
+  }
+  if (above == 0 || below == 0) return false;
+  return library_meets(tri, tet);
 }
 
 }  // namespace lastresort::internal

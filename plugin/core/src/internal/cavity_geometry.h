@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "internal/cavity_input.h"
+#include "internal/cavity_orient_cache.h"
 #include "lastresort/quality.h"
 
 namespace lastresort::internal {
@@ -42,10 +43,12 @@ class CavityGeometry {
   // reproduces the reported value bit for bit.
   Tet canonical_order(Index a, Index b, Index c, Index d) const;
 
-  // The closed triangle meets the open interior of the tet.
-  bool triangle_meets_open_tet(const Index* tri, const Index* tet) const;
-  // Coplanar triangles share area, for triangles with different vertex sets.
-  bool coplanar_overlap(const Index* t, const Index* u) const;
+  // Whether a front face forbids the positively oriented tet (base face
+  // first, apex last): the closed triangle meets the open tet, or one of the
+  // tet's three other faces overlaps the coplanar triangle without having the
+  // same vertices. Exact; memoized where the library is called.
+  bool face_blocks_tet(const Index* tri, const Index* tet);
+  int orient(Index a, Index b, Index c, Index d) { return orient_(a, b, c, d); }
 
   std::int64_t cached_tets() const { return static_cast<std::int64_t>(tets_.size()); }
 
@@ -55,12 +58,24 @@ class CavityGeometry {
     double quality;           // kUnusable when flat, too poor or not empty
   };
   TetInfo compute(const Tet& sorted_ids);
-  bool empty_of_other_points(const Tet& t) const;
+  bool empty_of_other_points(const Tet& positive);
 
   const CavityProblem& problem_;
   QualityMeasure measure_;
   double threshold_;
   std::unordered_map<std::uint64_t, TetInfo> tets_;
+  OrientCache orient_;
+  struct PairKey {
+    std::uint64_t a, b;
+    bool operator==(const PairKey& o) const { return a == o.a && b == o.b; }
+  };
+  struct PairHash {
+    std::size_t operator()(const PairKey& k) const { return k.a * 0x9e3779b97f4a7c15ULL ^ k.b; }
+  };
+  // Library answers by (sorted triangle, sorted tet) and (triangle, triangle) ids.
+  std::unordered_map<PairKey, bool, PairHash> meets_memo_, overlap_memo_;
+  bool library_meets(const Index* tri, const Index* tet);
+  bool library_overlap(const Index* t, const Index* u);
 };
 
 }  // namespace lastresort::internal
