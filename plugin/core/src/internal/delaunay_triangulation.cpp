@@ -231,41 +231,46 @@ void DelaunayTriangulation::insert(Index v) {
   // Conflict region by breadth-first search from the located tet (which is in
   // conflict: p is in it, or strictly beyond its hull face).
   cavity_.clear();
-  boundary_.clear();
   mark_[start] = kInCavity;
   cavity_.push_back(start);
   for (std::size_t k = 0; k < cavity_.size(); ++k) {
     const Index t = cavity_[k];
     for (int i = 0; i < 4; ++i) {
-      const std::uint32_t code = cells_[t].n[i];
-      const Index n = static_cast<Index>(code >> 2);
-      const std::uint8_t m = mark_[n];
-      if (m == kInCavity) continue;
-      if (m == kUntested) {
-        if (in_conflict<Filtered>(n, p, id_p)) {
-          mark_[n] = kInCavity;
-          cavity_.push_back(n);
-          // Its neighbours are tested later in the search: start loading them.
-          for (int j = 0; j < 4; ++j) {
-            const std::uint32_t next = cells_[n].n[j] >> 2;
-            __builtin_prefetch(&cells_[next]);
-            __builtin_prefetch(&mark_[next]);
-          }
-          continue;
+      const Index n = static_cast<Index>(cells_[t].n[i] >> 2);
+      if (mark_[n] != kUntested) continue;
+      if (in_conflict<Filtered>(n, p, id_p)) {
+        mark_[n] = kInCavity;
+        cavity_.push_back(n);
+        // Its neighbours are tested later in the search: start loading them.
+        for (int j = 0; j < 4; ++j) {
+          const std::uint32_t next = cells_[n].n[j] >> 2;
+          __builtin_prefetch(&cells_[next]);
+          __builtin_prefetch(&mark_[next]);
         }
+      } else {
         mark_[n] = kOutside;
       }
-      BoundaryFace b;
-      for (int c = 0; c < 4; ++c) b.v[c] = cells_[t].v[c];
-      b.v[i] = v;
-      b.outer = code;
-      b.face = i;
-      boundary_.push_back(b);
     }
   }
+  // Boundary faces: faces of cavity tets whose neighbour is outside. Appended
+  // without a branch (written always, kept when outside): which faces are on
+  // the boundary is unpredictable.
+  if (boundary_.size() < 4 * cavity_.size()) boundary_.resize(8 * cavity_.size());
+  std::size_t count = 0;
+  for (const Index t : cavity_) {
+    const Cell& c = cells_[t];
+    for (int i = 0; i < 4; ++i) {
+      BoundaryFace& b = boundary_[count];
+      for (int k = 0; k < 4; ++k) b.v[k] = c.v[k];
+      b.v[i] = v;
+      b.outer = c.n[i];
+      b.face = i;
+      count += mark_[c.n[i] >> 2] != kInCavity;
+    }
+  }
+  boundary_count_ = count;
 
   // New tets reuse the cavity's slots first.
-  const std::size_t count = boundary_.size();
   slots_.resize(count);
   for (std::size_t j = 0; j < count; ++j) slots_[j] = j < cavity_.size() ? cavity_[j] : new_slot();
   for (Index t : cavity_) mark_[t] = kUntested;
@@ -290,24 +295,30 @@ void DelaunayTriangulation::insert(Index v) {
 
 void DelaunayTriangulation::link_new_cells() {
   // The three faces of a new tet through p are shared with other new tets;
-  // the partner sees the same directed edge reversed.
-  const std::size_t count = boundary_.size();
+  // the partner sees the same directed edge reversed. Loops run over the three
+  // positions other than the new vertex (kTetFaces[face]) and numbering is
+  // branch-free: the face index is random, so branches on it mispredict.
+  const std::size_t count = boundary_count_;
+  numbered_.resize(3 * count);
   Index numbered = 1;  // 0 is the infinite vertex
-  for (BoundaryFace& b : boundary_)
-    for (int k = 0; k < 4; ++k) {
+  std::size_t listed = 0;
+  for (std::size_t j = 0; j < count; ++j) {
+    BoundaryFace& b = boundary_[j];
+    for (const int k : kTetFaces[b.face]) {
       const Index w = b.v[k];
-      if (k == b.face) continue;
-      if (w < 0) {
+      if (__builtin_expect(w < 0, 0)) {
         b.local[k] = 0;
         continue;
       }
       Index& l = vertices_[w].local;
-      if (l < 0) {
-        l = numbered++;
-        numbered_.push_back(w);
-      }
+      const bool fresh = l < 0;
+      numbered_[listed] = w;
+      listed += fresh;
+      l = fresh ? numbered : l;
+      numbered += fresh;
       b.local[k] = l;
     }
+  }
   if (numbered <= kMaxMatrixVertices) {
     const std::size_t stride = static_cast<std::size_t>(numbered);
     if (edge_matrix_.size() < stride * stride) edge_matrix_.resize(stride * stride);
@@ -317,32 +328,28 @@ void DelaunayTriangulation::link_new_cells() {
       const auto own = static_cast<std::uint32_t>(4 * slots_[j]);
       const int* xs = kDirected.x[b.face];
       const int* ys = kDirected.y[b.face];
-      for (int f = 0; f < 4; ++f)
-        if (f != b.face) matrix[b.local[xs[f]] * stride + b.local[ys[f]]] = own + f;
+      for (const int f : kTetFaces[b.face])
+        matrix[b.local[xs[f]] * stride + b.local[ys[f]]] = own + f;
     }
     for (std::size_t j = 0; j < count; ++j) {
       const BoundaryFace& b = boundary_[j];
       Cell& c = cells_[slots_[j]];
       const int* xs = kDirected.x[b.face];
       const int* ys = kDirected.y[b.face];
-      for (int f = 0; f < 4; ++f)
-        if (f != b.face) c.n[f] = matrix[b.local[ys[f]] * stride + b.local[xs[f]]];
+      for (const int f : kTetFaces[b.face]) c.n[f] = matrix[b.local[ys[f]] * stride + b.local[xs[f]]];
     }
   } else {
     edges_.begin(3 * count);
     for (std::size_t j = 0; j < count; ++j) {
       const BoundaryFace& b = boundary_[j];
       const auto own = static_cast<std::uint32_t>(4 * slots_[j]);
-      for (int f = 0; f < 4; ++f)
-        if (f != b.face)
-          edges_.put(directed_key(b.v[kDirected.x[b.face][f]], b.v[kDirected.y[b.face][f]]),
-                     own + f);
+      for (const int f : kTetFaces[b.face])
+        edges_.put(directed_key(b.v[kDirected.x[b.face][f]], b.v[kDirected.y[b.face][f]]), own + f);
     }
     for (std::size_t j = 0; j < count; ++j) {
       const BoundaryFace& b = boundary_[j];
       Cell& c = cells_[slots_[j]];
-      for (int f = 0; f < 4; ++f) {
-        if (f == b.face) continue;
+      for (const int f : kTetFaces[b.face]) {
         const std::uint32_t other =
             edges_.get(directed_key(b.v[kDirected.y[b.face][f]], b.v[kDirected.x[b.face][f]]));
         if (other == EdgeTable::kNone)
@@ -351,8 +358,7 @@ void DelaunayTriangulation::link_new_cells() {
       }
     }
   }
-  for (Index w : numbered_) vertices_[w].local = -1;
-  numbered_.clear();
+  for (std::size_t i = 0; i < listed; ++i) vertices_[numbered_[i]].local = -1;
 }
 
 template <bool Filtered>

@@ -122,7 +122,8 @@ class DelaunayTriangulation {
 
   // Per-insertion buffers, reused.
   std::vector<Index> cavity_;
-  std::vector<BoundaryFace> boundary_;
+  std::vector<BoundaryFace> boundary_;  // the first boundary_count_ are in use
+  std::size_t boundary_count_ = 0;
   std::vector<Index> slots_;
   // Linking the new tets: boundary vertices get small local numbers (the
   // infinite vertex is 0) and directed edges index a local square matrix.
