@@ -339,6 +339,30 @@ TEST(Delaunay, NonFiniteCoordinatesAreNamed) {
   EXPECT_EQ(elements, (std::vector<std::vector<Index>>{{7}, {13}}));
 }
 
+TEST(Delaunay, TinyAndHugeCoordinatesAreScaledExactly) {
+  const auto ref = random_points(300, 11);
+  const auto expected = canonical(delaunay(view(ref)).tets);
+  for (int shift : {-160, -101, 101, 300}) {
+    auto pts = ref;
+    for (auto& p : pts)
+      for (double& c : p) c = std::ldexp(c, shift);
+    EXPECT_EQ(canonical(delaunay(view(pts)).tets), expected) << "shift " << shift;
+  }
+  // Degenerate input far out of range: a scaled lattice keeps its SoS triangulation.
+  auto lattice = grid(4);
+  const auto lattice_expected = canonical(delaunay(view(lattice)).tets);
+  for (auto& p : lattice)
+    for (double& c : p) c = std::ldexp(c, -200);
+  EXPECT_EQ(canonical(delaunay(view(lattice)).tets), lattice_expected);
+  // A span beyond 2^200 cannot be brought into the exact range.
+  auto wide = random_points(10, 12, 1, 2);
+  wide[3][1] = 1e-70;
+  std::vector<std::vector<Index>> elements;
+  EXPECT_EQ(error_code_of([&] { delaunay(view(wide)); }, &elements), ErrorCode::invalid_argument);
+  ASSERT_EQ(elements.size(), 2u);
+  EXPECT_EQ(elements[0], std::vector<Index>{3});
+}
+
 TEST(Delaunay, ExactPathWithoutFiltersGivesTheSameTriangulation) {
   // Used when coordinates are outside the filters' safe range.
   EXPECT_FALSE(internal::filters_are_safe(std::array<double, 3>{1, std::ldexp(1.0, -120), 0}.data(), 3));
