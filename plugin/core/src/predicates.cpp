@@ -105,7 +105,7 @@ Expansion<12 * N> lifted(const Expansion<N>& o, const double* p) {
 // large stack frame (~140 KB): only the fallback of the fallback.
 }  // namespace
 
-__attribute__((noinline)) int internal::insphere_det_homogeneous(const double* a,
+LASTRESORT_NOINLINE int internal::insphere_det_homogeneous(const double* a,
                                                                  const double* b,
                                                                  const double* c,
                                                                  const double* d,

@@ -1,10 +1,13 @@
 // Exact geometric predicates with a floating-point filter.
 //
-// Each predicate first evaluates its determinant in double precision with a
-// static/semi-static error bound; only when the sign is not certified does it
-// fall back to exact expansion arithmetic (Shewchuk-style two-sum/two-product
-// expansions, written for this project). The result is the exact sign of the
-// determinant for the given doubles. The translation unit is compiled with
+// Each predicate first evaluates its determinant of coordinate differences in
+// double precision and accepts the sign when |det| exceeds Shewchuk's a-priori
+// error bound (a constant times the permanent, i.e. the same expression over
+// absolute values); only when the sign is not certified does it fall back to
+// exact expansion arithmetic (two-sum/two-product expansions after Shewchuk
+// 1997, written for this project), on the exactly represented differences.
+// The result is the exact sign of the determinant for the given doubles.
+// (src/internal/predicates_inline.h has the same filters inline for hot loops.) The translation unit is compiled with
 // -ffp-contract=off: a fused multiply-add would change rounding and void the
 // error bounds.
 //
@@ -64,7 +67,10 @@ int insphere_sos(const double* a, const double* b, const double* c, const double
                  const double* e, Index id_a, Index id_b, Index id_c, Index id_d, Index id_e);
 
 // How often the exact fallback ran since the process started (for benchmarks
-// that check the filter almost never fails). Not thread-exact; diagnostic only.
+// that check the filter almost never fails). Counts orient3d and insphere
+// calls, including those made inside insphere_sos and the intersection tests.
+// Relaxed, lock-free increments: with several threads some counts may be
+// lost. Diagnostic only.
 struct PredicateCounters {
   long long orient3d_calls, orient3d_exact, insphere_calls, insphere_exact;
 };

@@ -7,6 +7,19 @@
 #include <atomic>
 #include <cmath>
 
+// The error bounds assume IEEE rounding of every operation as written.
+#if defined(__FAST_MATH__)
+#error "lastresort predicates must not be compiled with -ffast-math"
+#endif
+
+#if defined(__GNUC__) || defined(__clang__)
+#define LASTRESORT_LIKELY(x) __builtin_expect(!!(x), 1)
+#define LASTRESORT_NOINLINE __attribute__((noinline))
+#else
+#define LASTRESORT_LIKELY(x) (x)
+#define LASTRESORT_NOINLINE
+#endif
+
 namespace lastresort::internal {
 
 inline constexpr double kEps = 1.1102230246251565e-16;  // 2^-53, half an ulp of 1
@@ -104,7 +117,7 @@ inline int insphere_det_filter(const double* a, const double* b, const double* c
 inline int orient3d_inline(const double* a, const double* b, const double* c, const double* d) {
   g_orient3d_calls.bump();
   const int s = orient3d_filter(a, b, c, d);
-  if (__builtin_expect(s != 0, 1)) return s;
+  if (LASTRESORT_LIKELY(s != 0)) return s;
   g_orient3d_exact.bump();
   return orient3d_exact(a, b, c, d);
 }
@@ -113,7 +126,7 @@ inline int insphere_inline(const double* a, const double* b, const double* c, co
                            const double* e) {
   g_insphere_calls.bump();
   const int s = insphere_det_filter(a, b, c, d, e);
-  if (__builtin_expect(s != 0, 1)) return -s;
+  if (LASTRESORT_LIKELY(s != 0)) return -s;
   g_insphere_exact.bump();
   return -insphere_det_exact(a, b, c, d, e);
 }
