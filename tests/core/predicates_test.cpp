@@ -459,7 +459,61 @@ TEST(Predicates, ExactPathsDirectlyAgainstOracle) {
     ASSERT_EQ(internal::insphere_det_homogeneous(p[0].data(), p[1].data(), p[2].data(),
                                                  p[3].data(), p[4].data()),
               s);
+    ASSERT_EQ(internal::orient3d_expansion_exact(p[0].data(), p[1].data(), p[2].data(),
+                                                 p[3].data()),
+              o);
+    ASSERT_EQ(internal::insphere_det_expansion_exact(p[0].data(), p[1].data(), p[2].data(),
+                                                     p[3].data(), p[4].data()),
+              s);
+    int fixed;
+    if (internal::orient3d_fixed_point(p[0].data(), p[1].data(), p[2].data(), p[3].data(), fixed))
+      ASSERT_EQ(fixed, o);
+    if (internal::insphere_det_fixed_point(p[0].data(), p[1].data(), p[2].data(), p[3].data(),
+                                           p[4].data(), fixed))
+      ASSERT_EQ(fixed, s);
   }
+}
+
+// The fixed-point path at the edges of its grid: magnitudes spanning up to
+// 62 bits (the limit), negative and zero coordinates, large and small
+// scales; and that it declines wider spans.
+TEST(Predicates, FixedPointPathAgainstOracle) {
+  std::mt19937_64 rng(announce_seed(0x5eed000a));
+  std::uniform_int_distribution<std::int64_t> big(-(std::int64_t{1} << 61), std::int64_t{1} << 61);
+  std::uniform_int_distribution<int> small(-3, 3), expo(-120, 60), coin(0, 2);
+  int used = 0;
+  for (int it = 0; it < 3000; ++it) {
+    const int e = expo(rng);
+    P3 p[5];
+    for (auto& q : p)
+      for (auto& x : q) {
+        // Integers up to 2^61 (53-bit mantissas at any offset) or small ones.
+        const std::int64_t v = coin(rng) == 0 ? small(rng) : (big(rng) >> (it % 40));
+        x = std::ldexp(static_cast<double>(v), e);
+      }
+    if (it % 4 == 0) p[4] = p[1];
+    if (it % 5 == 0) p[3] = p[0];
+    const int o = oracle_orient3d(p[0], p[1], p[2], p[3]);
+    const int s = -oracle_insphere(p[0], p[1], p[2], p[3], p[4]);
+    int fixed;
+    if (internal::orient3d_fixed_point(p[0].data(), p[1].data(), p[2].data(), p[3].data(), fixed)) {
+      ++used;
+      ASSERT_EQ(fixed, o) << it;
+    }
+    if (internal::insphere_det_fixed_point(p[0].data(), p[1].data(), p[2].data(), p[3].data(),
+                                           p[4].data(), fixed))
+      ASSERT_EQ(fixed, s) << it;
+    ASSERT_EQ(orient3d(p[0].data(), p[1].data(), p[2].data(), p[3].data()), o);
+    ASSERT_EQ(insphere(p[0].data(), p[1].data(), p[2].data(), p[3].data(), p[4].data()), -s);
+  }
+  EXPECT_GT(used, 1000);
+  // A span of 63 bits is declined (the expansions decide instead).
+  const P3 a{0, 0, 0}, b{1, 0, 0}, c{0, std::ldexp(1.0, 62), 0}, d{0, 0, 1};
+  int sign;
+  EXPECT_FALSE(internal::orient3d_fixed_point(a.data(), b.data(), c.data(), d.data(), sign));
+  const P3 c2{0, std::ldexp(1.0, 61), 0};
+  ASSERT_TRUE(internal::orient3d_fixed_point(a.data(), b.data(), c2.data(), d.data(), sign));
+  EXPECT_EQ(sign, 1);
 }
 
 }  // namespace

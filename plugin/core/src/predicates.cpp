@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "internal/expansion.h"
+#include "internal/expansion_fixed_point.h"
 #include "internal/predicates_inline.h"
 
 namespace lastresort {
@@ -130,17 +131,79 @@ LASTRESORT_NOINLINE int internal::insphere_det_homogeneous(const double* a,
 
 // det[b-a, c-a, d-a] with each difference as an exact 1-2 component
 // expansion: at most 192 components, usually a handful.
+int internal::orient3d_expansion_exact(const double* a, const double* b, const double* c,
+                                       const double* d) {
+  return det3_diffs(DiffVector(b, a), DiffVector(c, a), DiffVector(d, a)).sign();
+}
+
+namespace {
+
+using internal::WideInt;
+
+// x_p y_q - x_q y_p of grid differences: |products| < 2^126, so exact in int128.
+__int128 minor_xy_grid(const std::int64_t* p, const std::int64_t* q) {
+  return static_cast<__int128>(p[0]) * q[1] - static_cast<__int128>(q[0]) * p[1];
+}
+
+// det[p;q;r] of grid differences, expanded along z: below 3 * 2^190.
+WideInt<4> det3_grid(const std::int64_t* p, const std::int64_t* q, const std::int64_t* r) {
+  WideInt<4> d = internal::mul_i64_i128(p[2], minor_xy_grid(q, r));
+  d = internal::add(d, internal::mul_i64_i128(q[2], minor_xy_grid(p, r)), -1);
+  return internal::add(d, internal::mul_i64_i128(r[2], minor_xy_grid(p, q)));
+}
+
+}  // namespace
+
+bool internal::orient3d_fixed_point(const double* a, const double* b, const double* c,
+                                    const double* d, int& sign) {
+  const double* pts[4] = {a, b, c, d};
+  std::int64_t x[4][3];
+  if (!to_common_grid(pts, 4, x)) return false;
+  std::int64_t u[3][3];  // |x| < 2^62: differences fit
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) u[i][k] = x[i + 1][k] - x[0][k];
+  sign = det3_grid(u[0], u[1], u[2]).sign();
+  return true;
+}
+
 int internal::orient3d_exact(const double* a, const double* b, const double* c,
                              const double* d) {
-  return det3_diffs(DiffVector(b, a), DiffVector(c, a), DiffVector(d, a)).sign();
+  int s;
+  if (orient3d_fixed_point(a, b, c, d, s)) return s;
+  return orient3d_expansion_exact(a, b, c, d);
+}
+
+// D as the 4x4 determinant of rows (p - e, |p - e|^2) on the common grid:
+// lifts < 3 * 2^126, 3x3 minors < 3 * 2^190, so D < 2^322 fits in 6 limbs.
+bool internal::insphere_det_fixed_point(const double* a, const double* b, const double* c,
+                                        const double* d, const double* e, int& sign) {
+  const double* pts[5] = {a, b, c, d, e};
+  std::int64_t x[5][3];
+  if (!to_common_grid(pts, 5, x)) return false;
+  std::int64_t u[4][3];
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 3; ++k) u[i][k] = x[i][k] - x[4][k];
+  WideInt<6> acc = WideInt<6>::from_i128(0);
+  for (int skip = 0; skip < 4; ++skip) {
+    int t[3], m = 0;
+    for (int i = 0; i < 4; ++i)
+      if (i != skip) t[m++] = i;
+    unsigned __int128 lift = 0;  // < 3 * 2^126
+    for (int k = 0; k < 3; ++k)
+      lift += static_cast<unsigned __int128>(static_cast<__int128>(u[skip][k]) * u[skip][k]);
+    const WideInt<6> term = internal::mul_u128_wide(lift, det3_grid(u[t[0]], u[t[1]], u[t[2]]));
+    acc = internal::add(acc, term, skip % 2 == 0 ? -1 : 1);
+  }
+  sign = acc.sign();
+  return true;
 }
 
 // D as the 4x4 determinant of rows (p - e, |p - e|^2) with exact differences:
 // D = -|a'|^2 [b'c'd'] + |b'|^2 [c'd'a'] - |c'|^2 [d'a'b'] + |d'|^2 [a'b'c'].
 // The products' worst-case sizes are large, so they are checked against the
 // actual lengths; on the (rare) overflow the homogeneous form decides.
-int internal::insphere_det_exact(const double* a, const double* b, const double* c,
-                                 const double* d, const double* e) {
+int internal::insphere_det_expansion_exact(const double* a, const double* b, const double* c,
+                                           const double* d, const double* e) {
   const DiffVector u[4] = {DiffVector(a, e), DiffVector(b, e), DiffVector(c, e),
                            DiffVector(d, e)};
   Expansion<16> m[4][4];  // xy minors m[i][j], i < j, shared by the 3x3 minors
@@ -163,6 +226,13 @@ int internal::insphere_det_exact(const double* a, const double* b, const double*
       return insphere_det_homogeneous(a, b, c, d, e);
   }
   return acc.sign();
+}
+
+int internal::insphere_det_exact(const double* a, const double* b, const double* c,
+                                 const double* d, const double* e) {
+  int s;
+  if (insphere_det_fixed_point(a, b, c, d, e, s)) return s;
+  return insphere_det_expansion_exact(a, b, c, d, e);
 }
 
 namespace {

@@ -45,8 +45,19 @@ extern PredicateCounter g_orient3d_calls, g_orient3d_exact, g_insphere_calls, g_
 int orient3d_exact(const double* a, const double* b, const double* c, const double* d);
 int insphere_det_exact(const double* a, const double* b, const double* c, const double* d,
                        const double* e);
-// The statically bounded form of insphere_det_exact that it falls back to when
-// its products would not fit (exposed so tests can check it directly).
+// The exact methods behind those two, exposed so tests can check each one:
+// fixed point (true and the sign when all coordinates fit one binary grid of
+// 62 bits), expansions on exact differences (always applicable), and the
+// statically bounded homogeneous form that the latter falls back to when its
+// products would not fit its buffers.
+bool orient3d_fixed_point(const double* a, const double* b, const double* c, const double* d,
+                          int& sign);
+int orient3d_expansion_exact(const double* a, const double* b, const double* c,
+                             const double* d);
+bool insphere_det_fixed_point(const double* a, const double* b, const double* c,
+                              const double* d, const double* e, int& sign);
+int insphere_det_expansion_exact(const double* a, const double* b, const double* c,
+                                 const double* d, const double* e);
 int insphere_det_homogeneous(const double* a, const double* b, const double* c,
                              const double* d, const double* e);
 
