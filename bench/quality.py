@@ -16,6 +16,7 @@ import time
 import numpy as np
 
 from inputs import standard_inputs
+from peers import tetgen_mesh
 
 
 def stats(points, tets):
@@ -28,7 +29,6 @@ def stats(points, tets):
 
 def main() -> None:
     import lastresort
-    import tetgen
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[4, 5])
@@ -46,11 +46,7 @@ def main() -> None:
             points, tets, triangles, materials, threshold=args.threshold)
         done = time.perf_counter()
         assert lastresort.validate(points, improved, triangles).valid
-        start_tg = time.perf_counter()
-        nodes, elems = tetgen.TetGen(points, triangles).tetrahedralize(switches="pYQ")[:2]
-        tg_seconds = time.perf_counter() - start_tg
-        if lastresort.tet_quality(nodes, elems).mean() < 0:
-            elems = elems[:, [0, 2, 1, 3]]  # TetGen's orientation convention is the opposite
+        nodes, elems, tg_seconds = tetgen_mesh(points, triangles)
         row = {"input": name, "recovered": stats(points, tets), "improved": stats(points, improved),
                "tetgen": stats(nodes, elems), "tetgen_steiner": int(len(nodes) - len(points)),
                "recovery_seconds": recovered - start, "improve_seconds": done - recovered,

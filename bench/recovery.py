@@ -15,6 +15,7 @@ import time
 import numpy as np
 
 from inputs import standard_inputs
+from peers import gmsh_recover, tetgen_recover
 
 
 def ours(points, triangles):
@@ -34,19 +35,13 @@ def ours(points, triangles):
             "mean_quality": float(q.mean())}
 
 
-def tetgen_run(points, triangles):
-    import lastresort
-    import tetgen
-
-    start = time.perf_counter()
-    nodes, elems = tetgen.TetGen(points, triangles).tetrahedralize(switches="pYQ")[:2]
-    seconds = time.perf_counter() - start
-    q = lastresort.tet_quality(nodes, elems)
-    q = np.where(np.median(q) < 0, -q, q)  # TetGen's element orientation may be the opposite of ours
-    steiner = len(nodes) - len(points)
-    missing = len(lastresort.missing_faces(elems, triangles)) if steiner == 0 else None
-    return {"seconds": seconds, "steiner": int(steiner), "tets": int(len(elems)),
-            "missing_after": missing, "min_quality": float(q.min()), "mean_quality": float(q.mean())}
+def _guarded(peer, points, triangles) -> dict:
+    """A peer that refuses the input (e.g. self-intersections) is recorded, not fatal."""
+    try:
+        return peer(points, triangles)
+    except Exception as exc:  # noqa: BLE001 - peers raise RuntimeError, ValueError, gmsh's Exception
+        nan = float("nan")
+        return {"seconds": nan, "steiner": -1, "min_quality": nan, "mean_quality": nan, "error": str(exc)}
 
 
 def main() -> None:
@@ -58,22 +53,19 @@ def main() -> None:
     rows = []
     header = (f"{'input':>16} {'tris':>7} {'missing':>7} | {'ours s':>7} {'recov s':>7} {'us/face':>7} "
               f"{'Steiner':>7} {'left':>4} {'valid':>5} {'qmin':>6} {'qmean':>6} | {'TetGen s':>8} "
-              f"{'Steiner':>7} {'qmin':>6} {'qmean':>6} | {'TetGen/ours':>11}")
+              f"{'Steiner':>7} {'qmin':>6} {'qmean':>6} | {'TetGen/ours':>11} | Gmsh")
     print(header)
     for name, points, triangles in standard_inputs(args.sizes):
         a = ours(points, triangles)
-        try:
-            b = tetgen_run(points, triangles)
-        except RuntimeError as exc:  # TetGen refuses e.g. self-intersecting input
-            b = {"seconds": float("nan"), "steiner": -1, "min_quality": float("nan"),
-                 "mean_quality": float("nan"), "error": str(exc)}
+        b = _guarded(tetgen_recover, points, triangles)
+        c = _guarded(gmsh_recover, points, triangles)
         per_face = 1e6 * a["recovery_seconds"] / max(a["missing_before"], 1)
         print(f"{name:>16} {len(triangles):>7} {a['missing_before']:>7} | {a['seconds']:>7.3f} "
               f"{a['recovery_seconds']:>7.3f} {per_face:>7.1f} {a['steiner']:>7} {a['missing_after']:>4} "
               f"{str(a['valid']):>5} {a['min_quality']:>6.3f} {a['mean_quality']:>6.3f} | "
               f"{b['seconds']:>8.3f} {b['steiner']:>7} {b['min_quality']:>6.3f} {b['mean_quality']:>6.3f} | "
-              f"{b['seconds'] / a['seconds']:>11.2f}")
-        rows.append({"input": name, "triangles": int(len(triangles)), "ours": a, "tetgen": b})
+              f"{b['seconds'] / a['seconds']:>11.2f} | Gmsh {c['seconds']:.3f} s, {c['steiner']} Steiner")
+        rows.append({"input": name, "triangles": int(len(triangles)), "ours": a, "tetgen": b, "gmsh": c})
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=2)
