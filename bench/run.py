@@ -1,0 +1,77 @@
+"""The benchmark harness: Delaunay vs scipy, recovery vs TetGen and Gmsh, the scaling
+series, all in one run; JSON and PNG plots into a folder.
+
+    python bench/run.py [--out bench_out] [--quick]
+
+--quick runs smaller sizes (a few minutes); the full run takes longer (320k triangles).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+
+
+def run(script: str, *args: str) -> None:
+    print(f"\n== {script} {' '.join(args)}", flush=True)
+    subprocess.run([sys.executable, str(HERE / script), *args], check=True)
+
+
+def plot(out: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+    d = json.loads((out / "delaunay.json").read_text())
+    ax = axes[0]
+    ax.loglog([r["points"] for r in d], [r["lastresort_points_per_second"] for r in d], "o-", label="lastresort")
+    ax.loglog([r["points"] for r in d], [r["scipy_points_per_second"] for r in d], "s-", label="scipy (qhull)")
+    ax.set_xlabel("points")
+    ax.set_ylabel("points per second")
+    ax.set_title("Delaunay 3D")
+    ax.legend()
+    s = json.loads((out / "scaling.json").read_text())
+    for interior, marker in ((False, "o-"), (True, "s-")):
+        rows = [r for r in s if r["interior_points"] == interior]
+        label = "with interior points" if interior else "surface points only"
+        axes[1].semilogx([r["triangles"] for r in rows], [r["us_per_missing_face"] for r in rows], marker, label=label)
+        axes[2].semilogx([r["tets"] for r in rows], [r["bytes_per_tet"] for r in rows], marker, label=label)
+    axes[1].set_xlabel("surface triangles")
+    axes[1].set_ylabel("recovery µs per missing face")
+    axes[1].set_title("recovery time per missing face")
+    axes[1].legend()
+    axes[2].axhline(250, color="grey", linestyle="--", label="target 250 B/tet")
+    axes[2].set_xlabel("tets")
+    axes[2].set_ylabel("peak bytes per tet")
+    axes[2].set_title("memory")
+    axes[2].legend()
+    fig.tight_layout()
+    fig.savefig(out / "bench.png", dpi=100)
+    print(f"wrote {out / 'bench.png'}")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default="bench_out")
+    parser.add_argument("--quick", action="store_true")
+    args = parser.parse_args()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    sizes = ["4", "5"] if args.quick else ["4", "5", "6", "7"]
+    run("delaunay.py", "--sizes", "10000", "100000", *([] if args.quick else ["1000000"]),
+        "--json", str(out / "delaunay.json"))
+    run("recovery.py", "--sizes", *sizes[:3], "--json", str(out / "recovery.json"))
+    run("cavity.py", "--per-kind", "60" if args.quick else "150", "--json", str(out / "cavity.json"))
+    run("quality.py", "--sizes", *sizes[:2], "--json", str(out / "quality.json"))
+    run("scaling.py", "--sizes", *sizes, "--json", str(out / "scaling.json"))
+    plot(out)
+
+
+if __name__ == "__main__":
+    main()

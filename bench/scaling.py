@@ -1,0 +1,80 @@
+"""Scaling series: folded surfaces of about 5k, 20k, 80k and 320k triangles, each with
+and without interior points: time, time per missing face and peak memory per tet.
+
+    python bench/scaling.py [--sizes 4 5 6 7] [--json out.json]
+
+Each case runs in a fresh process so that its peak resident memory (ru_maxrss) is
+its own; the baseline (interpreter, numpy, inputs loaded) is measured in the same
+process just before the core runs, and bytes per tet = (peak - baseline) / tets.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+
+CASE = r"""
+import json, resource, sys, time
+sys.path.insert(0, {here!r})
+import numpy as np
+import lastresort
+from lastresort.interior import auto_interior_points
+from inputs import folded_surface
+points, triangles = folded_surface({size})
+if {interior}:
+    points = np.concatenate([points, auto_interior_points(points, triangles, seed=1)])
+baseline = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+start = time.perf_counter()
+tets = lastresort.delaunay(points)
+delaunay_s = time.perf_counter() - start
+missing = len(lastresort.missing_faces(tets, triangles))
+start = time.perf_counter()
+new_tets, materials, report = lastresort.recover_boundary(points, tets, triangles)
+recovery_s = time.perf_counter() - start
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+print(json.dumps(dict(triangles=len(triangles), points=len(points), delaunay_tets=len(tets),
+    tets=len(new_tets), missing=missing, left=report["missing_faces_after"],
+    steiner=report["steiner_points"], valid=report["valid"], delaunay_seconds=delaunay_s,
+    recovery_seconds=recovery_s, us_per_missing_face=1e6 * recovery_s / max(missing, 1),
+    peak_bytes=peak - baseline, bytes_per_tet=(peak - baseline) / max(len(tets), 1))))
+"""
+
+
+def run_case(size: int, interior: bool) -> dict:
+    code = CASE.format(here=str(HERE), size=size, interior=interior)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    row = json.loads(out.stdout.strip().splitlines()[-1])
+    row["interior_points"] = interior
+    return row
+
+
+def series(sizes) -> list[dict]:
+    rows = []
+    print(f"{'triangles':>9} {'interior':>8} {'points':>8} {'tets':>9} {'missing':>7} {'left':>4} "
+          f"{'valid':>5} {'Delaunay s':>10} {'recovery s':>10} {'us/face':>8} {'B/tet':>6}")
+    for size in sizes:
+        for interior in (False, True):
+            r = run_case(size, interior)
+            rows.append(r)
+            print(f"{r['triangles']:>9} {str(interior):>8} {r['points']:>8} {r['tets']:>9} "
+                  f"{r['missing']:>7} {r['left']:>4} {str(r['valid']):>5} {r['delaunay_seconds']:>10.3f} "
+                  f"{r['recovery_seconds']:>10.3f} {r['us_per_missing_face']:>8.1f} {r['bytes_per_tet']:>6.0f}")
+    return rows
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sizes", type=int, nargs="+", default=[4, 5, 6, 7])
+    parser.add_argument("--json")
+    args = parser.parse_args()
+    rows = series(args.sizes)
+    if args.json:
+        Path(args.json).write_text(json.dumps(rows, indent=2))
+
+
+if __name__ == "__main__":
+    main()
