@@ -136,15 +136,26 @@ bool DelaunayTriangulation::finite_in_conflict(Index t, const double* p, Index i
     const int s = insphere_filter(a, b, d, e, p);
     if (s != 0) return s > 0;
   }
-  return insphere_sos(a, b, d, e, p, vertices_[c.v[0]].id, vertices_[c.v[1]].id,
-                      vertices_[c.v[2]].id, vertices_[c.v[3]].id, id_p) > 0;
+  return exact_in_conflict(t, p, id_p);
+}
+
+bool DelaunayTriangulation::exact_in_conflict(Index t, const double* p, Index id_p) const {
+  const Cell& c = cells_[t];
+  return insphere_sos(point(c.v[0]), point(c.v[1]), point(c.v[2]), point(c.v[3]), p,
+                      vertices_[c.v[0]].id, vertices_[c.v[1]].id, vertices_[c.v[2]].id,
+                      vertices_[c.v[3]].id, id_p) > 0;
 }
 
 template <bool Filtered>
 bool DelaunayTriangulation::in_conflict(Index t, const double* p, Index id_p) const {
+  if (__builtin_expect(!is_ghost(cells_[t]), 1)) return finite_in_conflict<Filtered>(t, p, id_p);
+  return ghost_in_conflict<Filtered>(t, p, id_p);
+}
+
+template <bool Filtered>
+bool DelaunayTriangulation::ghost_in_conflict(Index t, const double* p, Index id_p) const {
+  // The sign of the tet with the infinite vertex replaced by p.
   const Cell& c = cells_[t];
-  if (!is_ghost(c)) return finite_in_conflict<Filtered>(t, p, id_p);
-  // Ghost: the sign of the tet with the infinite vertex replaced by p.
   const int inf = infinite_position(c);
   const double* q[4];
   for (int k = 0; k < 4; ++k) q[k] = k == inf ? p : point(c.v[k]);

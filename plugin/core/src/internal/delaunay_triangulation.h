@@ -87,9 +87,14 @@ class DelaunayTriangulation {
   Index locate(const double* p);
   Index locate_brute_force(const double* p);
   template <bool Filtered>
-  bool in_conflict(Index t, const double* p, Index id_p) const;
+  __attribute__((always_inline)) bool in_conflict(Index t, const double* p, Index id_p) const;
   template <bool Filtered>
-  bool finite_in_conflict(Index t, const double* p, Index id_p) const;
+  __attribute__((noinline)) bool ghost_in_conflict(Index t, const double* p, Index id_p) const;
+  template <bool Filtered>
+  __attribute__((always_inline)) bool finite_in_conflict(Index t, const double* p,
+                                                        Index id_p) const;
+  // The exact (perturbed) insphere test, out of line: rarely needed.
+  __attribute__((noinline)) bool exact_in_conflict(Index t, const double* p, Index id_p) const;
   template <bool Filtered>
   void insert(Index v);
   void link_new_cells();
