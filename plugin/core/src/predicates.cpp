@@ -138,7 +138,7 @@ int internal::orient3d_expansion_exact(const double* a, const double* b, const d
 
 namespace {
 
-using internal::WideInt;
+using internal::Int192;
 
 // x_p y_q - x_q y_p of grid differences: |products| < 2^126, so exact in int128.
 __int128 minor_xy_grid(const std::int64_t* p, const std::int64_t* q) {
@@ -146,9 +146,9 @@ __int128 minor_xy_grid(const std::int64_t* p, const std::int64_t* q) {
 }
 
 // det[p;q;r] of grid differences, expanded along z: below 3 * 2^190.
-WideInt<4> det3_grid(const std::int64_t* p, const std::int64_t* q, const std::int64_t* r) {
-  WideInt<4> d = internal::mul_i64_i128(p[2], minor_xy_grid(q, r));
-  d = internal::add(d, internal::mul_i64_i128(q[2], minor_xy_grid(p, r)), -1);
+Int192 det3_grid(const std::int64_t* p, const std::int64_t* q, const std::int64_t* r) {
+  const Int192 d = internal::sub(internal::mul_i64_i128(p[2], minor_xy_grid(q, r)),
+                                 internal::mul_i64_i128(q[2], minor_xy_grid(p, r)));
   return internal::add(d, internal::mul_i64_i128(r[2], minor_xy_grid(p, q)));
 }
 
@@ -162,7 +162,7 @@ bool internal::orient3d_fixed_point(const double* a, const double* b, const doub
   std::int64_t u[3][3];  // |x| < 2^62: differences fit
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 3; ++k) u[i][k] = x[i + 1][k] - x[0][k];
-  sign = det3_grid(u[0], u[1], u[2]).sign();
+  sign = internal::sign(det3_grid(u[0], u[1], u[2]));
   return true;
 }
 
@@ -183,16 +183,20 @@ bool internal::insphere_det_fixed_point(const double* a, const double* b, const 
   std::int64_t u[4][3];
   for (int i = 0; i < 4; ++i)
     for (int k = 0; k < 3; ++k) u[i][k] = x[i][k] - x[4][k];
-  WideInt<6> acc = WideInt<6>::from_i128(0);
+  internal::Int384 acc;
   for (int skip = 0; skip < 4; ++skip) {
     int t[3], m = 0;
     for (int i = 0; i < 4; ++i)
       if (i != skip) t[m++] = i;
-    unsigned __int128 lift = 0;  // < 3 * 2^126
+    internal::u128 lift = 0;  // < 3 * 2^126
     for (int k = 0; k < 3; ++k)
-      lift += static_cast<unsigned __int128>(static_cast<__int128>(u[skip][k]) * u[skip][k]);
-    const WideInt<6> term = internal::mul_u128_wide(lift, det3_grid(u[t[0]], u[t[1]], u[t[2]]));
-    acc = internal::add(acc, term, skip % 2 == 0 ? -1 : 1);
+      lift += static_cast<internal::u128>(static_cast<internal::i128>(u[skip][k]) * u[skip][k]);
+    const Int192 minor = det3_grid(u[t[0]], u[t[1]], u[t[2]]);
+    std::uint64_t minor_magnitude[3];
+    internal::magnitude(minor, minor_magnitude);
+    // D = -lift_a [bcd] + lift_b [cda] - lift_c [dab] + lift_d [abc]
+    const bool minor_negative = internal::sign(minor) < 0;
+    acc.add_product(lift, minor_magnitude, minor_negative != (skip % 2 == 0));
   }
   sign = acc.sign();
   return true;

@@ -2,7 +2,7 @@
 // are all integer multiples of one power of two 2^E with a small enough
 // span (|x| / 2^E < 2^62), they are exact int64 values on that grid, the
 // coordinate differences are exact int64, and the determinants are exact in
-// a few 64-bit limbs. That is much cheaper than expansion arithmetic and
+// a few 64-bit limbs (GCC/Clang 128-bit integers). That is much cheaper than expansion arithmetic and
 // covers the inputs that reach the exact path most often (grids, meshes with
 // regular structure: exactly coplanar/cospherical points). Other inputs
 // return "not applicable" and use the expansions.
@@ -13,104 +13,89 @@
 
 namespace lastresort::internal {
 
-// Signed integer of N 64-bit limbs, two's complement, least significant first.
-template <int N>
-struct WideInt {
-  std::uint64_t limb[N];
+using i128 = __int128;
+using u128 = unsigned __int128;
 
-  static WideInt from_i128(__int128 v) {
-    WideInt r;
-    r.limb[0] = static_cast<std::uint64_t>(v);
-    if (N > 1) r.limb[1] = static_cast<std::uint64_t>(static_cast<unsigned __int128>(v) >> 64);
-    const std::uint64_t fill = v < 0 ? ~std::uint64_t{0} : 0;
-    for (int i = 2; i < N; ++i) r.limb[i] = fill;
-    return r;
-  }
-  bool negative() const { return (limb[N - 1] >> 63) != 0; }
-  int sign() const {
-    if (negative()) return -1;
-    for (int i = 0; i < N; ++i)
-      if (limb[i] != 0) return 1;
-    return 0;
-  }
-  WideInt negated() const {
-    WideInt r;
-    unsigned __int128 carry = 1;
-    for (int i = 0; i < N; ++i) {
-      carry += static_cast<std::uint64_t>(~limb[i]);
-      r.limb[i] = static_cast<std::uint64_t>(carry);
-      carry >>= 64;
-    }
-    return r;
-  }
+// A signed 192-bit integer hi * 2^64 + lo (hi signed, lo unsigned): the
+// 3x3 determinants of int64 differences (below 3 * 2^190) fit.
+struct Int192 {
+  i128 hi;
+  std::uint64_t lo;
 };
 
-// a + sign*b (sign = +1 or -1); the caller guarantees no overflow.
-template <int N>
-WideInt<N> add(const WideInt<N>& a, const WideInt<N>& b, int sign = 1) {
-  const WideInt<N> c = sign > 0 ? b : b.negated();
-  WideInt<N> r;
-  unsigned __int128 carry = 0;
-  for (int i = 0; i < N; ++i) {
-    carry += static_cast<unsigned __int128>(a.limb[i]) + c.limb[i];
-    r.limb[i] = static_cast<std::uint64_t>(carry);
-    carry >>= 64;
-  }
-  return r;
+// z * m exactly, for |z| < 2^63 and |m| < 2^127.
+inline Int192 mul_i64_i128(std::int64_t z, i128 m) {
+  const std::uint64_t m_lo = static_cast<std::uint64_t>(m);
+  const auto m_hi = static_cast<std::int64_t>(m >> 64);  // m = m_hi * 2^64 + m_lo
+  const i128 p_lo = static_cast<i128>(z) * static_cast<i128>(m_lo);  // |p_lo| < 2^127
+  const i128 p_hi = static_cast<i128>(z) * m_hi;                     // |p_hi| < 2^126
+  return {p_hi + (p_lo >> 64), static_cast<std::uint64_t>(p_lo)};  // >> floors: exact split
 }
 
-// Magnitude (as unsigned limbs, least significant first) times an unsigned
-// 128-bit factor, into `out` (na + 2 limbs).
-inline void mul_magnitude(const std::uint64_t* a, int na, unsigned __int128 f,
-                          std::uint64_t* out) {
-  const std::uint64_t f_lo = static_cast<std::uint64_t>(f), f_hi = static_cast<std::uint64_t>(f >> 64);
-  for (int i = 0; i < na + 2; ++i) out[i] = 0;
-  for (int part = 0; part < 2; ++part) {
-    const std::uint64_t g = part == 0 ? f_lo : f_hi;
-    if (g == 0) continue;
-    unsigned __int128 carry = 0;
-    for (int i = 0; i < na; ++i) {
-      carry += static_cast<unsigned __int128>(a[i]) * g + out[i + part];
-      out[i + part] = static_cast<std::uint64_t>(carry);
-      carry >>= 64;
+inline Int192 add(const Int192& a, const Int192& b) {
+  const std::uint64_t lo = a.lo + b.lo;
+  return {a.hi + b.hi + (lo < a.lo ? 1 : 0), lo};
+}
+
+inline Int192 sub(const Int192& a, const Int192& b) {
+  const std::uint64_t lo = a.lo - b.lo;
+  return {a.hi - b.hi - (a.lo < b.lo ? 1 : 0), lo};
+}
+
+inline int sign(const Int192& a) { return a.hi < 0 ? -1 : (a.hi > 0 || a.lo != 0 ? 1 : 0); }
+
+// Unsigned magnitude of a (at most 191 bits) as 3 limbs.
+inline void magnitude(const Int192& a, std::uint64_t* limbs) {
+  Int192 m = a;
+  if (a.hi < 0) m = sub(Int192{0, 0}, a);
+  limbs[0] = m.lo;
+  limbs[1] = static_cast<std::uint64_t>(m.hi);
+  limbs[2] = static_cast<std::uint64_t>(static_cast<u128>(m.hi) >> 64);
+}
+
+// A signed 384-bit accumulator, two's complement in 6 limbs, for sums of a
+// few products below 2^320.
+struct Int384 {
+  std::uint64_t limb[6] = {0, 0, 0, 0, 0, 0};
+
+  // this += sign * (f * g) for an unsigned f < 2^128 and a 3-limb magnitude g.
+  void add_product(u128 f, const std::uint64_t* g, bool negative) {
+    std::uint64_t p[5] = {0, 0, 0, 0, 0};  // f * g < 2^320
+    const std::uint64_t f_part[2] = {static_cast<std::uint64_t>(f),
+                                     static_cast<std::uint64_t>(f >> 64)};
+    for (int i = 0; i < 2; ++i) {
+      u128 carry = 0;
+      for (int j = 0; j < 3; ++j) {
+        carry += static_cast<u128>(f_part[i]) * g[j] + p[i + j];
+        p[i + j] = static_cast<std::uint64_t>(carry);
+        carry >>= 64;
+      }
+      p[i + 3] = static_cast<std::uint64_t>(carry);  // p[i + 3] is untouched so far
     }
-    for (int i = na + part; carry != 0 && i < na + 2; ++i) {
-      carry += out[i];
-      out[i] = static_cast<std::uint64_t>(carry);
-      carry >>= 64;
+    u128 acc = 0;
+    if (!negative) {
+      for (int k = 0; k < 6; ++k) {
+        acc += static_cast<u128>(limb[k]) + (k < 5 ? p[k] : 0);
+        limb[k] = static_cast<std::uint64_t>(acc);
+        acc >>= 64;
+      }
+    } else {
+      std::uint64_t borrow = 0;
+      for (int k = 0; k < 6; ++k) {
+        const std::uint64_t sub_k = k < 5 ? p[k] : 0;
+        const std::uint64_t d = limb[k] - sub_k - borrow;
+        borrow = (limb[k] < sub_k || (limb[k] == sub_k && borrow)) ? 1 : 0;
+        limb[k] = d;
+      }
     }
   }
-}
-
-// a * b exactly (|a| < 2^63, |b| < 2^127: the product is below 2^190).
-inline WideInt<4> mul_i64_i128(std::int64_t a, __int128 b) {
-  const bool flip = (a < 0) != (b < 0);
-  const std::uint64_t a_mag = a < 0 ? 0 - static_cast<std::uint64_t>(a) : static_cast<std::uint64_t>(a);
-  const unsigned __int128 b_mag =
-      b < 0 ? 0 - static_cast<unsigned __int128>(b) : static_cast<unsigned __int128>(b);
-  WideInt<4> r;
-  mul_magnitude(&a_mag, 1, b_mag, r.limb);  // 3 limbs
-  r.limb[3] = 0;
-  return flip ? r.negated() : r;
-}
-
-// f * b exactly for unsigned f < 2^128 and |b| < 2^192 (product below 2^320).
-inline WideInt<6> mul_u128_wide(unsigned __int128 f, const WideInt<4>& b) {
-  const bool flip = b.negative();
-  const WideInt<4> b_mag = flip ? b.negated() : b;
-  WideInt<6> r;
-  mul_magnitude(b_mag.limb, 3, f, r.limb);  // |b| < 2^192: 3 limbs; product 5 limbs
-  r.limb[5] = 0;
-  return flip ? r.negated() : r;
-}
-
-// Sign-extends a 4-limb value to 6 limbs.
-inline WideInt<6> widen(const WideInt<4>& v) {
-  WideInt<6> r;
-  for (int i = 0; i < 4; ++i) r.limb[i] = v.limb[i];
-  r.limb[4] = r.limb[5] = v.negative() ? ~std::uint64_t{0} : 0;
-  return r;
-}
+  int sign() const {
+    if (limb[5] >> 63) return -1;
+    for (int k = 0; k < 6; ++k)
+      if (limb[k] != 0) return 1;
+    return 0;
+  }
+};
 
 // Puts the coordinates of n <= 5 points on a common grid: out[i][k] * 2^E ==
 // pts[i][k] exactly, with every |out[i][k]| < 2^62 (so differences fit in
