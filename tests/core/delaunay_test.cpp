@@ -363,6 +363,48 @@ TEST(Delaunay, TinyAndHugeCoordinatesAreScaledExactly) {
   EXPECT_EQ(elements[0], std::vector<Index>{3});
 }
 
+// True when the distinct points span no tet (checked exactly, brute force).
+bool all_coplanar(const std::vector<Point>& pts) {
+  const Index n = static_cast<Index>(pts.size());
+  for (Index a = 0; a < n; ++a)
+    for (Index b = a + 1; b < n; ++b)
+      for (Index c = b + 1; c < n; ++c)
+        for (Index d = c + 1; d < n; ++d)
+          if (orient3d(pts[a].data(), pts[b].data(), pts[c].data(), pts[d].data()) != 0)
+            return false;
+  return true;
+}
+
+TEST(Delaunay, RandomDegenerateConfigurationsStress) {
+  // Small integer boxes: many duplicates, coplanar and cospherical subsets,
+  // points on hull faces and edges; every result is checked exactly.
+  std::mt19937 rng(13);
+  int built = 0, rejected = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const int side = 2 + trial % 4;
+    std::uniform_int_distribution<int> coord(0, side - 1);
+    std::uniform_int_distribution<int> count(4, 40);
+    std::vector<Point> pts(count(rng));
+    for (auto& p : pts) p = {double(coord(rng)), double(coord(rng)), double(coord(rng))};
+    if (trial % 3 == 1)  // a sheared copy: no axis-aligned structure
+      for (auto& p : pts) p = {p[0] + 0.5 * p[1], p[1] - 0.25 * p[2], p[2] + 0.125 * p[0]};
+    if (trial % 10 == 0)  // all on the plane z = x - 2y + 1
+      for (auto& p : pts) p[2] = p[0] - 2 * p[1] + 1;
+    try {
+      const DelaunayResult r = delaunay(view(pts), {static_cast<unsigned>(trial)});
+      expect_valid_delaunay(pts, r);
+      ++built;
+    } catch (const Error& e) {
+      ASSERT_EQ(e.code(), ErrorCode::degenerate_input) << e.what();
+      EXPECT_TRUE(all_coplanar(pts)) << "trial " << trial;
+      ++rejected;
+    }
+    if (HasFatalFailure() || HasFailure()) FAIL() << "trial " << trial;
+  }
+  EXPECT_GT(built, 100);
+  EXPECT_GT(rejected, 0);
+}
+
 TEST(Delaunay, ExactPathWithoutFiltersGivesTheSameTriangulation) {
   // Used when coordinates are outside the filters' safe range.
   EXPECT_FALSE(internal::filters_are_safe(std::array<double, 3>{1, std::ldexp(1.0, -120), 0}.data(), 3));
