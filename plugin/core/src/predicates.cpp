@@ -2,11 +2,16 @@
 // differences in double precision, accepted when its magnitude exceeds the
 // a-priori forward error bound of Shewchuk's paper (constant * permanent of
 // the absolute values, each term computed from the same rounded values).
-// Exact path: when all coordinate differences are exact doubles, the same
-// determinant of differences in expansion arithmetic; otherwise the
-// determinant of the homogeneous matrix of the *original* coordinates (no
-// rounded differences), expanded by minors. Either gives the exact sign.
-// The filters live in internal/predicates_inline.h so hot loops can inline them.
+// Exact paths, in order:
+// 1. fixed point, when all coordinates lie on one binary grid of 62 bits
+//    (integer or regular data, where exact degeneracies are common);
+// 2. expansions on the exactly represented differences (1-2 doubles each),
+//    compressed between products so lengths stay short;
+// 3. for insphere, if those products outgrow their checked buffers, the
+//    homogeneous 5x5 determinant of the original coordinates with static
+//    worst-case sizes.
+// Each gives the exact sign. The filters live in internal/predicates_inline.h
+// so hot loops can inline them.
 #include "lastresort/predicates.h"
 
 #include <atomic>

@@ -5,7 +5,9 @@
 // error bound (a constant times the permanent, i.e. the same expression over
 // absolute values); only when the sign is not certified does it fall back to
 // exact expansion arithmetic (two-sum/two-product expansions after Shewchuk
-// 1997, written for this project), on the exactly represented differences.
+// 1997, written for this project), on the exactly represented differences,
+// or to plain 64-bit-limb integers when all coordinates lie on one binary
+// grid of 62 bits (grids and other regular inputs).
 // The result is the exact sign of the determinant for the given doubles.
 // (src/internal/predicates_inline.h has the same filters inline for hot loops.) The translation unit is compiled with
 // -ffp-contract=off: a fused multiply-add would change rounding and void the
