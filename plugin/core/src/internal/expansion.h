@@ -80,12 +80,6 @@ struct Expansion {
 
   // Sign of the exact value: the largest component dominates the rest.
   int sign() const { return n == 0 ? 0 : (v[n - 1] > 0.0 ? 1 : -1); }
-  // Floating-point approximation (diagnostic / ordering only).
-  double estimate() const {
-    double s = 0.0;
-    for (int i = 0; i < n; ++i) s += v[i];
-    return s;
-  }
 };
 
 // The exact product a*b as a 2-component expansion.

@@ -105,21 +105,25 @@ struct Int384 {
 // or magnitudes so small the scale is not representable). Branch-free.
 inline bool to_common_grid(const double* const* pts, int n, std::int64_t (*out)[3]) {
   double max_abs = 0.0;
+  bool finite = true;
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) {
-      const double a = pts[i][k] < 0 ? -pts[i][k] : pts[i][k];
+      const double x = pts[i][k];
+      const double a = x < 0 ? -x : x;
+      finite &= a <= 1.7976931348623157e308;  // false for inf and NaN
       max_abs = a > max_abs ? a : max_abs;
     }
-  std::uint64_t bits;
-  std::memcpy(&bits, &max_abs, sizeof bits);
-  const int biased = static_cast<int>(bits >> 52);  // max_abs < 2^(biased - 1022)
+  if (!finite) return false;
   if (max_abs == 0.0) {
     for (int i = 0; i < n; ++i)
       for (int k = 0; k < 3; ++k) out[i][k] = 0;
     return true;
   }
-  const int scale_exponent = 1084 - biased;  // |x| * 2^scale_exponent < 2^62
-  if (biased == 0x7ff || scale_exponent < -1022 || scale_exponent > 1023) return false;
+  std::uint64_t bits;
+  std::memcpy(&bits, &max_abs, sizeof bits);
+  const int biased = static_cast<int>(bits >> 52);  // max_abs < 2^(biased - 1022)
+  const int scale_exponent = 1084 - biased;         // |x| * 2^scale_exponent < 2^62
+  if (scale_exponent < -1022 || scale_exponent > 1023) return false;
   const std::uint64_t scale_bits = static_cast<std::uint64_t>(scale_exponent + 1023) << 52;
   double scale;
   std::memcpy(&scale, &scale_bits, sizeof scale);
@@ -128,7 +132,7 @@ inline bool to_common_grid(const double* const* pts, int n, std::int64_t (*out)[
     for (int k = 0; k < 3; ++k) {
       const double x = pts[i][k];
       const double scaled = x * scale;  // exact unless it underflows (then not an integer)
-      const auto t = static_cast<std::int64_t>(scaled);
+      const auto t = static_cast<std::int64_t>(scaled);  // |scaled| < 2^62: defined
       ok &= static_cast<double>(t) == scaled;
       ok &= (scaled == 0.0) == (x == 0.0);  // underflow to 0 would lose a value
       out[i][k] = t;
