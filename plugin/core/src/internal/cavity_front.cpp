@@ -48,6 +48,7 @@ int Front::add_face(const std::array<Index, 3>& v) {
   f.v = v;
   f.key = oriented_key(v[0], v[1], v[2]);
   f.box = geometry_.box_of(v.data(), 3);
+  f.side = geometry_.sides(v[0], v[1], v[2]);
   f.active = true;
   f.candidates.clear();
   if (!active_.emplace(f.key, slot).second)
@@ -72,8 +73,9 @@ bool Front::has_candidate_above(const FrontFace& f, double bound) const {
   return false;
 }
 
-bool Front::tet_conflicts_with_face(const Tet& tet, const FrontFace& h) {
-  if (geometry_.face_blocks_tet(h.v.data(), tet.data())) return true;
+bool Front::tet_conflicts_with_face(const Tet& tet, const FrontFace& h,
+                                    const CavityGeometry::TetSides* tet_sides) {
+  if (geometry_.face_blocks_tet(h.v.data(), h.side, tet.data(), tet_sides)) return true;
   // The three faces of the tet other than its base (outward orientation).
   for (int i = 0; i < 3; ++i) {
     const auto& lf = kTetFaces[i];
@@ -91,7 +93,7 @@ void Front::build_candidates(int slot, double bound) {
   FrontFace& f = faces_[slot];
   const Index a = f.v[0], b = f.v[1], c = f.v[2];
   for (Index apex = 0; apex < problem_.size(); ++apex) {
-    if (apex == a || apex == b || apex == c) continue;
+    if (f.side[apex] <= 0) continue;  // also skips the face's own vertices
     const double q = geometry_.usable_quality(a, b, c, apex);
     if (q <= bound) continue;
     const Tet tet{a, b, c, apex};
@@ -101,11 +103,12 @@ void Front::build_candidates(int slot, double bound) {
       tbox.lo[k] = std::min(tbox.lo[k], p[k]);
       tbox.hi[k] = std::max(tbox.hi[k], p[k]);
     }
+    const CavityGeometry::TetSides tet_sides = geometry_.tet_sides(tet.data());
     bool valid = true;
     for (int s = 0; s < face_count_ && valid; ++s) {
       const FrontFace& h = faces_[s];
       if (!h.active || s == slot || h.box.disjoint(tbox)) continue;
-      valid = !tet_conflicts_with_face(tet, h);
+      valid = !tet_conflicts_with_face(tet, h, &tet_sides);
     }
     if (valid) f.candidates.push_back({apex, true, q});
   }

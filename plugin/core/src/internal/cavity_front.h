@@ -23,6 +23,7 @@ struct FrontFace {
   std::array<Index, 3> v;  // unfilled region on the positive side
   std::uint64_t key;       // oriented key (rotation with the smallest id first)
   Box box;
+  const std::int8_t* side;  // orient3d of (v, p) for every cavity point p
   bool active;
   // Every apex forming a valid tet with this face when the face was created,
   // best quality first (ties by apex id); entries die as tets are placed.
@@ -77,7 +78,8 @@ class Front {
   bool has_candidate_above(const FrontFace& f, double bound) const;
   // The tet on `tet` (base face first) may not be placed next to the new faces.
   bool conflicts_with_new_faces(const Tet& tet, const Level& level);
-  bool tet_conflicts_with_face(const Tet& tet, const FrontFace& h);
+  bool tet_conflicts_with_face(const Tet& tet, const FrontFace& h,
+                               const CavityGeometry::TetSides* tet_sides = nullptr);
 
   const CavityProblem& problem_;
   CavityGeometry& geometry_;

@@ -49,6 +49,7 @@ Box CavityGeometry::box_of(const Index* v, int count) const {
 
 bool CavityGeometry::empty_of_other_points(const Tet& t) {
   const Box b = box_of(t.data(), 4);
+  const TetSides sides = tet_sides(t.data());
   for (Index i = 0; i < problem_.size(); ++i) {
     if (i == t[0] || i == t[1] || i == t[2] || i == t[3]) continue;
     const double* p = point(i);
@@ -56,14 +57,20 @@ bool CavityGeometry::empty_of_other_points(const Tet& t) {
         p[2] > b.hi[2])
       continue;
     // In the closed positive tet: on the inner closed side of every outward face.
-    bool inside = true;
-    for (int f = 0; f < 4 && inside; ++f) {
-      const auto& lf = kTetFaces[f];
-      inside = orient_(t[lf[0]], t[lf[1]], t[lf[2]], i) <= 0;
-    }
-    if (inside) return false;
+    if (sides.outward[0][i] <= 0 && sides.outward[1][i] <= 0 && sides.outward[2][i] <= 0 &&
+        sides.outward[3][i] <= 0)
+      return false;
   }
   return true;
+}
+
+CavityGeometry::TetSides CavityGeometry::tet_sides(const Index* tet) {
+  TetSides s;
+  for (int f = 0; f < 4; ++f) {
+    const auto& lf = kTetFaces[f];
+    s.outward[f] = sides(tet[lf[0]], tet[lf[1]], tet[lf[2]]);
+  }
+  return s;
 }
 
 CavityGeometry::TetInfo CavityGeometry::compute(const Tet& s) {
@@ -125,36 +132,54 @@ bool CavityGeometry::library_overlap(const Index* t, const Index* u) {
   return overlap;
 }
 
-bool CavityGeometry::face_blocks_tet(const Index* tri, const Index* tet) {
+const std::int8_t* CavityGeometry::sides(Index a, Index b, Index c) {
+  // Rotations are the same oriented plane: key by the smallest-first rotation.
+  while (a > b || a > c) {
+    const Index t = a;
+    a = b, b = c, c = t;
+  }
+  const std::uint64_t key = static_cast<std::uint64_t>(a) << 42 |
+                            static_cast<std::uint64_t>(b) << 21 | static_cast<std::uint64_t>(c);
+  auto it = sides_.find(key);
+  if (it == sides_.end()) {
+    // One filtered orient3d per point; the triangle's own vertices are 0
+    // without arithmetic (an exact zero would cost the exact fallback).
+    std::vector<std::int8_t> s(static_cast<std::size_t>(problem_.size()));
+    const double *pa = point(a), *pb = point(b), *pc = point(c);
+    for (Index p = 0; p < problem_.size(); ++p)
+      s[p] = p == a || p == b || p == c
+                 ? 0
+                 : static_cast<std::int8_t>(orient3d(pa, pb, pc, point(p)));
+    it = sides_.emplace(key, std::move(s)).first;
+  }
+  return it->second.data();
+}
+
+bool CavityGeometry::face_blocks_tet(const Index* tri, const std::int8_t* tri_sides,
+                                     const Index* tet, const TetSides* known_tet_sides) {
   auto in_tet = [&](Index v) { return v == tet[0] || v == tet[1] || v == tet[2] || v == tet[3]; };
-  const int shared = in_tet(tri[0]) + in_tet(tri[1]) + in_tet(tri[2]);
-  if (shared == 3) return false;  // a face of the tet; the caller decides about its sides
-  const Box tri_box = box_of(tri, 3);
-  if (tri_box.disjoint(box_of(tet, 4))) return false;
-  // o[f][j]: the triangle's vertex j against the outward face f of the tet.
-  bool separated = false;
-  for (int f = 0; f < 4; ++f) {
-    const auto& lf = kTetFaces[f];
-    const Index face[3] = {tet[lf[0]], tet[lf[1]], tet[lf[2]]};
-    int positive = 0, zero = 0;
-    for (int j = 0; j < 3; ++j) {
-      const int o = orient_(face[0], face[1], face[2], tri[j]);
-      positive += o > 0, zero += o == 0;
-    }
-    if (positive + zero < 3) continue;
-    separated = true;  // the triangle is on the closed outer side of this face's plane
-    // Coplanar with a new face of the tet (not the base, which is a front face).
-    if (zero == 3 && f < 3 && !box_of(face, 3).disjoint(tri_box) && library_overlap(face, tri))
-      return true;
-  }
-  if (separated) return false;
-  // Separated by the triangle's plane: the tet on one closed side.
-  int above = 0, below = 0;
+  if (in_tet(tri[0]) && in_tet(tri[1]) && in_tet(tri[2]))
+    return false;  // a face of the tet; the caller decides about its sides
+  int positive = 0, negative = 0, off_plane = -1;
   for (int i = 0; i < 4; ++i) {
-    const int o = orient_(tri[0], tri[1], tri[2], tet[i]);
-    above += o > 0, below += o < 0;
+    const int o = tri_sides[tet[i]];
+    positive += o > 0, negative += o < 0;
+    if (o != 0) off_plane = off_plane == -1 ? i : 4;
   }
-  if (above == 0 || below == 0) return false;
+  if (positive == 0 || negative == 0) {
+    // The tet is on one closed side of the triangle's plane, so it cannot meet
+    // the open tet; but a new face of the tet (not the base, opposite local
+    // vertex 3) lying in that plane may overlap the triangle.
+    if (off_plane < 0 || off_plane >= 3) return false;
+    const auto& lf = kTetFaces[off_plane];
+    const Index face[3] = {tet[lf[0]], tet[lf[1]], tet[lf[2]]};
+    return !box_of(face, 3).disjoint(box_of(tri, 3)) && library_overlap(face, tri);
+  }
+  if (box_of(tri, 3).disjoint(box_of(tet, 4))) return false;
+  // Separated by the plane of a tet face: the triangle on its closed outer side.
+  const TetSides ts = known_tet_sides ? *known_tet_sides : tet_sides(tet);
+  for (const std::int8_t* s : ts.outward)
+    if (s[tri[0]] >= 0 && s[tri[1]] >= 0 && s[tri[2]] >= 0) return false;
   return library_meets(tri, tet);
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
+#include <vector>
 
 #include "internal/cavity_input.h"
 #include "internal/cavity_orient_cache.h"
@@ -47,7 +48,20 @@ class CavityGeometry {
   // first, apex last): the closed triangle meets the open tet, or one of the
   // tet's three other faces overlaps the coplanar triangle without having the
   // same vertices. Exact; memoized where the library is called.
-  bool face_blocks_tet(const Index* tri, const Index* tet);
+  // sides() of the four outward faces kTetFaces[i] of a positive tet.
+  struct TetSides {
+    const std::int8_t* outward[4];
+  };
+  TetSides tet_sides(const Index* tet);
+
+  // `tri_sides` is sides(tri): the test starts with the plane of the triangle;
+  // `tet_sides` (optional) is tet_sides(tet), for callers testing many triangles.
+  bool face_blocks_tet(const Index* tri, const std::int8_t* tri_sides, const Index* tet,
+                       const TetSides* tet_sides = nullptr);
+
+  // orient3d(a, b, c, p) for every cavity point p, computed once per oriented
+  // triangle; the pointer stays valid for the lifetime of this object.
+  const std::int8_t* sides(Index a, Index b, Index c);
   int orient(Index a, Index b, Index c, Index d) { return orient_(a, b, c, d); }
 
   std::int64_t cached_tets() const { return static_cast<std::int64_t>(tets_.size()); }
@@ -74,6 +88,7 @@ class CavityGeometry {
   };
   // Library answers by (sorted triangle, sorted tet) and (triangle, triangle) ids.
   std::unordered_map<PairKey, bool, PairHash> meets_memo_, overlap_memo_;
+  std::unordered_map<std::uint64_t, std::vector<std::int8_t>> sides_;  // by oriented key
   bool library_meets(const Index* tri, const Index* tet);
   bool library_overlap(const Index* t, const Index* u);
 };
