@@ -266,8 +266,10 @@ void expect_matches_oracle(const Cavity& c, const std::string& name) {
   const std::optional<double> best = oracle.best_worst();
   CavityOptions o;
   o.node_budget = 0;  // unlimited: the answer must be proven
-  for (bool tt : {true, false}) {
+  for (int variant : {3, 2, 1}) {  // table and backjumping on/off
+    const bool tt = variant & 1;
     o.transposition_table = tt;
+    o.backjumping = variant & 2;
     const CavityResult r = fill_cavity(view(c.points), c.shell, c.constraints, c.free_points, o);
     if (!best) {
       EXPECT_EQ(r.status, CavityStatus::infeasible) << "the oracle found no tetrahedralization";

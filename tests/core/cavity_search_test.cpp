@@ -258,10 +258,11 @@ TEST(CavitySearch, FeaturesDoNotChangeTheOptimum) {
     const Cavity c = cavity_test::random_convex_cavity(6 + trial % 4, trial % 2, rng);
     const CavityResult ref = fill(c);
     ASSERT_EQ(ref.status, CavityStatus::optimal);
-    for (int variant = 1; variant < 4; ++variant) {
+    for (int variant = 0; variant < 7; ++variant) {  // 7 = all on = ref
       CavityOptions o;
       o.fail_first = variant & 1;
       o.transposition_table = variant & 2;
+      o.backjumping = variant & 4;
       const CavityResult r = fill(c, o);
       EXPECT_EQ(r.status, CavityStatus::optimal);
       EXPECT_EQ(r.min_quality, ref.min_quality) << "trial " << trial << " variant " << variant;

@@ -33,6 +33,41 @@ using internal::FrontFace;
 
 constexpr std::size_t kDeadStateCapacity = std::size_t{1} << 20;
 
+// A set of placement levels (1-based positions in the stack of placed tets):
+// the decisions a failure depends on.
+class LevelSet {
+ public:
+  void clear() { std::fill(words_.begin(), words_.end(), 0); }
+  void add(int level) {
+    if (level <= 0) return;
+    const std::size_t w = static_cast<std::size_t>(level) / 64;
+    if (w >= words_.size()) words_.resize(w + 1, 0);
+    words_[w] |= std::uint64_t{1} << (level % 64);
+  }
+  void add_all_up_to(int level) {
+    for (int l = 1; l <= level; ++l) add(l);
+  }
+  bool has(int level) const {
+    const std::size_t w = static_cast<std::size_t>(level) / 64;
+    return w < words_.size() && (words_[w] >> (level % 64) & 1);
+  }
+  // this ∪ (other \ {level})
+  void merge_except(const LevelSet& other, int level) {
+    if (other.words_.size() > words_.size()) words_.resize(other.words_.size(), 0);
+    const bool had = has(level);
+    for (std::size_t w = 0; w < other.words_.size(); ++w) words_[w] |= other.words_[w];
+    if (!had && level > 0 && has(level))
+      words_[static_cast<std::size_t>(level) / 64] &= ~(std::uint64_t{1} << (level % 64));
+  }
+  void assign(const LevelSet& other) {
+    clear();
+    merge_except(other, 0);
+  }
+
+ private:
+  std::vector<std::uint64_t> words_;
+};
+
 class Search {
  public:
   Search(const internal::CavityProblem& problem, const CavityOptions& options)
@@ -51,7 +86,7 @@ class Search {
       // No fill beats the worst face's best tet: reaching it proves optimality.
       for (int s = 0; s < front_.face_slots(); ++s)
         root_upper_bound_ = std::min(root_upper_bound_, front_.face(s).candidates.front().quality);
-      expand(std::numeric_limits<double>::infinity());
+      expand(0, std::numeric_limits<double>::infinity());
     }
     result.nodes = nodes_;
     if (found_) {
@@ -80,7 +115,7 @@ class Search {
 
   // The face to expand, or -1 when the node is void: some face has no valid
   // candidate, or some free point cannot be reached by any candidate.
-  int choose_face() {
+  int choose_face(int depth, LevelSet& conflict) {
     ++stamp_;
     int best = -1, best_count = 0;
     std::uint64_t best_key = 0;
@@ -94,15 +129,38 @@ class Search {
         ++count;
         apex_stamp_[c.apex] = stamp_;
       }
-      if (count == 0) return -1;
+      if (count == 0) {
+        add_reasons(f, conflict);
+        return -1;
+      }
       const bool better = options_.fail_first
                               ? best < 0 || count < best_count || (count == best_count && f.key < best_key)
                               : best < 0;
       if (better) best = s, best_count = count, best_key = f.key;
     }
     for (Index v : problem_.free_points)
-      if (front_.uses(v) == 0 && apex_stamp_[v] != stamp_) return -1;
+      if (front_.uses(v) == 0 && apex_stamp_[v] != stamp_) {
+        conflict.add_all_up_to(depth);
+        return -1;
+      }
     return best;
+  }
+
+  // Why face f lacks candidates: its creation, what blocked apices then, and
+  // the placements that killed candidates still above the bound.
+  void add_reasons(const FrontFace& f, LevelSet& conflict) const {
+    conflict.add(f.created_level);
+    if (f.blocked_by_all) conflict.add_all_up_to(f.created_level);
+    for (int l : f.blockers) conflict.add(l);
+    for (const Candidate& c : f.candidates) {
+      if (c.quality <= bound_) break;
+      if (!c.alive) conflict.add(c.killed_level);
+    }
+  }
+
+  LevelSet& conflict_set(int depth) {
+    if (static_cast<int>(conflicts_.size()) <= depth) conflicts_.resize(depth + 1);
+    return conflicts_[depth];
   }
 
   void record_fill() {
@@ -123,23 +181,40 @@ class Search {
     proven_ = worst >= root_upper_bound_;
   }
 
-  // Searches the completions of the current front; `path_worst` is the worst
-  // quality of the tets placed so far.
-  Outcome expand(double path_worst) {
+  // Searches the completions of the current front, `depth` tets placed so far
+  // with worst quality `path_worst`. When exhausted, conflict_set(depth) holds
+  // the placements the failure depends on.
+  Outcome expand(int depth, double path_worst) {
+    conflict_set(depth + 1);  // sized now: references below are not moved by a resize
+    conflict_set(depth).clear();
     if (front_.active_count() == 0) {
       record_fill();
+      conflict_set(depth).add_all_up_to(depth);
       return options_.optimize && !proven_ ? Outcome::exhausted : Outcome::stopped;
     }
-    const int slot = choose_face();
+    const int slot = choose_face(depth, conflict_set(depth));
     if (slot < 0) return Outcome::exhausted;
+    {
+      const FrontFace& f = front_.face(slot);
+      LevelSet& conflict = conflict_set(depth);
+      conflict.add(f.created_level);
+      if (f.blocked_by_all) conflict.add_all_up_to(f.created_level);
+      for (int l : f.blockers) conflict.add(l);
+    }
     const std::size_t candidate_count = front_.face(slot).candidates.size();
     for (std::size_t i = 0; i < candidate_count; ++i) {
       // No fill through this node beats the incumbent any more.
-      if (path_worst <= bound_) break;
+      if (path_worst <= bound_) {
+        conflict_set(depth).add_all_up_to(depth);
+        break;
+      }
       // Re-read each time: the face pool may have grown and moved meanwhile.
       const Candidate c = front_.face(slot).candidates[i];
       if (c.quality <= bound_) break;  // best first, and the bound may have risen
-      if (!c.alive) continue;
+      if (!c.alive) {
+        conflict_set(depth).add(c.killed_level);
+        continue;
+      }
       if (out_of_budget()) {
         budget_hit_ = true;
         return Outcome::stopped;
@@ -148,11 +223,21 @@ class Search {
       front_.place(slot, c.apex, c.quality);
       const std::uint64_t hash = front_.hash(), check = front_.check();
       const double child_worst = std::min(path_worst, c.quality);
+      const int child = depth + 1;
       Outcome outcome = Outcome::exhausted;
       const bool known_dead =
           options_.transposition_table && dead_states_.dead(hash, check, bound_);
-      if (!known_dead) {
-        if (front_.refresh(bound_)) outcome = expand(child_worst);
+      if (known_dead) {
+        conflict_set(child).clear();
+        conflict_set(child).add_all_up_to(child);
+      } else {
+        int failed = -1;
+        if (front_.refresh(bound_, &failed)) {
+          outcome = expand(child, child_worst);
+        } else {
+          conflict_set(child).clear();
+          add_reasons(front_.face(failed), conflict_set(child));
+        }
         // Exhausted with the path still better than the bound: no completion of
         // this front has every quality above the bound. (When the path itself
         // fell to the bound, a good completion may exist: it was the incumbent.)
@@ -162,6 +247,12 @@ class Search {
       }
       front_.undo();
       if (outcome == Outcome::stopped) return outcome;
+      if (options_.backjumping && !conflict_set(child).has(child)) {
+        // The failure does not depend on this placement: its siblings fail too.
+        conflict_set(depth).assign(conflict_set(child));
+        return Outcome::exhausted;
+      }
+      conflict_set(depth).merge_except(conflict_set(child), child);
     }
     return Outcome::exhausted;
   }
@@ -172,6 +263,7 @@ class Search {
   internal::Front front_;
   internal::DeadStates dead_states_;
   std::vector<std::uint32_t> apex_stamp_;
+  std::vector<LevelSet> conflicts_;  // by depth
   std::uint32_t stamp_ = 0;
   double bound_;
   double root_upper_bound_ = std::numeric_limits<double>::infinity();

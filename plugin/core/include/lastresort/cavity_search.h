@@ -28,6 +28,10 @@ struct CavityOptions {
   bool fail_first = true;
   // Remember front states proven dead so they are not searched twice.
   bool transposition_table = true;
+  // Conflict-directed backjumping: when a subtree fails for reasons that do
+  // not involve the tet just placed (e.g. an unfillable pocket elsewhere),
+  // skip that tet's alternatives too. Never changes the result, only the effort.
+  bool backjumping = true;
 };
 
 enum class CavityStatus {

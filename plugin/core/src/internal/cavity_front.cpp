@@ -41,7 +41,7 @@ void Front::toggle_hash(std::uint64_t key) {
   check_ ^= mix64(key ^ 0x5bd1e9955bd1e995ULL);
 }
 
-int Front::add_face(const std::array<Index, 3>& v) {
+int Front::add_face(const std::array<Index, 3>& v, int level) {
   if (face_count_ == static_cast<int>(faces_.size())) faces_.emplace_back();
   const int slot = face_count_++;
   FrontFace& f = faces_[slot];
@@ -50,6 +50,10 @@ int Front::add_face(const std::array<Index, 3>& v) {
   f.box = geometry_.box_of(v.data(), 3);
   f.side = geometry_.sides(v[0], v[1], v[2]);
   f.active = true;
+  f.two_sided = false;
+  f.created_level = level;
+  f.blockers.clear();
+  f.blocked_by_all = false;
   f.candidates.clear();
   if (!active_.emplace(f.key, slot).second)
     throw Error(ErrorCode::internal, "fill_cavity: a front face was activated twice");
@@ -58,7 +62,11 @@ int Front::add_face(const std::array<Index, 3>& v) {
 }
 
 bool Front::start(double bound) {
-  for (const auto& v : problem_.faces) add_face(v);
+  for (const auto& v : problem_.faces) add_face(v, 0);
+  for (int s = 0; s < face_count_; ++s) {
+    const auto& v = faces_[s].v;
+    faces_[s].two_sided = active_.count(oriented_key(v[0], v[2], v[1])) > 0;
+  }
   for (int s = 0; s < face_count_; ++s) build_candidates(s, bound);
   for (int s = 0; s < face_count_; ++s)
     if (!has_candidate_above(faces_[s], bound)) return false;
@@ -73,9 +81,9 @@ bool Front::has_candidate_above(const FrontFace& f, double bound) const {
   return false;
 }
 
-bool Front::tet_conflicts_with_face(const Tet& tet, const FrontFace& h,
-                                    const CavityGeometry::TetSides* tet_sides) {
-  if (geometry_.face_blocks_tet(h.v.data(), h.side, tet.data(), tet_sides)) return true;
+Front::Block Front::tet_conflicts_with_face(const Tet& tet, const FrontFace& h,
+                                            const CavityGeometry::TetSides* tet_sides) {
+  if (geometry_.face_blocks_tet(h.v.data(), h.side, tet.data(), tet_sides)) return Block::by_face;
   // The three faces of the tet other than its base (outward orientation).
   for (int i = 0; i < 3; ++i) {
     const auto& lf = kTetFaces[i];
@@ -83,10 +91,14 @@ bool Front::tet_conflicts_with_face(const Tet& tet, const FrontFace& h,
     // Same vertices and orientation as h: the tet lies on h's closed side,
     // allowed only when h's reverse is active too (a two-sided constraint),
     // which the tet then closes. The reverse of h: the tet closes h, as intended.
-    if (same_vertex_set(e, h.v.data()))
-      return oriented_key(e[0], e[1], e[2]) == h.key && !active_.count(oriented_key(e[0], e[2], e[1]));
+    if (same_vertex_set(e, h.v.data())) {
+      if (oriented_key(e[0], e[1], e[2]) != h.key || active_.count(oriented_key(e[0], e[2], e[1])))
+        return Block::none;
+      // For a constraint side the reason is that its reverse was closed, by some placement.
+      return h.two_sided ? Block::by_front : Block::by_face;
+    }
   }
-  return false;
+  return Block::none;
 }
 
 void Front::build_candidates(int slot, double bound) {
@@ -104,14 +116,24 @@ void Front::build_candidates(int slot, double bound) {
       tbox.hi[k] = std::max(tbox.hi[k], p[k]);
     }
     const CavityGeometry::TetSides tet_sides = geometry_.tet_sides(tet.data());
-    bool valid = true;
-    for (int s = 0; s < face_count_ && valid; ++s) {
+    Block block = Block::none;
+    int blocker = 0;
+    for (int s = 0; s < face_count_ && block == Block::none; ++s) {
       const FrontFace& h = faces_[s];
       if (!h.active || s == slot || h.box.disjoint(tbox)) continue;
-      valid = !tet_conflicts_with_face(tet, h, &tet_sides);
+      block = tet_conflicts_with_face(tet, h, &tet_sides);
+      blocker = h.created_level;
     }
-    if (valid) f.candidates.push_back({apex, true, q});
+    if (block == Block::none) {
+      f.candidates.push_back({apex, true, 0, q});
+    } else if (block == Block::by_front) {
+      f.blocked_by_all = true;
+    } else if (blocker > 0) {
+      f.blockers.push_back(blocker);
+    }
   }
+  std::sort(f.blockers.begin(), f.blockers.end());
+  f.blockers.erase(std::unique(f.blockers.begin(), f.blockers.end()), f.blockers.end());
   std::sort(f.candidates.begin(), f.candidates.end(), [](const Candidate& x, const Candidate& y) {
     return x.quality != y.quality ? x.quality > y.quality : x.apex < y.apex;
   });
@@ -120,6 +142,7 @@ void Front::build_candidates(int slot, double bound) {
 void Front::place(int face, Index apex, double quality) {
   const FrontFace& base = faces_[face];
   const Tet tet{base.v[0], base.v[1], base.v[2], apex};
+  const int placement = static_cast<int>(placed_.size()) + 1;
   Level level{face_count_, {}, 0, kills_.size(), hash_, check_};
   for (const auto& lf : kTetFaces) {
     const std::array<Index, 3> g{tet[lf[0]], tet[lf[1]], tet[lf[2]]};
@@ -131,7 +154,7 @@ void Front::place(int face, Index apex, double quality) {
       active_.erase(twin);
       level.retired[level.retired_count++] = slot;
     } else {
-      add_face(g);
+      add_face(g, placement);
     }
   }
   for (Index v : tet) ++uses_[v];
@@ -141,12 +164,13 @@ void Front::place(int face, Index apex, double quality) {
 
 bool Front::conflicts_with_new_faces(const Tet& tet, const Level& level) {
   for (int s = level.first_new_face; s < face_count_; ++s)
-    if (tet_conflicts_with_face(tet, faces_[s])) return true;
+    if (tet_conflicts_with_face(tet, faces_[s]) != Block::none) return true;
   return false;
 }
 
-bool Front::refresh(double bound) {
+bool Front::refresh(double bound, int* failed) {
   const Level& level = levels_.back();
+  const int placement = static_cast<int>(placed_.size());
   const Box placed_box = geometry_.box_of(placed_.back().tet.data(), 4);
   for (int s = 0; s < level.first_new_face; ++s) {
     FrontFace& f = faces_[s];
@@ -159,15 +183,22 @@ bool Front::refresh(double bound) {
       if (geometry_.box_of(tet.data(), 4).disjoint(placed_box)) continue;
       if (conflicts_with_new_faces(tet, level)) {
         c.alive = false;
+        c.killed_level = placement;
         kills_.emplace_back(s, static_cast<int>(i));
         killed = true;
       }
     }
-    if (killed && !has_candidate_above(f, bound)) return false;
+    if (killed && !has_candidate_above(f, bound)) {
+      *failed = s;
+      return false;
+    }
   }
   for (int s = level.first_new_face; s < face_count_; ++s) {
     build_candidates(s, bound);
-    if (!has_candidate_above(faces_[s], bound)) return false;
+    if (!has_candidate_above(faces_[s], bound)) {
+      *failed = s;
+      return false;
+    }
   }
   return true;
 }

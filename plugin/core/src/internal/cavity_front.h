@@ -15,8 +15,9 @@ namespace lastresort::internal {
 
 struct Candidate {
   Index apex;
-  bool alive;      // false while a placed tet conflicts with it
-  double quality;  // of the tet (face, apex)
+  bool alive;        // false while a placed tet conflicts with it
+  int killed_level;  // the placement that killed it, when not alive
+  double quality;    // of the tet (face, apex)
 };
 
 struct FrontFace {
@@ -25,6 +26,13 @@ struct FrontFace {
   Box box;
   const std::int8_t* side;  // orient3d of (v, p) for every cavity point p
   bool active;
+  bool two_sided;     // an initial constraint side whose reverse is also a front face
+  int created_level;  // the placement (1-based) that created it; 0 for the initial front
+  // Why apices were excluded at creation: levels of the faces that blocked them
+  // (a conflict with a face persists while the tet that created it stays), or
+  // every level up to created_level when the reason depends on the whole front.
+  std::vector<int> blockers;
+  bool blocked_by_all;
   // Every apex forming a valid tet with this face when the face was created,
   // best quality first (ties by apex id); entries die as tets are placed.
   std::vector<Candidate> candidates;
@@ -50,7 +58,8 @@ class Front {
   // Brings candidates up to date after place(): kills those that conflict with
   // the new tet and builds those of the new faces. False when the new front is
   // dead (a face has no candidate above `bound`); undo() still applies.
-  bool refresh(double bound);
+  // `failed` receives the slot of the face found without candidates.
+  bool refresh(double bound, int* failed);
   void undo();
 
   int face_slots() const { return face_count_; }
@@ -72,14 +81,15 @@ class Front {
     std::uint64_t hash, check;
   };
 
-  int add_face(const std::array<Index, 3>& v);
+  int add_face(const std::array<Index, 3>& v, int level);
   void toggle_hash(std::uint64_t key);
   void build_candidates(int slot, double bound);
   bool has_candidate_above(const FrontFace& f, double bound) const;
   // The tet on `tet` (base face first) may not be placed next to the new faces.
   bool conflicts_with_new_faces(const Tet& tet, const Level& level);
-  bool tet_conflicts_with_face(const Tet& tet, const FrontFace& h,
-                               const CavityGeometry::TetSides* tet_sides = nullptr);
+  enum class Block { none, by_face, by_front };
+  Block tet_conflicts_with_face(const Tet& tet, const FrontFace& h,
+                                const CavityGeometry::TetSides* tet_sides = nullptr);
 
   const CavityProblem& problem_;
   CavityGeometry& geometry_;
