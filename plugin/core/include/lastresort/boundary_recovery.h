@@ -29,7 +29,14 @@ struct RecoveryOptions {
   // after a failure, at most `max_growth` times, before the face waits at the
   // back of the queue.
   std::int64_t cavity_node_budget = 100000;
+  // Growth: the first cavity is the tets the missing triangle passes through
+  // (closed under the shell faces it crosses); the next is the paper's cavity
+  // (every tet sharing a vertex with the triangle); then up to `max_growth`
+  // layers of face neighbours.
   int max_growth = 3;
+  // Keep searching each cavity for its best fill (worst, then mean quality)
+  // instead of taking the first valid one. Off: recovery is much faster.
+  bool optimize = false;
   // Whole-run budgets; <= 0 means unlimited. On exhaustion the faces recovered
   // so far are kept and reported.
   std::int64_t total_node_budget = 0;
@@ -76,9 +83,32 @@ struct RecoveryResult {
 // 1, 2, ... in order of their smallest tet. The exterior (hull path) is dropped.
 // Input arrays are not modified. Throws Error for an invalid surface (open,
 // non-manifold, degenerate), naming the elements.
+//
+// Θ is checked first (topology): out-of-range, degenerate or duplicate
+// triangles, border edges (open_surface), non-manifold edges and inconsistent
+// orientation throw, as does a Θ vertex that no tet uses (unmatched_vertex) and
+// a tet index out of range (invalid_argument). Self-intersecting triangles are
+// not refused: they are left out of the recovery and reported in `unrecovered`
+// (intersecting_input) when missing; the rest is recovered.
+//
+// Hull path: flat hull facets get temporary ghost apexes outside the hull so
+// that Θ triangles lying on the hull are interior faces too; every tet using a
+// ghost point is exterior and dropped. Regions (hull path) touching the hull
+// boundary through a non-Θ face, and regions with no tet on the inner side of
+// a Θ triangle, are exterior. Carved path: only the latter are dropped.
 RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
                                 const std::vector<Tri>& surface,
                                 const std::vector<Index>& materials = {},
                                 const RecoveryOptions& options = {});
+
+// The paper's preliminary carve (§3.2) made exact: keeps the tets inside Θ. The
+// centroid itself is not representable, so each tet is classified from a
+// representable point checked (exactly) to be strictly inside it, by the signed
+// count of Θ triangles crossed by a ray to beyond the bounding box (exact
+// segment/triangle tests; a ray touching an edge or vertex of Θ is replaced by
+// another). Inside means a positive count, which handles nested shells and
+// interface triangles given once. Returns the kept tets in input order.
+std::vector<Tet> carve_by_centroid(PointsView points, const std::vector<Tet>& tets,
+                                   const std::vector<Tri>& surface);
 
 }  // namespace lastresort

@@ -1,0 +1,282 @@
+// Boundary recovery (Algorithm 2 of the seed paper) over LAST RESORT cavities.
+#include "lastresort/boundary_recovery.h"
+
+#include <algorithm>
+#include <map>
+
+#include "internal/carving.h"
+#include "internal/recovery_faces.h"
+#include "internal/recovery_hull.h"
+#include "internal/recovery_regions.h"
+#include "lastresort/errors.h"
+#include "lastresort/surface.h"
+#include "lastresort/tet_mesh.h"
+#include "lastresort/validate.h"
+
+namespace lastresort {
+
+const char* to_string(RecoveryPath p) {
+  switch (p) {
+    case RecoveryPath::automatic: return "auto";
+    case RecoveryPath::hull: return "hull";
+    case RecoveryPath::carved: return "carved";
+  }
+  return "unknown";
+}
+
+RecoveryPath parse_recovery_path(const std::string& name) {
+  if (name == "auto" || name == "automatic") return RecoveryPath::automatic;
+  if (name == "hull") return RecoveryPath::hull;
+  if (name == "carved") return RecoveryPath::carved;
+  throw Error(ErrorCode::invalid_argument,
+              "unknown recovery path '" + name + "' (expected auto, hull or carved)");
+}
+
+const char* to_string(UnrecoveredReason r) {
+  switch (r) {
+    case UnrecoveredReason::intersecting_input: return "intersecting_input";
+    case UnrecoveredReason::infeasible: return "infeasible";
+    case UnrecoveredReason::budget: return "budget";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using internal::FaceIndex;
+using internal::WorkMesh;
+
+std::vector<std::vector<Index>> as_elements(const std::vector<Index>& ids) {
+  std::vector<std::vector<Index>> out;
+  for (Index i : ids) out.push_back({i});
+  return out;
+}
+
+std::vector<std::vector<Index>> as_elements(const std::vector<Edge>& edges) {
+  std::vector<std::vector<Index>> out;
+  for (const Edge& e : edges) out.push_back({e[0], e[1]});
+  return out;
+}
+
+void check_tets(PointsView points, const std::vector<Tet>& tets,
+                const std::vector<Index>& materials) {
+  if (points.count <= 0 || (points.data == nullptr && points.count > 0))
+    throw Error(ErrorCode::invalid_argument, "recover_boundary: no points");
+  std::vector<Index> bad;
+  for (Index t = 0; t < static_cast<Index>(tets.size()); ++t)
+    for (Index v : tets[t])
+      if (v < 0 || v >= points.count) {
+        bad.push_back(t);
+        break;
+      }
+  if (!bad.empty())
+    throw Error(ErrorCode::invalid_argument, "recover_boundary: tet vertex index out of range",
+                ElementKind::tet, as_elements(bad));
+  if (!materials.empty() && materials.size() != tets.size())
+    throw Error(ErrorCode::invalid_argument,
+                "recover_boundary: materials must have one entry per tet");
+}
+
+// Topological checks of Θ (throws); returns the self-intersecting pairs.
+std::vector<std::array<Index, 2>> check_theta(PointsView points, const std::vector<Tri>& surface) {
+  if (surface.empty()) throw Error(ErrorCode::invalid_argument, "recover_boundary: empty surface");
+  SurfaceCheckOptions so;
+  so.self_intersections = true;
+  so.allow_interfaces = true;
+  SurfaceReport r = check_surface(points, surface, so);
+  if (!r.out_of_range_triangles.empty())
+    throw Error(ErrorCode::invalid_argument, "surface triangle vertex index out of range",
+                ElementKind::face, as_elements(r.out_of_range_triangles));
+  if (!r.degenerate_triangles.empty())
+    throw Error(ErrorCode::degenerate_triangle, "surface has degenerate triangles",
+                ElementKind::face, as_elements(r.degenerate_triangles));
+  if (!r.duplicate_triangles.empty())
+    throw Error(ErrorCode::duplicate_triangle, "surface has duplicate triangles",
+                ElementKind::face, as_elements(r.duplicate_triangles));
+  if (!r.border_edges.empty())
+    throw Error(ErrorCode::open_surface, "surface is open (border edges)", ElementKind::edge,
+                as_elements(r.border_edges));
+  if (!r.non_manifold_edges.empty())
+    throw Error(ErrorCode::non_manifold, "surface has non-manifold edges", ElementKind::edge,
+                as_elements(r.non_manifold_edges));
+  if (!r.misoriented_edges.empty())
+    throw Error(ErrorCode::inconsistent_orientation,
+                "surface triangles are not consistently oriented", ElementKind::edge,
+                as_elements(r.misoriented_edges));
+  return r.intersecting_pairs;
+}
+
+void check_vertices_used(const WorkMesh& mesh, const std::vector<Tri>& surface) {
+  std::vector<Index> unused;
+  for (const Tri& t : surface)
+    for (Index v : t)
+      if (mesh.vertex_tets[v].empty()) unused.push_back(v);
+  std::sort(unused.begin(), unused.end());
+  unused.erase(std::unique(unused.begin(), unused.end()), unused.end());
+  if (!unused.empty())
+    throw Error(ErrorCode::unmatched_vertex, "surface vertices that no tet uses",
+                ElementKind::vertex, as_elements(unused));
+}
+
+}  // namespace
+
+RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
+                                const std::vector<Tri>& surface,
+                                const std::vector<Index>& materials,
+                                const RecoveryOptions& options) {
+  check_tets(points, tets, materials);
+  const auto intersecting = check_theta(points, surface);
+  const Index F = static_cast<Index>(surface.size());
+
+  WorkMesh mesh(points, tets, materials);
+  check_vertices_used(mesh, surface);
+  const FaceIndex faces = internal::index_faces(surface);
+
+  RecoveryResult result;
+  result.path_used = options.path;
+  if (options.path == RecoveryPath::automatic)
+    result.path_used =
+        internal::boundary_is_convex(mesh) ? RecoveryPath::hull : RecoveryPath::carved;
+  const Index first_ghost = static_cast<Index>(mesh.points.size());
+  if (result.path_used == RecoveryPath::hull) internal::add_hull_pyramids(mesh);
+  const Index first_steiner = static_cast<Index>(mesh.points.size());
+
+  // Self-intersecting triangles are left out; each remembers its partners.
+  std::vector<char> excluded(F, 0);
+  std::vector<std::vector<Index>> partners(F);
+  for (const auto& p : intersecting) {
+    excluded[p[0]] = excluded[p[1]] = 1;
+    partners[p[0]].push_back(p[1]);
+    partners[p[1]].push_back(p[0]);
+  }
+
+  std::vector<char> present(F, 0);
+  for (Index f = 0; f < F; ++f)
+    present[f] = mesh.find_face(surface[f][0], surface[f][1], surface[f][2]).tet >= 0;
+  result.missing_faces_before =
+      static_cast<Index>(std::count(present.begin(), present.end(), 0));
+
+  // Algorithm 2's queue: a face that fails waits at the back; stop when a whole
+  // pass recovers nothing or a run budget ends.
+  internal::RecoveryBudget budget;
+  budget.total_nodes = options.total_node_budget;
+  budget.seconds = options.time_budget_seconds;
+  internal::FaceRecoverer recoverer(mesh, surface, faces, present, excluded, options, budget);
+  std::vector<internal::FaceOutcome> outcome(F, internal::FaceOutcome::budget);
+  std::vector<Index> queue;
+  for (Index f = 0; f < F; ++f)
+    if (!present[f] && !excluded[f]) queue.push_back(f);
+  while (!queue.empty() && !budget.exhausted) {
+    std::vector<Index> waiting;
+    bool progress = false;
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+      Index f = queue[k];
+      if (present[f]) {
+        progress = true;
+        continue;
+      }
+      if (budget.exhausted) {
+        waiting.push_back(f);
+        continue;
+      }
+      outcome[f] = recoverer.recover(f);
+      if (outcome[f] == internal::FaceOutcome::recovered)
+        progress = true;
+      else
+        waiting.push_back(f);
+    }
+    queue.swap(waiting);
+    if (!progress) break;
+  }
+  result.nodes = budget.nodes_used;
+  result.cavities = budget.cavities;
+
+  // Regions separated by Θ; drop the exterior and the ghost cones.
+  // A carved mesh may reach its boundary through faces not yet on Θ, so there
+  // only regions with no tet inside a Θ triangle are exterior.
+  internal::Regions regions = internal::flood_regions(mesh, surface, faces, first_ghost,
+                                                      result.path_used == RecoveryPath::hull);
+
+  std::vector<Index> slots;
+  std::vector<Tet> live = mesh.live_tets(&slots);
+  // Region labels: majority input material (ties: smallest), or 1, 2, ... in order.
+  std::vector<std::map<Index, Index>> votes(regions.count);
+  Index max_label = 0;
+  for (Index s : slots) {
+    Index l = mesh.labels[s];
+    if (l >= 0) {
+      ++votes[regions.of_slot[s]][l];
+      max_label = std::max(max_label, l);
+    }
+  }
+  std::vector<Index> region_label(regions.count, -1);
+  Index next_number = 1;
+  Index fresh = max_label + 1;
+  for (Index s : slots) {
+    Index r = regions.of_slot[s];
+    if (regions.exterior[r] || region_label[r] >= 0) continue;
+    if (!materials.empty()) {
+      Index best = -1, best_votes = 0;
+      for (const auto& [label, n] : votes[r])
+        if (n > best_votes) best = label, best_votes = n;
+      region_label[r] = best >= 0 ? best : fresh++;
+    } else {
+      region_label[r] = next_number++;
+    }
+  }
+  // Output points: the input points, then Steiner points (ghosts are never used
+  // by a kept tet).
+  result.points.reserve(static_cast<std::size_t>(points.count) + mesh.points.size() -
+                        first_steiner);
+  for (Index i = 0; i < points.count; ++i)
+    result.points.push_back({points[i][0], points[i][1], points[i][2]});
+  for (Index i = first_steiner; i < static_cast<Index>(mesh.points.size()); ++i)
+    result.points.push_back(mesh.points[i]);
+  auto remap = [&](Index v) { return v >= first_steiner ? points.count + (v - first_steiner) : v; };
+  for (std::size_t k = 0; k < live.size(); ++k) {
+    Index r = regions.of_slot[slots[k]];
+    if (regions.exterior[r]) continue;
+    const Tet& t = live[k];
+    result.tets.push_back({remap(t[0]), remap(t[1]), remap(t[2]), remap(t[3])});
+    result.materials.push_back(region_label[r]);
+  }
+  result.steiner_points = static_cast<Index>(mesh.points.size()) - first_steiner;
+
+  // Whatever is missing from the output, with why.
+  std::vector<Index> still_missing = missing_faces(result.tets, surface);
+  result.missing_faces_after = static_cast<Index>(still_missing.size());
+  result.recovered_faces = result.missing_faces_before - result.missing_faces_after;
+  for (Index f : still_missing) {
+    UnrecoveredFace u;
+    u.face = f;
+    u.vertices = surface[f];
+    if (excluded[f]) {
+      u.reason = UnrecoveredReason::intersecting_input;
+      u.intersecting_faces = partners[f];
+      std::sort(u.intersecting_faces.begin(), u.intersecting_faces.end());
+    } else {
+      u.reason = outcome[f] == internal::FaceOutcome::infeasible ? UnrecoveredReason::infeasible
+                                                                  : UnrecoveredReason::budget;
+    }
+    result.unrecovered.push_back(std::move(u));
+  }
+  result.valid = validate(view(result.points), result.tets, surface, result.materials).valid();
+  return result;
+}
+
+std::vector<Tet> carve_by_centroid(PointsView points, const std::vector<Tet>& tets,
+                                   const std::vector<Tri>& surface) {
+  check_tets(points, tets, {});
+  for (Index f = 0; f < static_cast<Index>(surface.size()); ++f)
+    for (Index v : surface[f])
+      if (v < 0 || v >= points.count)
+        throw Error(ErrorCode::invalid_argument, "surface triangle vertex index out of range",
+                    ElementKind::face, {{f}});
+  std::vector<char> inside = internal::inside_by_rays(points, tets, surface);
+  std::vector<Tet> out;
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    if (inside[t]) out.push_back(tets[t]);
+  return out;
+}
+
+}  // namespace lastresort

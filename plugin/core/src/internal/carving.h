@@ -1,0 +1,114 @@
+// Shared machinery of boundary recovery and quality improvement: a mutable tet
+// mesh with local updates (free list, face adjacency, vertex→tet incidence), the
+// extraction of a cavity's shell, and the insertion of a cavity fill.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "lastresort/types.h"
+
+namespace lastresort::internal {
+
+struct TriHash {
+  std::size_t operator()(const Tri& t) const noexcept {
+    std::uint64_t h = static_cast<std::uint32_t>(t[0]);
+    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(t[1]);
+    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(t[2]);
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+// Θ triangles by sorted vertex triple → index into the surface array. Used for
+// lookups only (never iterated), so results do not depend on hash order.
+using FaceIndex = std::unordered_map<Tri, Index, TriHash>;
+FaceIndex index_faces(const std::vector<Tri>& surface);
+
+struct FaceRef {
+  Index tet = -1;
+  int local = -1;
+};
+
+// A tet mesh under local modification. Removed tets are kept in the array as
+// dead slots (vertex 0 == -1) and reused through a free list, so tet ids stay
+// stable and every update is local.
+class WorkMesh {
+ public:
+  WorkMesh(PointsView points, const std::vector<Tet>& tets, const std::vector<Index>& labels);
+
+  std::vector<Point> points;                  // input points, then any appended (ghost/Steiner)
+  std::vector<Tet> tets;                      // positively oriented; dead slots have [0] == -1
+  std::vector<std::array<Index, 4>> adjacent;  // across the face opposite local vertex i, -1 none
+  std::vector<Index> labels;                  // per tet slot: input material, or -1 for new tets
+  std::vector<std::vector<Index>> vertex_tets;  // live tets incident to each point
+
+  PointsView view() const { return lastresort::view(points); }
+  bool alive(Index t) const { return tets[t][0] >= 0; }
+  Index live_count() const { return live_; }
+  const double* point(Index v) const { return points[v].data(); }
+
+  Index add_point(const Point& p);
+  // A live tet with the face {a,b,c} (any orientation), or {-1,-1}.
+  FaceRef find_face(Index a, Index b, Index c) const;
+  // All live tets in slot order (the deterministic output order).
+  std::vector<Tet> live_tets(std::vector<Index>* slot_ids = nullptr) const;
+
+  // Low-level: used by replace_cavity.
+  Index add_tet(const Tet& t, Index label);
+  void remove_tet(Index t);
+
+ private:
+  std::vector<Index> free_;
+  Index live_ = 0;
+};
+
+// The cavity made of a set of live tets.
+struct Cavity {
+  std::vector<Index> tets;            // sorted ascending
+  std::vector<Tri> shell;             // boundary faces, oriented outward from the cavity
+  std::vector<FaceRef> shell_outside;  // the tet face across each shell face ({-1,-1}: mesh boundary)
+  std::vector<Tri> interior_faces;    // faces shared by two cavity tets, each once
+  std::vector<Index> vertices;        // sorted
+  std::vector<Index> shell_vertices;  // sorted
+  std::vector<Index> free_points;     // vertices not on the shell, sorted
+  std::vector<Edge> nonmanifold_edges;  // shell edges in more than two shell faces
+};
+
+// Scratch marks reused across cavities so that extraction is O(cavity size).
+class CavityBuilder {
+ public:
+  explicit CavityBuilder(const WorkMesh& mesh) : mesh_(&mesh) {}
+
+  void clear();
+  bool contains(Index t) const;
+  void add(Index t);                       // a live tet, ignored if already in
+  void add_vertex_star(Index v);           // every live tet incident to v
+  void add_edge_ring(Index a, Index b);    // every live tet with the edge ab
+  // One layer: every live tet across a shell face of the current set.
+  void grow_layer();
+  const std::vector<Index>& members() const { return members_; }
+  // Builds the shell and the other cavity sets from the current members.
+  Cavity extract() const;
+  // Adds the rings of non-manifold shell edges until the shell is edge-manifold
+  // (at most `rounds` times); returns the final cavity.
+  Cavity extract_manifold(int rounds = 16);
+
+ private:
+  void sync_stamp() const;
+  const WorkMesh* mesh_;
+  std::vector<Index> members_;
+  mutable std::vector<std::uint32_t> stamp_;
+  std::uint32_t current_ = 1;
+};
+
+// Replaces the cavity's tets by `fill` (which must have every shell face as a
+// face, with the same orientation, and be conforming inside). Links adjacency
+// locally. Returns false, leaving the mesh unchanged, when `fill` does not match
+// the shell (a safety net: the caller's fill is trusted to be valid otherwise).
+// New tets take `label`. The ids of the new tets are written to `new_tets`.
+bool replace_cavity(WorkMesh& mesh, const Cavity& cavity, const std::vector<Tet>& fill,
+                    Index label, std::vector<Index>* new_tets = nullptr);
+
+}  // namespace lastresort::internal

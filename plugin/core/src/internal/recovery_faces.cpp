@@ -1,0 +1,290 @@
+#include "internal/recovery_faces.h"
+
+#include <algorithm>
+
+#include "lastresort/errors.h"
+#include "lastresort/intersections.h"
+#include "lastresort/predicates.h"
+#include "lastresort/tet_mesh.h"
+
+namespace lastresort::internal {
+
+namespace {
+
+struct Box {
+  double lo[3], hi[3];
+};
+
+Box box_of(const WorkMesh& m, const Tri& t) {
+  Box b;
+  for (int a = 0; a < 3; ++a) {
+    b.lo[a] = std::min({m.point(t[0])[a], m.point(t[1])[a], m.point(t[2])[a]});
+    b.hi[a] = std::max({m.point(t[0])[a], m.point(t[1])[a], m.point(t[2])[a]});
+  }
+  return b;
+}
+
+// Boxes of exact coordinates: disjoint boxes prove disjoint triangles.
+bool boxes_meet(const Box& x, const Box& y) {
+  for (int a = 0; a < 3; ++a)
+    if (x.hi[a] < y.lo[a] || y.hi[a] < x.lo[a]) return false;
+  return true;
+}
+
+int shared_vertices(const Tri& x, const Tri& y) {
+  int n = 0;
+  for (Index v : x) n += (v == y[0] || v == y[1] || v == y[2]);
+  return n;
+}
+
+// Remaining seconds of a run budget, or 0 for unlimited.
+double remaining_seconds(const RecoveryBudget& b) {
+  if (b.seconds <= 0) return 0;
+  double used =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - b.start).count();
+  return std::max(1e-6, b.seconds - used);
+}
+
+}  // namespace
+
+bool RecoveryBudget::spent() {
+  if (exhausted) return true;
+  if (total_nodes > 0 && nodes_used >= total_nodes) exhausted = true;
+  if (seconds > 0 &&
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= seconds)
+    exhausted = true;
+  return exhausted;
+}
+
+FaceRecoverer::FaceRecoverer(WorkMesh& mesh, const std::vector<Tri>& surface,
+                             const FaceIndex& faces, std::vector<char>& present,
+                             const std::vector<char>& excluded, const RecoveryOptions& options,
+                             RecoveryBudget& budget)
+    : mesh_(mesh),
+      surface_(surface),
+      faces_(faces),
+      present_(present),
+      excluded_(excluded),
+      options_(options),
+      budget_(budget),
+      builder_(mesh) {
+  vt_offsets_.assign(mesh.points.size() + 1, 0);
+  for (const Tri& t : surface)
+    for (Index v : t) ++vt_offsets_[v + 1];
+  for (std::size_t i = 1; i < vt_offsets_.size(); ++i) vt_offsets_[i] += vt_offsets_[i - 1];
+  vt_faces_.resize(vt_offsets_.back());
+  std::vector<Index> fill_at(vt_offsets_.begin(), vt_offsets_.end() - 1);
+  for (Index f = 0; f < static_cast<Index>(surface.size()); ++f)
+    for (Index v : surface[f]) vt_faces_[fill_at[v]++] = f;
+}
+
+bool FaceRecoverer::vertex_in(const Cavity& cavity, Index v) const {
+  return std::binary_search(cavity.vertices.begin(), cavity.vertices.end(), v);
+}
+
+bool FaceRecoverer::enclose(CavityBuilder& builder, const Tri& tri, Cavity& cavity) {
+  const Box tb = box_of(mesh_, tri);
+  const double* a = mesh_.point(tri[0]);
+  const double* b = mesh_.point(tri[1]);
+  const double* c = mesh_.point(tri[2]);
+  for (int round = 0; round < 64; ++round) {
+    cavity = builder.extract_manifold();
+    bool added = false, blocked = false;
+    for (std::size_t i = 0; i < cavity.shell.size(); ++i) {
+      const Tri& s = cavity.shell[i];
+      const int shared = shared_vertices(s, tri);
+      if (shared == 3 || !boxes_meet(tb, box_of(mesh_, s))) continue;
+      Contact contact = triangle_triangle(a, b, c, mesh_.point(s[0]), mesh_.point(s[1]),
+                                          mesh_.point(s[2]));
+      if (contact == Contact::crossing || (contact == Contact::touching && shared == 0)) {
+        if (cavity.shell_outside[i].tet >= 0) {
+          builder.add(cavity.shell_outside[i].tet);
+          added = true;
+        } else {
+          blocked = true;
+        }
+      }
+    }
+    if (!added) return !blocked && cavity.nonmanifold_edges.empty();
+  }
+  return false;
+}
+
+std::vector<Tri> FaceRecoverer::constraints_for(const Cavity& cavity, Index f,
+                                                bool with_extra_missing) const {
+  std::vector<Tri> out{surface_[f]};
+  // Θ triangles already present inside the cavity must survive the refill.
+  for (const Tri& face : cavity.interior_faces) {
+    auto it = faces_.find(sorted_face(face));
+    if (it != faces_.end() && it->second != f) out.push_back(surface_[it->second]);
+  }
+  if (!with_extra_missing) return out;
+  // Other missing Θ triangles spanned by cavity vertices and lying inside it.
+  std::vector<Index> candidates;
+  for (Index v : cavity.vertices) {
+    if (v + 1 >= static_cast<Index>(vt_offsets_.size())) continue;
+    for (Index k = vt_offsets_[v]; k < vt_offsets_[v + 1]; ++k) {
+      Index g = vt_faces_[k];
+      const Tri& t = surface_[g];
+      if (g == f || present_[g] || excluded_[g]) continue;
+      if (std::min({t[0], t[1], t[2]}) != v) continue;  // visit each triangle once
+      if (vertex_in(cavity, t[0]) && vertex_in(cavity, t[1]) && vertex_in(cavity, t[2]))
+        candidates.push_back(g);
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  for (Index g : candidates) {
+    const Tri& t = surface_[g];
+    const double* a = mesh_.point(t[0]);
+    const double* b = mesh_.point(t[1]);
+    const double* c = mesh_.point(t[2]);
+    const Box tb = box_of(mesh_, t);
+    bool crosses_shell = false;
+    for (const Tri& s : cavity.shell) {
+      if (!boxes_meet(tb, box_of(mesh_, s))) continue;
+      if (triangle_triangle(a, b, c, mesh_.point(s[0]), mesh_.point(s[1]), mesh_.point(s[2])) ==
+          Contact::crossing) {
+        crosses_shell = true;
+        break;
+      }
+    }
+    if (crosses_shell) continue;
+    bool inside = false;
+    for (Index tid : cavity.tets) {
+      const Tet& tt = mesh_.tets[tid];
+      if (triangle_meets_open_tet(a, b, c, mesh_.point(tt[0]), mesh_.point(tt[1]),
+                                  mesh_.point(tt[2]), mesh_.point(tt[3]))) {
+        inside = true;
+        break;
+      }
+    }
+    for (std::size_t k = 0; k < cavity.interior_faces.size() && !inside; ++k) {
+      const Tri& s = cavity.interior_faces[k];
+      inside = coplanar_triangles_overlap(a, b, c, mesh_.point(s[0]), mesh_.point(s[1]),
+                                          mesh_.point(s[2]));
+    }
+    if (inside) out.push_back(t);
+  }
+  return out;
+}
+
+CavityResult FaceRecoverer::fill(const Cavity& cavity, const std::vector<Tri>& constraints,
+                                 const std::vector<Index>& free_points) {
+  CavityOptions co;
+  co.threshold = options_.threshold;
+  co.measure = options_.measure;
+  co.optimize = options_.optimize;
+  co.node_budget = options_.cavity_node_budget;
+  if (budget_.total_nodes > 0) {
+    std::int64_t left = std::max<std::int64_t>(1, budget_.total_nodes - budget_.nodes_used);
+    co.node_budget = co.node_budget > 0 ? std::min(co.node_budget, left) : left;
+  }
+  co.time_budget_seconds = remaining_seconds(budget_);
+  CavityResult r;
+  try {
+    r = fill_cavity(mesh_.view(), cavity.shell, constraints, free_points, co);
+  } catch (const Error& e) {
+    // A cavity the search refuses (e.g. a constraint it cannot place) is a
+    // failed attempt, not a failed run; anything else is a bug.
+    if (e.code() != ErrorCode::invalid_argument) throw;
+    r = CavityResult{};
+  }
+  budget_.nodes_used += r.nodes;
+  ++budget_.cavities;
+  return r;
+}
+
+bool FaceRecoverer::commit(const Cavity& cavity, const std::vector<Tet>& fill_tets) {
+  std::vector<Index> ids;
+  if (!replace_cavity(mesh_, cavity, fill_tets, -1, &ids)) return false;
+  for (Index t : ids) {
+    const Tet& tt = mesh_.tets[t];
+    for (int i = 0; i < 4; ++i) {
+      auto it = faces_.find(
+          sorted_face({tt[kTetFaces[i][0]], tt[kTetFaces[i][1]], tt[kTetFaces[i][2]]}));
+      if (it != faces_.end()) present_[it->second] = 1;
+    }
+  }
+  return true;
+}
+
+FaceOutcome FaceRecoverer::recover(Index f) {
+  if (present_[f]) return FaceOutcome::recovered;
+  const Tri tri = surface_[f];
+  const double* a = mesh_.point(tri[0]);
+  const double* b = mesh_.point(tri[1]);
+  const double* c = mesh_.point(tri[2]);
+  builder_.clear();
+  // Smallest cavity first: the tets the triangle passes through (then closed
+  // under crossings by `enclose`); the paper's vertex stars come at level 1.
+  for (Index v : tri)
+    for (Index t : mesh_.vertex_tets[v]) {
+      const Tet& tt = mesh_.tets[t];
+      if (triangle_meets_open_tet(a, b, c, mesh_.point(tt[0]), mesh_.point(tt[1]),
+                                  mesh_.point(tt[2]), mesh_.point(tt[3])))
+        builder_.add(t);
+    }
+  if (builder_.members().empty()) builder_.add_vertex_star(tri[0]);
+
+  CavityStatus last = CavityStatus::budget;
+  Cavity cavity;
+  bool have_cavity = false;
+  for (int level = 0; level <= std::max(0, options_.max_growth) + 1; ++level) {
+    if (level == 1) {
+      for (Index v : tri) builder_.add_vertex_star(v);
+    } else if (level > 1) {
+      builder_.grow_layer();
+    }
+    if (!enclose(builder_, tri, cavity)) continue;
+    if (budget_.spent()) return FaceOutcome::stopped;
+    have_cavity = true;
+    std::vector<Tri> constraints = constraints_for(cavity, f, true);
+    const bool extras = constraints.size() > 1 + static_cast<std::size_t>(std::count_if(
+                                                     cavity.interior_faces.begin(),
+                                                     cavity.interior_faces.end(), [&](const Tri& t) {
+                                                       return faces_.count(sorted_face(t)) > 0;
+                                                     }));
+    CavityResult r = fill(cavity, constraints, cavity.free_points);
+    if ((r.status != CavityStatus::optimal && r.status != CavityStatus::feasible) && extras &&
+        !budget_.spent())
+      r = fill(cavity, constraints_for(cavity, f, false), cavity.free_points);
+    // After a commit the builder's tets are gone: stop either way.
+    if ((r.status == CavityStatus::optimal || r.status == CavityStatus::feasible) &&
+        commit(cavity, r.tets))
+      return present_[f] ? FaceOutcome::recovered : FaceOutcome::budget;
+    last = r.status;
+  }
+  if (options_.allow_steiner && have_cavity && last == CavityStatus::infeasible &&
+      !budget_.spent()) {
+    // One point at the average of the cavity's vertices, kept only if it is
+    // strictly on the inner side of every shell face (so strictly inside).
+    Point s{0, 0, 0};
+    for (Index v : cavity.vertices)
+      for (int k = 0; k < 3; ++k) s[k] += mesh_.point(v)[k];
+    for (int k = 0; k < 3; ++k) s[k] /= static_cast<double>(cavity.vertices.size());
+    bool visible = true;
+    for (const Tri& t : cavity.shell)
+      if (orient3d(mesh_.point(t[0]), mesh_.point(t[1]), mesh_.point(t[2]), s.data()) >= 0) {
+        visible = false;
+        break;
+      }
+    if (visible) {
+      Index sid = mesh_.add_point(s);
+      std::vector<Index> free_points = cavity.free_points;
+      free_points.push_back(sid);
+      CavityResult r = fill(cavity, constraints_for(cavity, f, false), free_points);
+      if ((r.status == CavityStatus::optimal || r.status == CavityStatus::feasible) &&
+          commit(cavity, r.tets)) {
+        if (!mesh_.vertex_tets[sid].empty()) ++steiner_;
+        return present_[f] ? FaceOutcome::recovered : FaceOutcome::budget;
+      } else {
+        mesh_.points.pop_back();
+        mesh_.vertex_tets.pop_back();
+      }
+    }
+  }
+  if (budget_.exhausted) return FaceOutcome::stopped;
+  return last == CavityStatus::infeasible ? FaceOutcome::infeasible : FaceOutcome::budget;
+}
+
+}  // namespace lastresort::internal
