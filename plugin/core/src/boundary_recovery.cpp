@@ -8,6 +8,7 @@
 #include "internal/recovery_faces.h"
 #include "internal/recovery_hull.h"
 #include "internal/recovery_regions.h"
+#include "lastresort/analysis.h"
 #include "lastresort/errors.h"
 #include "lastresort/surface.h"
 #include "lastresort/tet_mesh.h"
@@ -199,6 +200,27 @@ RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
 
   std::vector<Index> slots;
   std::vector<Tet> live = mesh.live_tets(&slots);
+  // Leaky regions (Θ not fully recovered): keep the tets inside Θ by exact ray
+  // casting, never a tet using a ghost point.
+  std::vector<char> keep(live.size(), 0);
+  {
+    std::vector<Tet> leaky_tets;
+    std::vector<std::size_t> leaky_pos;
+    for (std::size_t k = 0; k < live.size(); ++k) {
+      Index r = regions.of_slot[slots[k]];
+      keep[k] = !regions.exterior[r];
+      if (!regions.leaky[r]) continue;
+      bool ghost = false;
+      for (Index v : live[k]) ghost |= v >= first_ghost && v < first_steiner;
+      if (ghost) continue;
+      leaky_tets.push_back(live[k]);
+      leaky_pos.push_back(k);
+    }
+    if (!leaky_tets.empty()) {
+      std::vector<char> inside = internal::inside_by_rays(mesh.view(), leaky_tets, surface);
+      for (std::size_t i = 0; i < leaky_pos.size(); ++i) keep[leaky_pos[i]] = inside[i];
+    }
+  }
   // Region labels: majority input material (ties: smallest), or 1, 2, ... in order.
   std::vector<std::map<Index, Index>> votes(regions.count);
   Index max_label = 0;
@@ -212,9 +234,9 @@ RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
   std::vector<Index> region_label(regions.count, -1);
   Index next_number = 1;
   Index fresh = max_label + 1;
-  for (Index s : slots) {
-    Index r = regions.of_slot[s];
-    if (regions.exterior[r] || region_label[r] >= 0) continue;
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    Index r = regions.of_slot[slots[k]];
+    if (!keep[k] || region_label[r] >= 0) continue;
     if (!materials.empty()) {
       Index best = -1, best_votes = 0;
       for (const auto& [label, n] : votes[r])
@@ -235,7 +257,7 @@ RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
   auto remap = [&](Index v) { return v >= first_steiner ? points.count + (v - first_steiner) : v; };
   for (std::size_t k = 0; k < live.size(); ++k) {
     Index r = regions.of_slot[slots[k]];
-    if (regions.exterior[r]) continue;
+    if (!keep[k]) continue;
     const Tet& t = live[k];
     result.tets.push_back({remap(t[0]), remap(t[1]), remap(t[2]), remap(t[3])});
     result.materials.push_back(region_label[r]);

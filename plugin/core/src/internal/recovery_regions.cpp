@@ -62,6 +62,7 @@ Regions flood_regions(const WorkMesh& mesh, const std::vector<Tri>& surface,
       }
     }
     r.exterior.push_back(exterior || !inner);
+    r.leaky.push_back(exterior && inner);
   }
   return r;
 }

@@ -10,6 +10,9 @@ namespace lastresort::internal {
 struct Regions {
   std::vector<Index> of_slot;   // region id per tet slot (-1 for dead slots)
   std::vector<char> exterior;   // per region: outside Θ (to be dropped)
+  // Per region: it has tets inside a Θ triangle *and* reaches the exterior, so
+  // Θ leaks (unrecovered triangles): its tets need classifying one by one.
+  std::vector<char> leaky;
   Index count = 0;
 };
 
