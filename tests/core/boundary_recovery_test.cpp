@@ -90,9 +90,9 @@ TEST(BoundaryRecovery, SubdividedThinBoxFacesOnTheHull) {
 }
 
 TEST(BoundaryRecovery, NestedShellsTwoMaterials) {
-  Shape s = recovery_shapes::bumpy_sphere(2, 1.0, 0.25);
+  Shape s = recovery_shapes::bumpy_sphere(3, 1.0, 0.3);
   const Index outer_count = static_cast<Index>(s.points.size());
-  recovery_shapes::append(s, recovery_shapes::bumpy_sphere(2, 0.5, 0.2));
+  recovery_shapes::append(s, recovery_shapes::bumpy_sphere(2, 0.5, 0.3));
   std::vector<Tet> tets = delaunay_of(s.points);
   ASSERT_FALSE(missing_faces(tets, s.surface).empty());
   RecoveryResult r = recover_boundary(view(s.points), tets, s.surface);

@@ -216,7 +216,8 @@ FaceOutcome FaceRecoverer::recover(Index f) {
   const double* c = mesh_.point(tri[2]);
   builder_.clear();
   // Smallest cavity first: the tets the triangle passes through (then closed
-  // under crossings by `enclose`); the paper's vertex stars come at level 1.
+  // under crossings by `enclose`), then one layer more, then the paper's cavity
+  // (the vertex stars), then `max_growth` layers.
   for (Index v : tri)
     for (Index t : mesh_.vertex_tets[v]) {
       const Tet& tt = mesh_.tets[t];
@@ -229,10 +230,10 @@ FaceOutcome FaceRecoverer::recover(Index f) {
   CavityStatus last = CavityStatus::budget;
   Cavity cavity;
   bool have_cavity = false;
-  for (int level = 0; level <= std::max(0, options_.max_growth) + 1; ++level) {
-    if (level == 1) {
+  for (int level = 0; level <= std::max(0, options_.max_growth) + 2; ++level) {
+    if (level == 2) {
       for (Index v : tri) builder_.add_vertex_star(v);
-    } else if (level > 1) {
+    } else if (level > 0) {
       builder_.grow_layer();
     }
     if (!enclose(builder_, tri, cavity)) continue;
