@@ -178,11 +178,26 @@ TEST(BoundaryRecovery, CarveByCentroidKeepsTheInside) {
   EXPECT_EQ(carve_by_centroid(view(r.points), r.tets, s.surface).size(), r.tets.size());
 }
 
+TEST(BoundaryRecovery, CarvedPathOpenCavities) {
+  Shape s = recovery_shapes::bumpy_sphere(3, 1.0, 0.3);
+  std::vector<Tet> tets = carve_by_centroid(view(s.points), delaunay_of(s.points), s.surface);
+  const std::size_t missing = missing_faces(tets, s.surface).size();
+  ASSERT_GT(missing, 10u) << "the carve should leave outer faces missing";
+  auto t0 = std::chrono::steady_clock::now();
+  RecoveryResult r = recover_boundary(view(s.points), tets, s.surface);
+  double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("carved folded sphere: %d missing, %d cavities, %.3f ms (%.1f us/face)\n",
+              r.missing_faces_before, r.cavities, sec * 1e3,
+              sec * 1e6 / std::max(1, r.missing_faces_before));
+  EXPECT_EQ(r.path_used, RecoveryPath::carved);
+  expect_full_recovery(s, tets, r, "carved folded sphere");
+}
+
 TEST(BoundaryRecovery, BudgetKeepsWhatWasRecovered) {
   Shape s = recovery_shapes::bumpy_sphere(3, 1.0, 0.3);
   std::vector<Tet> tets = delaunay_of(s.points);
   RecoveryOptions o;
-  o.total_node_budget = 200;
+  o.total_node_budget = 20;
   RecoveryResult r = recover_boundary(view(s.points), tets, s.surface, {}, o);
   EXPECT_GT(r.missing_faces_after, 0);
   EXPECT_FALSE(r.valid);

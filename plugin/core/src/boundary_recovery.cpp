@@ -163,6 +163,7 @@ RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
   budget.total_nodes = options.total_node_budget;
   budget.seconds = options.time_budget_seconds;
   internal::FaceRecoverer recoverer(mesh, surface, faces, present, excluded, options, budget);
+  recoverer.enable_open_cavities(result.path_used == RecoveryPath::carved);
   std::vector<internal::FaceOutcome> outcome(F, internal::FaceOutcome::budget);
   std::vector<Index> queue;
   for (Index f = 0; f < F; ++f)
@@ -186,8 +187,12 @@ RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
       else
         waiting.push_back(f);
     }
-    queue.swap(waiting);
     if (!progress) break;
+    // The next pass takes every face still missing (in index order), including
+    // any that a later cavity might have taken away again.
+    queue.clear();
+    for (Index f = 0; f < F; ++f)
+      if (!present[f] && !excluded[f]) queue.push_back(f);
   }
   result.nodes = budget.nodes_used;
   result.cavities = budget.cavities;

@@ -195,15 +195,23 @@ CavityResult FaceRecoverer::fill(const Cavity& cavity, const std::vector<Tri>& c
 }
 
 bool FaceRecoverer::commit(const Cavity& cavity, const std::vector<Tet>& fill_tets) {
-  std::vector<Index> ids;
-  if (!replace_cavity(mesh_, cavity, fill_tets, -1, &ids)) return false;
-  for (Index t : ids) {
-    const Tet& tt = mesh_.tets[t];
+  // Θ faces of the removed tets that are not on the new shell or constraints
+  // disappear (an open cavity may drop old boundary faces): recheck them all.
+  std::vector<Index> touched;
+  auto note = [&](const Tet& tt) {
     for (int i = 0; i < 4; ++i) {
       auto it = faces_.find(
           sorted_face({tt[kTetFaces[i][0]], tt[kTetFaces[i][1]], tt[kTetFaces[i][2]]}));
-      if (it != faces_.end()) present_[it->second] = 1;
+      if (it != faces_.end()) touched.push_back(it->second);
     }
+  };
+  for (Index t : cavity.tets) note(mesh_.tets[t]);
+  std::vector<Index> ids;
+  if (!replace_cavity(mesh_, cavity, fill_tets, -1, &ids)) return false;
+  for (Index t : ids) note(mesh_.tets[t]);
+  for (Index g : touched) {
+    const Tri& s = surface_[g];
+    present_[g] = mesh_.find_face(s[0], s[1], s[2]).tet >= 0;
   }
   return true;
 }
@@ -225,7 +233,9 @@ FaceOutcome FaceRecoverer::recover(Index f) {
                                   mesh_.point(tt[2]), mesh_.point(tt[3])))
         builder_.add(t);
     }
-  if (builder_.members().empty()) builder_.add_vertex_star(tri[0]);
+  for (Index v : tri)
+    if (builder_.members().empty()) builder_.add_vertex_star(v);
+  if (builder_.members().empty()) return FaceOutcome::infeasible;  // no tet near the triangle
 
   CavityStatus last = CavityStatus::budget;
   Cavity cavity;
@@ -236,7 +246,10 @@ FaceOutcome FaceRecoverer::recover(Index f) {
     } else if (level > 0) {
       builder_.grow_layer();
     }
-    if (!enclose(builder_, tri, cavity)) continue;
+    if (!enclose(builder_, tri, cavity)) {
+      if (open_cavities_) break;  // the triangle leaves the mesh: an open cavity
+      continue;
+    }
     if (budget_.spent()) return FaceOutcome::stopped;
     have_cavity = true;
     std::vector<Tri> constraints = constraints_for(cavity, f, true);
@@ -254,6 +267,19 @@ FaceOutcome FaceRecoverer::recover(Index f) {
         commit(cavity, r.tets))
       return present_[f] ? FaceOutcome::recovered : FaceOutcome::budget;
     last = r.status;
+    // Carved path: a triangle against the mesh boundary needs an open cavity;
+    // growing the closed one cannot help.
+    if (open_cavities_) {
+      bool on_boundary = false;
+      for (std::size_t i = 0; i < cavity.shell.size() && !on_boundary; ++i)
+        on_boundary = cavity.shell_outside[i].tet < 0 && shared_vertices(cavity.shell[i], tri) >= 2;
+      if (on_boundary) break;
+    }
+  }
+  if (open_cavities_ && !budget_.spent()) {
+    FaceOutcome o = recover_open(f);
+    if (o == FaceOutcome::recovered || o == FaceOutcome::stopped) return o;
+    if (o == FaceOutcome::infeasible) last = CavityStatus::infeasible;
   }
   if (options_.allow_steiner && have_cavity && last == CavityStatus::infeasible &&
       !budget_.spent()) {

@@ -35,11 +35,17 @@ class FaceRecoverer {
   FaceOutcome recover(Index f);
 
   Index steiner_points() const { return steiner_; }
+  // Carved path: a triangle on the mesh boundary is recovered by an open cavity
+  // capped with Θ triangles and stitch faces (recovery_open.cpp).
+  void enable_open_cavities(bool on) { open_cavities_ = on; }
 
  private:
   // Adds the tets across shell faces that the triangle crosses until it lies in
   // the closed cavity; returns false when it would have to leave the mesh.
   bool enclose(CavityBuilder& builder, const Tri& tri, Cavity& cavity);
+  // Like enclose, but crossing the mesh boundary is allowed (the open cavity case).
+  void enclose_open(CavityBuilder& builder, const Tri& tri, Cavity& cavity);
+  FaceOutcome recover_open(Index f);
   std::vector<Tri> constraints_for(const Cavity& cavity, Index f, bool with_extra_missing) const;
   bool vertex_in(const Cavity& cavity, Index v) const;
   CavityResult fill(const Cavity& cavity, const std::vector<Tri>& constraints,
@@ -57,6 +63,7 @@ class FaceRecoverer {
   // Θ triangles incident to each point (CSR), for the extra missing faces a cavity may take.
   std::vector<Index> vt_offsets_, vt_faces_;
   Index steiner_ = 0;
+  bool open_cavities_ = false;
 };
 
 }  // namespace lastresort::internal
