@@ -140,6 +140,7 @@ bool CavityBuilder::contains(Index t) const {
 void CavityBuilder::add(Index t) {
   sync_stamp();
   if (t < 0 || !mesh_->alive(t) || stamp_[t] == current_) return;
+  if (label_ != kAnyLabel && mesh_->labels[t] != label_) return;
   stamp_[t] = current_;
   members_.push_back(t);
 }

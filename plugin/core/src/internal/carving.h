@@ -82,6 +82,10 @@ class CavityBuilder {
   explicit CavityBuilder(const WorkMesh& mesh) : mesh_(&mesh) {}
 
   void clear();
+  // Only tets with this label are taken (improvement keeps each cavity inside
+  // one material); `any` (the default) takes every tet.
+  static constexpr Index kAnyLabel = -2;
+  void restrict_to_label(Index label) { label_ = label; }
   bool contains(Index t) const;
   void add(Index t);                       // a live tet, ignored if already in
   void add_vertex_star(Index v);           // every live tet incident to v
@@ -101,6 +105,7 @@ class CavityBuilder {
   std::vector<Index> members_;
   mutable std::vector<std::uint32_t> stamp_;
   std::uint32_t current_ = 1;
+  Index label_ = kAnyLabel;
 };
 
 // Replaces the cavity's tets by `fill` (which must have every shell face as a

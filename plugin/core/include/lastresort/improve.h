@@ -1,0 +1,72 @@
+// Quality improvement without new vertices (the seed paper, §3.1): each poor
+// element's neighbourhood is carved out and refilled by the LAST RESORT search
+// with the best worst-element quality it can prove, keeping Θ and material
+// interfaces.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lastresort/quality.h"
+#include "lastresort/types.h"
+
+namespace lastresort {
+
+struct ImproveOptions {
+  // η_e: elements with quality <= threshold are targets, worst first.
+  double threshold = 0.3;
+  QualityMeasure measure = QualityMeasure::volume_ratio;
+  // Search nodes per cavity (the fill is optimizing: the best fill found within
+  // this budget is used).
+  std::int64_t cavity_node_budget = 2000;
+  // Passes over the targets; a pass that improves nothing ends the run.
+  int max_passes = 3;
+  // Whole-run budgets; <= 0 means unlimited.
+  std::int64_t total_node_budget = 0;
+  double time_budget_seconds = 0.0;
+  // The cavity is every tet sharing a vertex with the element (the paper),
+  // grown by this many layers of face neighbours.
+  int grow = 0;
+};
+
+enum class UnimprovedReason {
+  no_better_fill,  // the search proved or found nothing better than the current cavity
+  budget,          // a budget ended first
+};
+const char* to_string(UnimprovedReason r);
+
+struct UnimprovedElement {
+  Tet vertices;
+  double quality = 0;
+  UnimprovedReason reason = UnimprovedReason::no_better_fill;
+};
+
+struct ImproveResult {
+  std::vector<Tet> tets;         // positively oriented
+  std::vector<Index> materials;  // per tet (empty when none were given)
+  Index improved_elements = 0;   // targets whose cavity was replaced by a better fill
+  std::vector<UnimprovedElement> unimproved;  // targets left at the end
+  double min_quality_before = 0, min_quality_after = 0;
+  double mean_quality_before = 0, mean_quality_after = 0;
+  std::int64_t nodes = 0;  // cavity search nodes
+  Index cavities = 0;      // cavity searches run
+  bool valid = false;      // the exact validator's verdict (against `surface` when given)
+};
+
+// Improves the elements of (points, tets) whose quality is <= threshold. A
+// cavity is made of tets of the target's material only (so material interfaces
+// stay on the shell); Θ triangles strictly inside the cavity are constraints;
+// the shell, and so the mesh boundary, is kept exactly. A refill is accepted only
+// when its worst element is strictly better than the cavity's current worst and
+// its mean quality is not lower.
+// Points are never added or moved. Input arrays are not modified. Deterministic
+// for the same input and node budgets. Throws Error(invalid_argument) for
+// out-of-range indices or a materials array of the wrong length, and
+// Error(invalid_mesh) for a non-conforming input.
+ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
+                              const std::vector<Tri>& surface = {},
+                              const std::vector<Index>& materials = {},
+                              const ImproveOptions& options = {});
+
+}  // namespace lastresort

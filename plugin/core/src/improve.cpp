@@ -1,0 +1,184 @@
+// Quality improvement over LAST RESORT cavities (the seed paper, §3.1).
+#include "lastresort/improve.h"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+
+#include "internal/carving.h"
+#include "lastresort/cavity_search.h"
+#include "lastresort/errors.h"
+#include "lastresort/tet_mesh.h"
+#include "lastresort/validate.h"
+
+namespace lastresort {
+
+const char* to_string(UnimprovedReason r) {
+  switch (r) {
+    case UnimprovedReason::no_better_fill: return "no_better_fill";
+    case UnimprovedReason::budget: return "budget";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using internal::Cavity;
+using internal::CavityBuilder;
+using internal::WorkMesh;
+
+void check_input(PointsView points, const std::vector<Tet>& tets, const std::vector<Tri>& surface,
+                 const std::vector<Index>& materials) {
+  std::vector<std::vector<Index>> bad;
+  for (Index t = 0; t < static_cast<Index>(tets.size()); ++t)
+    for (Index v : tets[t])
+      if (v < 0 || v >= points.count) {
+        bad.push_back({t});
+        break;
+      }
+  if (!bad.empty())
+    throw Error(ErrorCode::invalid_argument, "improve_quality: tet vertex index out of range",
+                ElementKind::tet, bad);
+  for (Index f = 0; f < static_cast<Index>(surface.size()); ++f)
+    for (Index v : surface[f])
+      if (v < 0 || v >= points.count)
+        throw Error(ErrorCode::invalid_argument,
+                    "improve_quality: surface vertex index out of range", ElementKind::face,
+                    {{f}});
+  if (!materials.empty() && materials.size() != tets.size())
+    throw Error(ErrorCode::invalid_argument,
+                "improve_quality: materials must have one entry per tet");
+}
+
+double quality_of(const WorkMesh& m, const Tet& t, QualityMeasure measure) {
+  return tet_quality(m.point(t[0]), m.point(t[1]), m.point(t[2]), m.point(t[3]), measure);
+}
+
+}  // namespace
+
+ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
+                              const std::vector<Tri>& surface,
+                              const std::vector<Index>& materials,
+                              const ImproveOptions& options) {
+  check_input(points, tets, surface, materials);
+  ImproveResult result;
+  WorkMesh mesh(points, tets, materials);  // labels: materials, or -1 everywhere
+  const internal::FaceIndex faces = internal::index_faces(surface);
+
+  std::vector<double> quality(mesh.tets.size());
+  double sum = 0;
+  result.min_quality_before = tets.empty() ? 0 : 1e300;
+  for (Index t = 0; t < static_cast<Index>(tets.size()); ++t) {
+    quality[t] = quality_of(mesh, mesh.tets[t], options.measure);
+    result.min_quality_before = std::min(result.min_quality_before, quality[t]);
+    sum += quality[t];
+  }
+  result.mean_quality_before = tets.empty() ? 0 : sum / static_cast<double>(tets.size());
+
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  auto spent = [&] {
+    return (options.total_node_budget > 0 && result.nodes >= options.total_node_budget) ||
+           (options.time_budget_seconds > 0 && elapsed() >= options.time_budget_seconds);
+  };
+
+  CavityBuilder builder(mesh);
+  std::map<Tet, UnimprovedReason> last_reason;  // by vertices: slots are reused
+  for (int pass = 0; pass < std::max(1, options.max_passes) && !spent(); ++pass) {
+    // Targets, worst first (ties by slot, so the order is deterministic).
+    std::vector<std::pair<double, Index>> targets;
+    for (Index t = 0; t < static_cast<Index>(mesh.tets.size()); ++t)
+      if (mesh.alive(t) && quality[t] <= options.threshold) targets.push_back({quality[t], t});
+    std::sort(targets.begin(), targets.end());
+    bool improved_any = false;
+    for (const auto& [q0, t] : targets) {
+      if (spent()) break;
+      if (!mesh.alive(t) || quality[t] != q0 || quality[t] > options.threshold) continue;
+      const Tet target = mesh.tets[t];
+      builder.clear();
+      builder.restrict_to_label(mesh.labels[t]);
+      for (Index v : target) builder.add_vertex_star(v);
+      for (int g = 0; g < options.grow; ++g) builder.grow_layer();
+      Cavity cavity = builder.extract_manifold();
+      if (!cavity.nonmanifold_edges.empty()) {
+        last_reason[target] = UnimprovedReason::no_better_fill;
+        continue;
+      }
+      double worst = 1e300, mean = 0;
+      for (Index c : cavity.tets) {
+        worst = std::min(worst, quality[c]);
+        mean += quality[c];
+      }
+      mean /= static_cast<double>(cavity.tets.size());
+      // Θ triangles inside the cavity stay (interfaces are on the shell already).
+      std::vector<Tri> constraints;
+      for (const Tri& f : cavity.interior_faces) {
+        auto it = faces.find(sorted_face(f));
+        if (it != faces.end()) constraints.push_back(surface[it->second]);
+      }
+      CavityOptions co;
+      co.threshold = worst;  // strictly better worst element, or nothing
+      co.measure = options.measure;
+      co.optimize = true;
+      co.node_budget = options.cavity_node_budget;
+      if (options.total_node_budget > 0) {
+        std::int64_t left = std::max<std::int64_t>(1, options.total_node_budget - result.nodes);
+        co.node_budget = co.node_budget > 0 ? std::min(co.node_budget, left) : left;
+      }
+      if (options.time_budget_seconds > 0)
+        co.time_budget_seconds = std::max(1e-6, options.time_budget_seconds - elapsed());
+      CavityResult r;
+      try {
+        r = fill_cavity(mesh.view(), cavity.shell, constraints, cavity.free_points, co);
+      } catch (const Error& e) {
+        if (e.code() != ErrorCode::invalid_argument) throw;
+        r = CavityResult{};
+        r.status = CavityStatus::infeasible;
+      }
+      result.nodes += r.nodes;
+      ++result.cavities;
+      const bool found = r.status == CavityStatus::optimal || r.status == CavityStatus::feasible;
+      // Accept a strictly better worst element whose mean is not worse (so a
+      // refill cannot trade one bad tet for many mediocre ones).
+      if (found && r.min_quality > worst && r.mean_quality >= mean) {
+        std::vector<Index> ids;
+        if (internal::replace_cavity(mesh, cavity, r.tets, mesh.labels[t], &ids)) {
+          if (quality.size() < mesh.tets.size()) quality.resize(mesh.tets.size());
+          for (Index id : ids) quality[id] = quality_of(mesh, mesh.tets[id], options.measure);
+          ++result.improved_elements;
+          improved_any = true;
+          last_reason.erase(target);
+          continue;
+        }
+      }
+      last_reason[target] = r.status == CavityStatus::budget ? UnimprovedReason::budget
+                                                               : UnimprovedReason::no_better_fill;
+    }
+    if (!improved_any) break;
+  }
+
+  std::vector<Index> slots;
+  result.tets = mesh.live_tets(&slots);
+  if (!materials.empty())
+    for (Index s : slots) result.materials.push_back(mesh.labels[s]);
+  sum = 0;
+  result.min_quality_after = result.tets.empty() ? 0 : 1e300;
+  for (Index s : slots) {
+    result.min_quality_after = std::min(result.min_quality_after, quality[s]);
+    sum += quality[s];
+    if (quality[s] <= options.threshold) {
+      auto it = last_reason.find(mesh.tets[s]);
+      UnimprovedReason why = spent() ? UnimprovedReason::budget : UnimprovedReason::no_better_fill;
+      if (it != last_reason.end()) why = it->second;
+      result.unimproved.push_back({mesh.tets[s], quality[s], why});
+    }
+  }
+  result.mean_quality_after =
+      result.tets.empty() ? 0 : sum / static_cast<double>(result.tets.size());
+  result.valid = validate(points, result.tets, surface, result.materials).valid();
+  return result;
+}
+
+}  // namespace lastresort

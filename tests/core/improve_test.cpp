@@ -1,0 +1,123 @@
+#include "lastresort/improve.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include "lastresort/analysis.h"
+#include "lastresort/boundary_recovery.h"
+#include "lastresort/delaunay.h"
+#include "lastresort/errors.h"
+#include "lastresort/tet_mesh.h"
+#include "lastresort/validate.h"
+#include "recovery_test_shapes.h"
+
+namespace {
+
+using namespace lastresort;
+
+// Deterministic pseudo-random points in the unit cube plus its 8 corners: a
+// Delaunay mesh of these has slivers.
+std::vector<Point> jittered_points(int n, unsigned seed) {
+  std::vector<Point> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0},
+                          {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
+  unsigned s = seed;
+  auto next = [&] {
+    s = s * 1664525u + 1013904223u;
+    return 0.05 + 0.9 * ((s >> 8) & 0xFFFFFF) / double(0x1000000);
+  };
+  for (int i = 0; i < n; ++i) p.push_back({next(), next(), next()});
+  return p;
+}
+
+std::set<Tri> boundary_set(const std::vector<Tet>& tets) {
+  std::set<Tri> out;
+  for (const BoundaryFace& f : boundary_faces(tets)) out.insert(sorted_face(f.vertices));
+  return out;
+}
+
+TEST(Improve, WorstQualityRisesAndBoundaryStays) {
+  std::vector<Point> pts = jittered_points(80, 7);
+  std::vector<Tet> tets = delaunay(view(pts)).tets;
+  const std::vector<Tet> copy = tets;
+  ImproveOptions o;
+  o.threshold = 0.1;
+  o.cavity_node_budget = 200;
+  o.max_passes = 1;
+  ImproveResult r = improve_quality(view(pts), tets, {}, {}, o);
+  std::printf("improve: min %.4f -> %.4f, mean %.4f -> %.4f, %d improved, %d left, %d cavities\n",
+              r.min_quality_before, r.min_quality_after, r.mean_quality_before,
+              r.mean_quality_after, r.improved_elements, static_cast<int>(r.unimproved.size()),
+              r.cavities);
+  EXPECT_EQ(tets, copy);
+  EXPECT_GT(r.improved_elements, 0);
+  EXPECT_GT(r.min_quality_after, r.min_quality_before);
+  EXPECT_TRUE(r.valid);
+  EXPECT_TRUE(validate(view(pts), r.tets, {}).valid());
+  EXPECT_EQ(boundary_set(r.tets), boundary_set(tets));
+  // Every vertex is still used.
+  std::set<Index> used;
+  for (const Tet& t : r.tets) used.insert(t.begin(), t.end());
+  EXPECT_EQ(used.size(), pts.size());
+  for (const auto& u : r.unimproved) EXPECT_LE(u.quality, o.threshold);
+}
+
+TEST(Improve, KeepsSurfaceAndMaterials) {
+  recovery_shapes::Shape s = recovery_shapes::bumpy_sphere(2, 1.0, 0.2);
+  recovery_shapes::append(s, recovery_shapes::bumpy_sphere(1, 0.5, 0.1));
+  RecoveryResult rec = recover_boundary(view(s.points), delaunay(view(s.points)).tets, s.surface);
+  ASSERT_TRUE(rec.valid);
+  ImproveOptions o;
+  o.threshold = 0.1;
+  o.cavity_node_budget = 300;
+  ImproveResult r = improve_quality(view(rec.points), rec.tets, s.surface, rec.materials, o);
+  std::printf("improve nested: min %.4f -> %.4f, mean %.4f -> %.4f, %d improved, %d cavities\n",
+              r.min_quality_before, r.min_quality_after, r.mean_quality_before,
+              r.mean_quality_after, r.improved_elements, r.cavities);
+  EXPECT_GE(r.min_quality_after, r.min_quality_before);
+  EXPECT_TRUE(r.valid);
+  ValidationReport v = validate(view(rec.points), r.tets, s.surface, r.materials);
+  EXPECT_TRUE(v.valid()) << v.summary();
+  EXPECT_TRUE(missing_faces(r.tets, s.surface).empty());
+  ASSERT_EQ(r.materials.size(), r.tets.size());
+  std::set<Index> before(rec.materials.begin(), rec.materials.end());
+  std::set<Index> after(r.materials.begin(), r.materials.end());
+  EXPECT_EQ(before, after);
+}
+
+TEST(Improve, Deterministic) {
+  std::vector<Point> pts = jittered_points(40, 3);
+  std::vector<Tet> tets = delaunay(view(pts)).tets;
+  ImproveOptions o;
+  o.threshold = 0.1;
+  o.cavity_node_budget = 200;
+  ImproveResult a = improve_quality(view(pts), tets, {}, {}, o);
+  ImproveResult b = improve_quality(view(pts), tets, {}, {}, o);
+  EXPECT_EQ(a.tets, b.tets);
+  EXPECT_EQ(a.nodes, b.nodes);
+}
+
+TEST(Improve, BudgetIsHonoured) {
+  std::vector<Point> pts = jittered_points(80, 11);
+  std::vector<Tet> tets = delaunay(view(pts)).tets;
+  ImproveOptions o;
+  o.total_node_budget = 50;
+  o.cavity_node_budget = 100;
+  ImproveResult r = improve_quality(view(pts), tets, {}, {}, o);
+  EXPECT_LE(r.nodes, 50 + o.cavity_node_budget);
+  EXPECT_TRUE(r.valid);
+}
+
+TEST(Improve, BadInputThrows) {
+  std::vector<Point> pts = jittered_points(10, 1);
+  std::vector<Tet> tets = delaunay(view(pts)).tets;
+  EXPECT_THROW(improve_quality(view(pts), tets, {}, {1, 2}), Error);
+  std::vector<Tet> bad = tets;
+  bad[0][0] = 99;
+  EXPECT_THROW(improve_quality(view(pts), bad), Error);
+  EXPECT_STREQ(to_string(UnimprovedReason::budget), "budget");
+}
+
+}  // namespace
