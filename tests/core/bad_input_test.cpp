@@ -236,27 +236,30 @@ TEST(BadInputScale, DelaunayOfRandomPointsAtHugeAndTinyScale) {
   }
 }
 
-// Outside the predicates' documented range ([2^-100, 2^100], predicates.h)
-// delaunay() documents no error, yet today it returns inverted tets (2^700:
-// orient3d overflows), calls a real tet "collinear" (2^-700: underflow), throws
-// Error(internal) or reads out of bounds (found by tests/fuzz/fuzz_delaunay).
-// The documented behaviour should be either the right triangulation (scaling
-// by a power of two changes no exact sign) or a specific Error naming the
-// vertices. DISABLED until delaunay.cpp does one of them (see the robustness report).
-TEST(BadInputScale, DISABLED_DelaunayOutsidePredicateRangeIsRightOrRefused) {
+// Outside the predicates' range ([2^-100, 2^100], predicates.h) delaunay()
+// scales the input by a power of two (exact: no predicate sign changes) when
+// the nonzero magnitudes span at most 2^200, and otherwise refuses it with
+// Error(invalid_argument) naming the smallest and the largest point.
+TEST(BadInputScale, DelaunayOutsidePredicateRangeIsRightOrRefused) {
   const std::vector<Point> unit = grid_points(2);
   const std::set<Tet> expected = tet_set(delaunay(view(unit)).tets);
-  for (int exponent : {700, -700, 101, -101}) {
+  for (int exponent : {700, -700, 101, -101, 1000, -1000}) {
     const std::vector<Point> p = grid_points(2, std::ldexp(1.0, exponent));
-    try {
-      EXPECT_EQ(tet_set(delaunay(view(p)).tets), expected) << "scale 2^" << exponent;
-    } catch (const Error& e) {
-      EXPECT_EQ(e.code(), ErrorCode::invalid_argument) << "scale 2^" << exponent << ": " << e.what();
-      EXPECT_EQ(e.element_kind(), ElementKind::vertex) << e.what();
-      EXPECT_FALSE(e.elements().empty());
-    }
+    EXPECT_EQ(tet_set(delaunay(view(p)).tets), expected) << "scale 2^" << exponent;
   }
-  // Seven points with coordinates up to 1.6e200: Error(internal) "point location failed" today.
+  // Subnormal coordinates.
+  std::vector<Point> sub = grid_points(2, std::numeric_limits<double>::denorm_min());
+  EXPECT_EQ(tet_set(delaunay(view(sub)).tets), expected);
+  // A span of 2^201: refused, naming the points with the smallest and largest magnitude.
+  std::vector<Point> wide = grid_points(2);
+  wide[3] = {std::ldexp(1.0, 101), 1, 0};
+  wide[5] = {1, std::ldexp(1.0, -100), 1};
+  const Error e = expect_error([&] { delaunay(view(wide)); }, ErrorCode::invalid_argument);
+  EXPECT_EQ(e.element_kind(), ElementKind::vertex);
+  EXPECT_EQ(e.elements(), (Elements{{5}, {3}}));
+  // Seven points with coordinates from 1e6 to 1.6e200 (span beyond 2^200):
+  // before the scaling this gave Error(internal) "point location failed", and
+  // another fuzz input an out-of-bounds read (found by tests/fuzz/fuzz_delaunay).
   const std::vector<Point> seven = {{0x1.e848p+20, -0x1.e848p+21, -0x1.0b0791079104bp+665},
                                     {0x1.e848p+19, -0x1.0b079104bb9aep+665, 0x1.e848p+21},
                                     {-0x1.e848p+19, 0x0p+0, -0x1.e848p+20},
@@ -264,11 +267,7 @@ TEST(BadInputScale, DISABLED_DelaunayOutsidePredicateRangeIsRightOrRefused) {
                                     {0x1.e848p+21, 0x1.efe92p+20, -0x1.6e36p+21},
                                     {0x0p+0, -0x1.e848p+20, 0x1.e848p+21},
                                     {-0x1.6e36p+21, 0x1.e848p+19, -0x1.e848p+21}};
-  try {
-    delaunay(view(seven));
-  } catch (const Error& e) {
-    EXPECT_NE(e.code(), ErrorCode::internal) << e.what();
-  }
+  expect_error([&] { delaunay(view(seven)); }, ErrorCode::invalid_argument);
 }
 
 TEST(BadInputScale, ValidateAndCheckSurfaceAtHugeAndTinyScale) {
@@ -294,6 +293,40 @@ TEST(BadInputScale, ValidateAndCheckSurfaceAtHugeAndTinyScale) {
     const SurfaceReport r = check_surface(view(p), surface);
     EXPECT_TRUE(r.closed() && r.consistently_oriented()) << "scale " << s;
     EXPECT_FALSE(r.intersecting_pairs.empty()) << "scale " << s;
+  }
+}
+
+// validate, check_surface, orient_tets_positive and tet_quality call the
+// predicates on the caller's coordinates as given and document nothing outside
+// the predicates' range [2^-100, 2^100]. Scaling by a power of two changes no
+// exact sign, so the right answers are those of the unit cube. Today (see the
+// robustness report): check_surface reports a clean cube as self-intersecting
+// at 2^700 and misses the 6 crossing pairs at 2^-700; validate calls every tet
+// flat and orient_tets_positive throws invalid_mesh at 2^-1070 (subnormal);
+// tet_quality is NaN at 2^±400. Expected: right answers, or a specific Error
+// naming the vertices. DISABLED until the owners decide (predicates/meshcore).
+TEST(BadInputScale, DISABLED_MeshChecksOutsidePredicateRangeAreRightOrRefused) {
+  const std::vector<Tet> tets = cube5_tets();
+  std::vector<Tri> crossing = cube_surface();
+  crossing.push_back({0, 3, 5});  // through the cube: crosses 6 cube triangles
+  const std::vector<double> q1 = tet_qualities(view(cube_points()), tets);
+  const std::size_t pairs1 = check_surface(view(cube_points()), crossing).intersecting_pairs.size();
+  ASSERT_EQ(pairs1, 6u);
+  for (int exponent : {400, 700, -400, -700, -1070}) {
+    const std::vector<Point> p = cube_points(std::ldexp(1.0, exponent));
+    try {
+      EXPECT_TRUE(validate(view(p), tets, cube_surface()).valid()) << "2^" << exponent;
+      EXPECT_TRUE(check_surface(view(p), cube_surface()).ok()) << "2^" << exponent;
+      EXPECT_EQ(check_surface(view(p), crossing).intersecting_pairs.size(), pairs1) << "2^" << exponent;
+      TetMesh m{p, tets, {}};
+      std::swap(m.tets[0][0], m.tets[0][1]);
+      EXPECT_EQ(orient_tets_positive(m), 1) << "2^" << exponent;
+      const std::vector<double> q = tet_qualities(view(p), tets);
+      for (std::size_t t = 0; t < q.size(); ++t) EXPECT_NEAR(q[t], q1[t], 1e-9) << "2^" << exponent;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::invalid_argument) << "2^" << exponent << ": " << e.what();
+      EXPECT_EQ(e.element_kind(), ElementKind::vertex) << e.what();
+    }
   }
 }
 

@@ -39,12 +39,14 @@ bool spans_3d(const std::vector<Point>& p) {
   return false;
 }
 
-// Outside the predicates' documented range ([2^-100, 2^100], predicates.h)
-// the core's signs may be wrong, so only the structure of the result is
-// checked there, unless FUZZ_OUT_OF_RANGE is set (then the exact oracle
-// applies to every finite input: the core has no documented error for it).
-bool strict_oracle(const std::vector<Point>& p) {
-  return fuzz::out_of_range_allowed() || fuzz::in_predicate_range(p);
+// Nonzero coordinate magnitudes spanning more than 2^200 are refused
+// (delaunay.cpp scales narrower spans into the predicates' exact range).
+bool span_too_wide(const std::vector<Point>& p) {
+  double lo = HUGE_VAL, hi = 0;
+  for (const auto& q : p)
+    for (double c : q)
+      if (c != 0) lo = std::min(lo, std::fabs(c)), hi = std::max(hi, std::fabs(c));
+  return hi > 0 && std::ldexp(lo, 200) < hi;
 }
 
 void check_result(const std::vector<Point>& p, const DelaunayResult& r) {
@@ -72,7 +74,6 @@ void check_result(const std::vector<Point>& p, const DelaunayResult& r) {
       used[v] = 1;
     }
   }
-  if (!strict_oracle(p)) return;
   for (const Tet& t : r.tets) {
     FUZZ_CHECK(fuzz::exact_orient3d(p[t[0]].data(), p[t[1]].data(), p[t[2]].data(), p[t[3]].data()) > 0,
                "tet (%d,%d,%d,%d) not positive (exact)", t[0], t[1], t[2], t[3]);
@@ -120,7 +121,7 @@ void check_result(const std::vector<Point>& p, const DelaunayResult& r) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::Bytes in(data, size);
   const std::uint8_t options = in.byte();
-  const std::vector<Point> p = fuzz::points(in, 0, 24);
+  const std::vector<Point> p = fuzz::points(in, 0, 24, fuzz::Range::full);
   fuzz::maybe_print(p);
   DelaunayOptions opt;
   opt.seed = options % 4;
@@ -131,7 +132,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::check_error(e, "delaunay");
     switch (e.code()) {
       case ErrorCode::invalid_argument:
-        FUZZ_CHECK(p.size() < 4, "invalid_argument for %zu points", p.size());
+        FUZZ_CHECK(p.size() < 4 || (all_finite(p) && span_too_wide(p) && e.elements().size() == 2),
+                   "invalid_argument for %zu points: %s", p.size(), e.what());
         break;
       case ErrorCode::non_finite: {
         FUZZ_CHECK(!all_finite(p), "non_finite for finite points");
@@ -145,7 +147,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       }
       case ErrorCode::degenerate_input:
-        FUZZ_CHECK(p.size() >= 4 && all_finite(p) && (!strict_oracle(p) || !spans_3d(p)),
+        FUZZ_CHECK(p.size() >= 4 && all_finite(p) && !spans_3d(p),
                    "degenerate_input for a point set spanning 3D: %s", e.what());
         break;
       default:
@@ -153,8 +155,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     return 0;
   }
-  FUZZ_CHECK(p.size() >= 4 && all_finite(p), "delaunay accepted %zu points (finite: %d)", p.size(),
-             int(all_finite(p)));
+  FUZZ_CHECK(p.size() >= 4 && all_finite(p) && !span_too_wide(p),
+             "delaunay accepted %zu points (finite: %d)", p.size(), int(all_finite(p)));
   check_result(p, r);
   return 0;
 }

@@ -55,18 +55,15 @@ inline double special_value(std::uint8_t k) {
   return table[k % (sizeof table / sizeof table[0])];
 }
 
-// Finite values outside the predicates' documented range ([2^-100, 2^100],
-// predicates.h) are kept only when FUZZ_OUT_OF_RANGE is set; otherwise their
-// exponent is clamped into the range (NaN and inf stay: they have a documented
-// error). The core documents no error for out-of-range coordinates, and gives
-// wrong results and out-of-bounds reads for some (see the final report).
-inline bool out_of_range_allowed() {
-  static const bool allowed = std::getenv("FUZZ_OUT_OF_RANGE") != nullptr;
-  return allowed;
-}
+// Which finite coordinates a target gets: the full double range (huge, tiny,
+// subnormal), or only 0 and magnitudes in the predicates' exact range
+// [2^-100, 2^100] (predicates.h) for entry points that document nothing
+// outside it; there the exponent of an outside value is clamped into the range.
+// NaN and inf always stay: every entry point has a documented answer for them.
+enum class Range { full, predicates };
 
-inline double into_range(double c) {
-  if (c == 0 || !std::isfinite(c) || out_of_range_allowed()) return c;
+inline double into_range(double c, Range range) {
+  if (range == Range::full || c == 0 || !std::isfinite(c)) return c;
   int e;
   const double m = std::frexp(c, &e);  // |m| in [0.5, 1)
   return std::ldexp(m, std::clamp(e, -99, 100));
@@ -74,28 +71,30 @@ inline double into_range(double c) {
 
 // One coordinate: mostly small integers (degenerate lattices), sometimes
 // perturbed by an ulp-sized step, a special value or 8 raw bytes.
-inline double coordinate(Bytes& in, double scale) {
+inline double coordinate(Bytes& in, double scale, Range range) {
   const std::uint8_t mode = in.byte();
   const double lattice = static_cast<double>(static_cast<int>(in.byte() % 9) - 4);
+  double c;
   switch (mode % 8) {
-    case 0: case 1: case 2: case 3: return into_range(lattice * scale);
-    case 4: return into_range((lattice + std::ldexp(static_cast<double>(in.byte() % 16) - 8.0, -50)) * scale);
-    case 5: return into_range(special_value(in.byte()));
-    case 6: return into_range(in.raw_double());
-    default: return into_range((lattice + static_cast<double>(in.byte()) / 256.0) * scale);
+    case 0: case 1: case 2: case 3: c = lattice * scale; break;
+    case 4: c = (lattice + std::ldexp(static_cast<double>(in.byte() % 16) - 8.0, -50)) * scale; break;
+    case 5: c = special_value(in.byte()); break;
+    case 6: c = in.raw_double(); break;
+    default: c = (lattice + static_cast<double>(in.byte()) / 256.0) * scale; break;
   }
+  return into_range(c, range);
 }
 
 // The global scale of a point set: exercises the whole predicate range.
 inline double scale_of(std::uint8_t k) {
   static const double scales[] = {1.0, 1.0, 1.0, 1.0, 1e30 / 4, 1e-30, std::ldexp(1.0, 98),
-                                  std::ldexp(1.0, -98), 1e-3, 1e6};
+                                  std::ldexp(1.0, -98), 1e-3, 1e6, 1e250, 1e-250};
   return scales[k % (sizeof scales / sizeof scales[0])];
 }
 
 // Up to max_points points; a point may repeat an earlier one (duplicates).
 // With `finite_only`, non-finite coordinates are replaced by lattice values.
-inline std::vector<lastresort::Point> points(Bytes& in, int min_points, int max_points,
+inline std::vector<lastresort::Point> points(Bytes& in, int min_points, int max_points, Range range,
                                              bool finite_only = false) {
   const double scale = scale_of(in.byte());
   const int n = min_points + in.byte() % (max_points - min_points + 1);
@@ -109,7 +108,7 @@ inline std::vector<lastresort::Point> points(Bytes& in, int min_points, int max_
     }
     lastresort::Point q;
     for (double& c : q) {
-      c = coordinate(in, scale);
+      c = coordinate(in, scale, range);
       if (finite_only && !std::isfinite(c)) c = static_cast<double>(i % 5);
     }
     p.push_back(q);
