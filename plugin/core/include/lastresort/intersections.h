@@ -60,13 +60,17 @@ Contact triangle_triangle(const double* a, const double* b, const double* c, con
                           const double* e, const double* f);
 
 // True when the closed triangle abc meets the open interior of tetrahedron pqrs
-// (either orientation; a flat tet has no interior and gives false).
+// (either orientation; a flat tet has no interior and gives false). A
+// degenerate triangle counts as its point set (a segment or a point), so a
+// needle through the tet is true. Sharing vertices, edges or a face with the
+// tet is false unless some point of the triangle is strictly inside.
 bool triangle_meets_open_tet(const double* a, const double* b, const double* c, const double* p,
                              const double* q, const double* r, const double* s);
 
 // True when two coplanar triangles have overlapping open interiors (share an
 // area), as when a new tet face lies on an existing front face without being
-// identical to it. Triangles that are not coplanar give false.
+// identical to it. Triangles that are not coplanar, or degenerate (zero area),
+// give false; identical triangles (any vertex order) give true.
 bool coplanar_triangles_overlap(const double* a, const double* b, const double* c, const double* d,
                                 const double* e, const double* f);
 
