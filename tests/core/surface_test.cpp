@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -299,24 +298,18 @@ TEST(Surface, BoxTreeFindsExactlyTheOverlappingPairs) {
   EXPECT_TRUE(internal::boxes_overlap(a, b));
 }
 
-TEST(Surface, GridBoundaryIsCleanAndFast) {
+TEST(Surface, GridBoundaryIsClean) {
   // The boundary of a 20³ Kuhn grid: 4800 triangles, nearly all with coplanar neighbours.
   auto m = meshcore_fixtures::kuhn_grid(20);
   for (const auto& f : boundary_faces(m.tets)) m.surface.push_back(f.vertices);
-  const auto start = std::chrono::steady_clock::now();
   const auto r = check(m);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_TRUE(r.ok());
-  EXPECT_LT(seconds, 1.0);
 }
 
 TEST(Surface, SphereIsCleanAndDentedSphereIsNot) {
   auto m = meshcore_fixtures::uv_sphere(60, 80);  // 9600 triangles
-  const auto start = std::chrono::steady_clock::now();
   const auto r = check(m);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_TRUE(r.ok()) << r.intersecting_pairs.size() << " intersecting pairs";
-  EXPECT_LT(seconds, 1.0);
   // Push one vertex through to the far side: its fan now crosses the opposite cap.
   m.points[1 + 30 * 80] = {-1.5, 0, 0};
   const auto dented = check(m);

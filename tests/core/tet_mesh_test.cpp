@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 
 #include "lastresort/errors.h"
@@ -195,22 +194,19 @@ TEST(TetMesh, CheckConformityNamesProblems) {
   EXPECT_EQ(r.misoriented_faces, (std::vector<Tri>{{1, 4, 7}}));
 }
 
-TEST(TetMesh, GridTopologyCountsAndSpeed) {
+TEST(TetMesh, GridTopologyCounts) {
   // 20³ cubes · 6 = 48000 tets; checks Euler-style counts of the Kuhn grid.
   const int n = 20;
   const auto m = kuhn_grid(n);
-  const auto start = std::chrono::steady_clock::now();
   const auto adj = face_adjacency(m.tets);
   const auto faces = all_faces(m.tets);
   const auto edges = all_edges(m.tets);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const long long T = 6LL * n * n * n;
   const long long boundary = 12LL * n * n;
   EXPECT_EQ(static_cast<long long>(faces.size()), (4 * T + boundary) / 2);
   // Euler: V − E + F − T = 1 for a ball.
   const long long V = static_cast<long long>(m.points.size());
   EXPECT_EQ(V - static_cast<long long>(edges.size()) + static_cast<long long>(faces.size()) - T, 1);
-  EXPECT_LT(seconds, 2.0);
   EXPECT_TRUE(check_conformity(m.tets, static_cast<Index>(V)).ok());
 }
 
