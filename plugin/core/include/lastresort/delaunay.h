@@ -27,6 +27,13 @@ struct DelaunayResult {
 // Throws Error(non_finite) naming the points with NaN/inf coordinates, and
 // Error(degenerate_input) when all points are coplanar (fewer than 4 affinely
 // independent points).
+// Also throws Error(invalid_argument) for fewer than 4 points, and when the
+// nonzero coordinate magnitudes span more than 2^200 (naming the points with
+// the smallest and the largest one): inputs are scaled internally by a power
+// of two (exact) into the range where the predicates are exact.
+// The symbolic perturbation depends on the point indices only, so the
+// triangulation (as a set of tets) does not depend on options.seed; the seed
+// only changes the insertion order and hence the order of the output tets.
 DelaunayResult delaunay(PointsView points, const DelaunayOptions& options = {});
 
 }  // namespace lastresort

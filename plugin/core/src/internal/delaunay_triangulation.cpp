@@ -263,21 +263,28 @@ void DelaunayTriangulation::insert(Index v) {
       }
     }
   }
-  // Boundary faces: faces of cavity tets whose neighbour is outside. Appended
-  // without a branch (written always, kept when outside): which faces are on
-  // the boundary is unpredictable.
-  if (boundary_.size() < 4 * cavity_.size()) boundary_.resize(8 * cavity_.size());
+  // Boundary faces: faces of cavity tets whose neighbour is outside. Their
+  // codes are appended without a branch (written always, kept when outside):
+  // which faces are on the boundary is unpredictable.
+  if (boundary_codes_.size() < 4 * cavity_.size()) boundary_codes_.resize(8 * cavity_.size());
   std::size_t count = 0;
   for (const Index t : cavity_) {
     const Cell& c = cells_[t];
     for (int i = 0; i < 4; ++i) {
-      BoundaryFace& b = boundary_[count];
-      for (int k = 0; k < 4; ++k) b.v[k] = c.v[k];
-      b.v[i] = v;
-      b.outer = c.n[i];
-      b.face = i;
+      boundary_codes_[count] = static_cast<std::uint32_t>(4 * t + i);
       count += mark_[c.n[i] >> 2] != kInCavity;
     }
+  }
+  if (boundary_.size() < count) boundary_.resize(2 * count);
+  for (std::size_t j = 0; j < count; ++j) {
+    const std::uint32_t code = boundary_codes_[j];
+    const Cell& c = cells_[code >> 2];
+    const int i = static_cast<int>(code & 3);
+    BoundaryFace& b = boundary_[j];
+    for (int k = 0; k < 4; ++k) b.v[k] = c.v[k];
+    b.v[i] = v;
+    b.outer = c.n[i];
+    b.face = i;
   }
   boundary_count_ = count;
 

@@ -14,10 +14,16 @@
 // boundary faces (t, i) gives the new tet "t with vertex i replaced by p",
 // which keeps t's orientation.
 //
-// Storage is struct-of-arrays over tet slots: 4 vertex ids and 4 neighbour
-// codes (4 * neighbour + index of the shared face in the neighbour) per slot;
-// slots freed by a cavity are reused. Marks use generation counters, so no
-// per-insertion clearing, and all per-insertion buffers are reused.
+// Storage: one 32-byte cell per tet slot (4 vertex ids and 4 neighbour codes,
+// 4 * neighbour + index of the shared face in the neighbour); slots freed by a
+// cavity are reused. Cavity marks are bytes reset right after each insertion
+// (only the cells touched), and every per-insertion buffer is reused, so an
+// insertion allocates nothing. The faces of the new tets through p are matched
+// by their directed edges in a small matrix over the boundary vertices (a hash
+// table for very large cavities). Point location is a visibility walk from the
+// last new tet. The hot paths avoid data-dependent branches where the outcome
+// is random (which face, new or old vertex), since mispredictions cost more
+// than the extra stores.
 #pragma once
 
 #include <cstdint>
@@ -127,6 +133,7 @@ class DelaunayTriangulation {
 
   // Per-insertion buffers, reused.
   std::vector<Index> cavity_;
+  std::vector<std::uint32_t> boundary_codes_;  // 4 * cavity tet + face
   std::vector<BoundaryFace> boundary_;  // the first boundary_count_ are in use
   std::size_t boundary_count_ = 0;
   std::vector<Index> slots_;
