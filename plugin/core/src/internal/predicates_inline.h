@@ -7,6 +7,19 @@
 #include <atomic>
 #include <cmath>
 
+// The error bounds assume IEEE rounding of every operation as written.
+#if defined(__FAST_MATH__)
+#error "lastresort predicates must not be compiled with -ffast-math"
+#endif
+
+#if defined(__GNUC__) || defined(__clang__)
+#define LASTRESORT_LIKELY(x) __builtin_expect(!!(x), 1)
+#define LASTRESORT_NOINLINE __attribute__((noinline))
+#else
+#define LASTRESORT_LIKELY(x) (x)
+#define LASTRESORT_NOINLINE
+#endif
+
 namespace lastresort::internal {
 
 inline constexpr double kEps = 1.1102230246251565e-16;  // 2^-53, half an ulp of 1
@@ -32,8 +45,19 @@ extern PredicateCounter g_orient3d_calls, g_orient3d_exact, g_insphere_calls, g_
 int orient3d_exact(const double* a, const double* b, const double* c, const double* d);
 int insphere_det_exact(const double* a, const double* b, const double* c, const double* d,
                        const double* e);
-// The statically bounded form of insphere_det_exact that it falls back to when
-// its products would not fit (exposed so tests can check it directly).
+// The exact methods behind those two, exposed so tests can check each one:
+// fixed point (true and the sign when all coordinates fit one binary grid of
+// 62 bits), expansions on exact differences (always applicable), and the
+// statically bounded homogeneous form that the latter falls back to when its
+// products would not fit its buffers.
+bool orient3d_fixed_point(const double* a, const double* b, const double* c, const double* d,
+                          int& sign);
+int orient3d_expansion_exact(const double* a, const double* b, const double* c,
+                             const double* d);
+bool insphere_det_fixed_point(const double* a, const double* b, const double* c,
+                              const double* d, const double* e, int& sign);
+int insphere_det_expansion_exact(const double* a, const double* b, const double* c,
+                                 const double* d, const double* e);
 int insphere_det_homogeneous(const double* a, const double* b, const double* c,
                              const double* d, const double* e);
 
@@ -104,7 +128,7 @@ inline int insphere_det_filter(const double* a, const double* b, const double* c
 inline int orient3d_inline(const double* a, const double* b, const double* c, const double* d) {
   g_orient3d_calls.bump();
   const int s = orient3d_filter(a, b, c, d);
-  if (__builtin_expect(s != 0, 1)) return s;
+  if (LASTRESORT_LIKELY(s != 0)) return s;
   g_orient3d_exact.bump();
   return orient3d_exact(a, b, c, d);
 }
@@ -113,7 +137,7 @@ inline int insphere_inline(const double* a, const double* b, const double* c, co
                            const double* e) {
   g_insphere_calls.bump();
   const int s = insphere_det_filter(a, b, c, d, e);
-  if (__builtin_expect(s != 0, 1)) return -s;
+  if (LASTRESORT_LIKELY(s != 0)) return -s;
   g_insphere_exact.bump();
   return -insphere_det_exact(a, b, c, d, e);
 }
