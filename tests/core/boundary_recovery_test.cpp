@@ -206,6 +206,30 @@ TEST(BoundaryRecovery, BudgetKeepsWhatWasRecovered) {
   EXPECT_TRUE(validate(view(r.points), r.tets, {}).valid());
 }
 
+TEST(BoundaryRecovery, SchonhardtIsInfeasibleWithoutSteiner) {
+  Shape s = recovery_shapes::schonhardt();
+  std::vector<Tet> tets = delaunay_of(s.points);
+  RecoveryResult r = recover_boundary(view(s.points), tets, s.surface);
+  ASSERT_FALSE(r.unrecovered.empty());
+  for (const auto& u : r.unrecovered) EXPECT_EQ(u.reason, UnrecoveredReason::infeasible);
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.steiner_points, 0);
+
+  RecoveryOptions o;
+  o.allow_steiner = true;
+  RecoveryResult rs = recover_boundary(view(s.points), tets, s.surface, {}, o);
+  EXPECT_EQ(rs.missing_faces_after, 0);
+  EXPECT_EQ(rs.steiner_points, 1);
+  ASSERT_EQ(rs.points.size(), s.points.size() + 1);
+  EXPECT_TRUE(rs.valid);
+  EXPECT_TRUE(validate(view(rs.points), rs.tets, s.surface).valid());
+  // The Steiner point is used and strictly inside (it is no Θ vertex).
+  bool used = false;
+  for (const Tet& t : rs.tets)
+    for (Index v : t) used |= v == static_cast<Index>(s.points.size());
+  EXPECT_TRUE(used);
+}
+
 TEST(BoundaryRecovery, ParseAndNames) {
   EXPECT_EQ(parse_recovery_path("auto"), RecoveryPath::automatic);
   EXPECT_EQ(parse_recovery_path("carved"), RecoveryPath::carved);

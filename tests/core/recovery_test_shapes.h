@@ -126,4 +126,24 @@ inline Shape subdivided_box(int n, double sx, double sy, double sz) {
   return s;
 }
 
+// Schönhardt's twisted prism (outward): no tetrahedralization of it without a
+// new vertex exists.
+inline Shape schonhardt(double twist_degrees = 30.0) {
+  const double pi = 3.14159265358979323846;
+  Shape s;
+  const double base[3] = {90.0, 210.0, 330.0};
+  for (double a : base) s.points.push_back({std::cos(a * pi / 180), std::sin(a * pi / 180), 0.0});
+  for (double a : base) {
+    double t = (a + twist_degrees) * pi / 180;
+    s.points.push_back({std::cos(t), std::sin(t), 1.2});
+  }
+  s.surface = {{0, 2, 1}, {3, 4, 5}};
+  for (Index i = 0; i < 3; ++i) {
+    Index j = (i + 1) % 3;
+    s.surface.push_back({i, j, j + 3});
+    s.surface.push_back({i, j + 3, i + 3});
+  }
+  return s;
+}
+
 }  // namespace recovery_shapes
