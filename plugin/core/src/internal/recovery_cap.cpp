@@ -84,7 +84,7 @@ bool ShellBuilder::closed() const {
   return !faces_.empty();
 }
 
-bool ShellBuilder::stitch_holes() {
+bool ShellBuilder::stitch_holes(const std::vector<Tri>& obstacles) {
   // The hole runs along each border edge against the direction its face uses it.
   std::map<Index, Index> next;
   for (const auto& [h, n] : half_edges_) {
@@ -107,14 +107,14 @@ bool ShellBuilder::stitch_holes() {
       for (std::size_t i = 0; i < loop.size() && !clipped; ++i) {
         const std::size_t n = loop.size();
         Tri ear{loop[i], loop[(i + 1) % n], loop[(i + 2) % n]};
-        if (try_add(ear, {})) {
+        if (try_add_avoiding(ear, obstacles)) {
           loop.erase(loop.begin() + static_cast<std::ptrdiff_t>((i + 1) % n));
           clipped = true;
         }
       }
       if (!clipped) return false;
     }
-    if (!try_add({loop[0], loop[1], loop[2]}, {})) return false;
+    if (!try_add_avoiding({loop[0], loop[1], loop[2]}, obstacles)) return false;
   }
   return closed();
 }

@@ -22,8 +22,9 @@ class ShellBuilder {
   bool try_add(const Tri& t, const FaceRef& outside, bool check_crossings = true);
   // Also refuses t when it meets one of `obstacles` (other than along shared vertices).
   bool try_add_avoiding(const Tri& t, const std::vector<Tri>& obstacles);
-  // Closes every border loop with ear triangles (exact validity per ear).
-  bool stitch_holes();
+  // Closes every border loop with ear triangles (exact validity per ear, and
+  // none may meet `obstacles`).
+  bool stitch_holes(const std::vector<Tri>& obstacles);
   bool closed() const;
 
   const std::vector<Tri>& faces() const { return faces_; }

@@ -102,7 +102,7 @@ FaceOutcome FaceRecoverer::recover_open(Index f) {
     std::sort(extra.begin(), extra.end());
     for (Index g : extra) shell.try_add_avoiding(surface_[g], obstacles);
     for (const Tri& o : open_faces) shell.try_add(o, {});
-    if (!shell.stitch_holes()) continue;
+    if (!shell.stitch_holes(obstacles)) continue;
 
     // Vertices of the removed tets that are not on the new shell must be used inside.
     std::vector<Index> on_shell;
