@@ -177,22 +177,29 @@ Index DelaunayTriangulation::locate(const double* p) {
   for (std::int64_t step = 0; step < budget; ++step) {
     const Cell& c = cells_[t];
     const double* q[4] = {point(c.v[0]), point(c.v[1]), point(c.v[2]), point(c.v[3])};
-    // Deterministic pseudo-random first face, so that the walk does not
-    // favour one direction (the "stochastic" walk).
-    rng = rng * 1664525u + 1013904223u;
-    const int first = static_cast<int>(rng >> 30);
-    int exit = -1;
-    for (int k = 0; k < 4; ++k) {
-      const int i = (first + k) & 3;
-      if (i == from) continue;
+    auto beyond = [&](int i) {  // p strictly beyond face i
       const double* saved = q[i];
       q[i] = p;
       const int o = orient3d_filtered<Filtered>(q[0], q[1], q[2], q[3]);
       q[i] = saved;
-      if (o < 0) {
-        exit = i;
-        break;
-      }
+      return o < 0;
+    };
+    // Deterministic pseudo-random first face, so that the walk does not
+    // favour one direction (the "stochastic" walk). After the first step the
+    // face just crossed is skipped by taking the other three from kTetFaces
+    // (no branch on the random entry face).
+    rng = rng * 1664525u + 1013904223u;
+    int exit = -1;
+    if (from < 0) {
+      const int first = static_cast<int>(rng >> 30);
+      for (int k = 0; k < 4 && exit < 0; ++k)
+        if (beyond((first + k) & 3)) exit = (first + k) & 3;
+    } else {
+      static constexpr int kMod3[5] = {0, 1, 2, 0, 1};
+      const int first = static_cast<int>(((rng >> 16) * 3) >> 16);  // in [0, 3)
+      const auto& others = kTetFaces[from];
+      for (int k = 0; k < 3 && exit < 0; ++k)
+        if (beyond(others[kMod3[first + k]])) exit = others[kMod3[first + k]];
     }
     if (exit < 0) {
       walk_rng_ = rng;
@@ -242,16 +249,25 @@ void DelaunayTriangulation::insert(Index v) {
   // Conflict region by breadth-first search from the located tet (which is in
   // conflict: p is in it, or strictly beyond its hull face).
   cavity_.clear();
+  cavity_entry_.clear();
   mark_[start] = kInCavity;
   cavity_.push_back(start);
+  cavity_entry_.push_back(0);
   for (std::size_t k = 0; k < cavity_.size(); ++k) {
     const Index t = cavity_[k];
-    for (int i = 0; i < 4; ++i) {
-      const Index n = static_cast<Index>(cells_[t].n[i] >> 2);
+    // The faces after the one the search came through (which leads back into
+    // the cavity), in cyclic order: no branch on the random entry face. All
+    // four for the start tet.
+    const int entry = cavity_entry_[k];
+    for (int r = (k == 0 ? 0 : 1); r < 4; ++r) {
+      const int i = (entry + r) & 3;
+      const std::uint32_t code = cells_[t].n[i];
+      const Index n = static_cast<Index>(code >> 2);
       if (mark_[n] != kUntested) continue;
       if (in_conflict<Filtered>(n, p, id_p)) {
         mark_[n] = kInCavity;
         cavity_.push_back(n);
+        cavity_entry_.push_back(static_cast<std::uint8_t>(code & 3));
         // Its neighbours are tested later in the search: start loading them.
         for (int j = 0; j < 4; ++j) {
           const std::uint32_t next = cells_[n].n[j] >> 2;

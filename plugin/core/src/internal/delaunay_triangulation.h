@@ -133,6 +133,7 @@ class DelaunayTriangulation {
 
   // Per-insertion buffers, reused.
   std::vector<Index> cavity_;
+  std::vector<std::uint8_t> cavity_entry_;  // face of cavity_[k] the search came through
   std::vector<std::uint32_t> boundary_codes_;  // 4 * cavity tet + face
   std::vector<BoundaryFace> boundary_;  // the first boundary_count_ are in use
   std::size_t boundary_count_ = 0;
