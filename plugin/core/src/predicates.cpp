@@ -35,10 +35,9 @@ using internal::kOrient2dBound;
 
 // ---- exact paths ---------------------------------------------------------
 
-// A coordinate difference as an exact expansion (1 or 2 components).
-using Diff = Expansion<2>;
+// Coordinate differences p - o, each as an exact expansion (1 or 2 components).
 struct DiffVector {
-  Diff c[3];
+  Expansion<2> c[3];
   DiffVector(const double* p, const double* o) {
     for (int k = 0; k < 3; ++k) c[k] = internal::difference(p[k], o[k]);
   }
@@ -51,10 +50,9 @@ Expansion<16> minor_xy(const DiffVector& q, const DiffVector& r) {
   return m;
 }
 
-// Exact det[q;r;s] of difference vectors, expanded along z; when every
-// difference is a single double (the common case) all lengths stay short.
 // Exact det[q;r;s] of difference vectors from their xy minors, expanded
-// along z; compressed, because insphere multiplies it again.
+// along z; compressed, because insphere multiplies it again. When every
+// difference is a single double (the common case) all lengths stay short.
 Expansion<192> det3_from_minors(const Expansion<16>& rs, const Expansion<16>& qs,
                                 const Expansion<16>& qr, const DiffVector& q,
                                 const DiffVector& r, const DiffVector& s) {
@@ -105,17 +103,15 @@ Expansion<12 * N> lifted(const Expansion<N>& o, const double* p) {
              scale(scale(o, p[2]), p[2]));
 }
 
+}  // namespace
+
 // The 5x5 lifted determinant D = det[(p, |p|^2, 1)] for p = a..e, expanded
 // along the lift column: D = sum_k (-1)^k |p_k|^2 * orient3d(others), k = 0..4.
 // Statically bounded (no rounded differences at all), but slow and with a
 // large stack frame (~140 KB): only the fallback of the fallback.
-}  // namespace
-
-LASTRESORT_NOINLINE int internal::insphere_det_homogeneous(const double* a,
-                                                                 const double* b,
-                                                                 const double* c,
-                                                                 const double* d,
-                                                                 const double* e) {
+LASTRESORT_NOINLINE int internal::insphere_det_homogeneous(const double* a, const double* b,
+                                                           const double* c, const double* d,
+                                                           const double* e) {
   // One 24-component minor per triple, each used by two of the five 4-subsets.
   const double* pts[5] = {a, b, c, d, e};
   const XyMinors<5> m(pts);
@@ -146,8 +142,8 @@ namespace {
 using internal::Int192;
 
 // x_p y_q - x_q y_p of grid differences: |products| < 2^126, so exact in int128.
-__int128 minor_xy_grid(const std::int64_t* p, const std::int64_t* q) {
-  return static_cast<__int128>(p[0]) * q[1] - static_cast<__int128>(q[0]) * p[1];
+internal::i128 minor_xy_grid(const std::int64_t* p, const std::int64_t* q) {
+  return static_cast<internal::i128>(p[0]) * q[1] - static_cast<internal::i128>(q[0]) * p[1];
 }
 
 // det[p;q;r] of grid differences, expanded along z: below 3 * 2^190.
