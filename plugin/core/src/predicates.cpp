@@ -146,11 +146,17 @@ internal::i128 minor_xy_grid(const std::int64_t* p, const std::int64_t* q) {
   return static_cast<internal::i128>(p[0]) * q[1] - static_cast<internal::i128>(q[0]) * p[1];
 }
 
-// det[p;q;r] of grid differences, expanded along z: below 3 * 2^190.
+// det[p;q;r] of grid differences from their xy minors, expanded along z:
+// below 3 * 2^190.
+Int192 det3_grid(const std::int64_t* p, const std::int64_t* q, const std::int64_t* r,
+                 internal::i128 qr, internal::i128 pr, internal::i128 pq) {
+  const Int192 d =
+      internal::sub(internal::mul_i64_i128(p[2], qr), internal::mul_i64_i128(q[2], pr));
+  return internal::add(d, internal::mul_i64_i128(r[2], pq));
+}
+
 Int192 det3_grid(const std::int64_t* p, const std::int64_t* q, const std::int64_t* r) {
-  const Int192 d = internal::sub(internal::mul_i64_i128(p[2], minor_xy_grid(q, r)),
-                                 internal::mul_i64_i128(q[2], minor_xy_grid(p, r)));
-  return internal::add(d, internal::mul_i64_i128(r[2], minor_xy_grid(p, q)));
+  return det3_grid(p, q, r, minor_xy_grid(q, r), minor_xy_grid(p, r), minor_xy_grid(p, q));
 }
 
 }  // namespace
@@ -184,15 +190,19 @@ bool internal::insphere_det_fixed_point(const double* a, const double* b, const 
   std::int64_t u[4][3];
   for (int i = 0; i < 4; ++i)
     for (int k = 0; k < 3; ++k) u[i][k] = x[i][k] - x[4][k];
+  internal::i128 m[4][4];  // xy minors, i < j, each shared by two 3x3 minors
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) m[i][j] = minor_xy_grid(u[i], u[j]);
   internal::Int384 acc;
   for (int skip = 0; skip < 4; ++skip) {
-    int t[3], m = 0;
+    int t[3], n = 0;
     for (int i = 0; i < 4; ++i)
-      if (i != skip) t[m++] = i;
+      if (i != skip) t[n++] = i;
     internal::u128 lift = 0;  // < 3 * 2^126
     for (int k = 0; k < 3; ++k)
       lift += static_cast<internal::u128>(static_cast<internal::i128>(u[skip][k]) * u[skip][k]);
-    const Int192 minor = det3_grid(u[t[0]], u[t[1]], u[t[2]]);
+    const Int192 minor = det3_grid(u[t[0]], u[t[1]], u[t[2]], m[t[1]][t[2]], m[t[0]][t[2]],
+                                   m[t[0]][t[1]]);
     std::uint64_t minor_magnitude[3];
     internal::magnitude(minor, minor_magnitude);
     // D = -lift_a [bcd] + lift_b [cda] - lift_c [dab] + lift_d [abc]
