@@ -1,0 +1,81 @@
+// Geometric facts about one cavity, decided exactly and memoized by vertex ids
+// so that no predicate is evaluated twice for the same simplex.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+
+#include "internal/cavity_input.h"
+#include "internal/cavity_orient_cache.h"
+#include "lastresort/quality.h"
+
+namespace lastresort::internal {
+
+// Axis-aligned box; comparisons of input coordinates are exact, so a box test
+// only ever skips pairs that provably do not meet.
+struct Box {
+  double lo[3], hi[3];
+  // Closed boxes share no point.
+  bool disjoint(const Box& o) const {
+    return o.lo[0] > hi[0] || o.hi[0] < lo[0] || o.lo[1] > hi[1] || o.hi[1] < lo[1] ||
+           o.lo[2] > hi[2] || o.hi[2] < lo[2];
+  }
+};
+
+inline constexpr double kUnusable = -std::numeric_limits<double>::infinity();
+
+class CavityGeometry {
+ public:
+  CavityGeometry(const CavityProblem& problem, QualityMeasure measure, double threshold);
+
+  const double* point(Index i) const { return problem_.point(i); }
+  Box box_of(const Index* v, int count) const;
+
+  // Quality of the tet (a,b,c,d) when it can be an element of a fill: exactly
+  // positively oriented in this vertex order, no other cavity point in the
+  // closed tet, quality above the threshold. kUnusable otherwise.
+  double usable_quality(Index a, Index b, Index c, Index d);
+
+  // The positively oriented vertex order the quality was computed in (sorted
+  // ids, first two swapped when needed), so tet_quality of the output tet
+  // reproduces the reported value bit for bit.
+  Tet canonical_order(Index a, Index b, Index c, Index d) const;
+
+  // Whether a front face forbids the positively oriented tet (base face
+  // first, apex last): the closed triangle meets the open tet, or one of the
+  // tet's three other faces overlaps the coplanar triangle without having the
+  // same vertices. Exact; memoized where the library is called.
+  bool face_blocks_tet(const Index* tri, const Index* tet);
+  int orient(Index a, Index b, Index c, Index d) { return orient_(a, b, c, d); }
+
+  std::int64_t cached_tets() const { return static_cast<std::int64_t>(tets_.size()); }
+
+ private:
+  struct TetInfo {
+    std::int8_t sorted_sign;  // orient3d of the sorted vertex order
+    double quality;           // kUnusable when flat, too poor or not empty
+  };
+  TetInfo compute(const Tet& sorted_ids);
+  bool empty_of_other_points(const Tet& positive);
+
+  const CavityProblem& problem_;
+  QualityMeasure measure_;
+  double threshold_;
+  std::unordered_map<std::uint64_t, TetInfo> tets_;
+  OrientCache orient_;
+  struct PairKey {
+    std::uint64_t a, b;
+    bool operator==(const PairKey& o) const { return a == o.a && b == o.b; }
+  };
+  struct PairHash {
+    std::size_t operator()(const PairKey& k) const { return k.a * 0x9e3779b97f4a7c15ULL ^ k.b; }
+  };
+  // Library answers by (sorted triangle, sorted tet) and (triangle, triangle) ids.
+  std::unordered_map<PairKey, bool, PairHash> meets_memo_, overlap_memo_;
+  bool library_meets(const Index* tri, const Index* tet);
+  bool library_overlap(const Index* t, const Index* u);
+};
+
+}  // namespace lastresort::internal
