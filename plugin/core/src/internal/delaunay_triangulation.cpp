@@ -129,7 +129,7 @@ void DelaunayTriangulation::make_first_tet() {
 }
 
 template <bool Filtered>
-bool DelaunayTriangulation::finite_in_conflict(Index t, const double* p, Index id_p) const {
+inline bool DelaunayTriangulation::finite_in_conflict(Index t, const double* p, Index id_p) const {
   const Cell& c = cells_[t];
   const double *a = point(c.v[0]), *b = point(c.v[1]), *d = point(c.v[2]), *e = point(c.v[3]);
   if constexpr (Filtered) {
@@ -147,7 +147,7 @@ bool DelaunayTriangulation::exact_in_conflict(Index t, const double* p, Index id
 }
 
 template <bool Filtered>
-bool DelaunayTriangulation::in_conflict(Index t, const double* p, Index id_p) const {
+inline bool DelaunayTriangulation::in_conflict(Index t, const double* p, Index id_p) const {
   if (__builtin_expect(!is_ghost(cells_[t]), 1)) return finite_in_conflict<Filtered>(t, p, id_p);
   return ghost_in_conflict<Filtered>(t, p, id_p);
 }
@@ -324,7 +324,7 @@ void DelaunayTriangulation::insert(Index v) {
     mark_[b.outer >> 2] = kUntested;
   }
   link_new_cells();
-  hint_ = slots_[count - 1];
+  hint_ = slots_[0];  // from the first boundary face found, near where p was located
 }
 
 void DelaunayTriangulation::link_new_cells() {
