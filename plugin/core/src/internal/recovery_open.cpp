@@ -70,24 +70,12 @@ FaceOutcome FaceRecoverer::recover_open(Index f) {
 
     // Shell: the fixed faces, then the missing triangle, the other missing Θ
     // triangles the rim allows, the old boundary faces that still fit, stitches.
-    ShellBuilder shell(mesh_);
+    // When the holes cannot be stitched, simpler caps are tried (without the
+    // old boundary faces, then without the other Θ triangles).
     std::vector<Tri> open_faces;
-    bool fixed_ok = true;
-    for (std::size_t i = 0; i < cavity.shell.size(); ++i) {
-      if (cavity.shell_outside[i].tet < 0) {
-        open_faces.push_back(cavity.shell[i]);
-        continue;
-      }
-      fixed_ok = fixed_ok && shell.try_add(cavity.shell[i], cavity.shell_outside[i], false);
-    }
-    if (!fixed_ok) continue;
+    for (std::size_t i = 0; i < cavity.shell.size(); ++i)
+      if (cavity.shell_outside[i].tet < 0) open_faces.push_back(cavity.shell[i]);
     if (open_faces.empty()) continue;  // closed: the closed path's business
-    // Θ triangles already on the open part stay.
-    bool kept = true;
-    for (const Tri& o : open_faces)
-      if (faces_.count(sorted_face(o))) kept = kept && shell.try_add(o, {});
-    if (!kept) continue;
-    if (!shell.try_add_avoiding(tri, obstacles)) continue;
     std::vector<Index> extra;
     for (Index v : cavity.vertices) {
       if (v + 1 >= static_cast<Index>(vt_offsets_.size())) continue;
@@ -100,39 +88,58 @@ FaceOutcome FaceRecoverer::recover_open(Index f) {
       }
     }
     std::sort(extra.begin(), extra.end());
-    for (Index g : extra) shell.try_add_avoiding(surface_[g], obstacles);
-    for (const Tri& o : open_faces) shell.try_add(o, {});
-    if (!shell.stitch_holes(obstacles)) continue;
+    auto build_shell = [&](bool with_extra, bool with_old, ShellBuilder& shell) {
+      for (std::size_t i = 0; i < cavity.shell.size(); ++i)
+        if (cavity.shell_outside[i].tet >= 0 &&
+            !shell.try_add(cavity.shell[i], cavity.shell_outside[i], false))
+          return false;
+      // Θ triangles already on the open part stay.
+      for (const Tri& o : open_faces)
+        if (faces_.count(sorted_face(o)) && !shell.try_add(o, {})) return false;
+      if (!shell.try_add_avoiding(tri, obstacles)) return false;
+      if (with_extra)
+        for (Index g : extra) shell.try_add_avoiding(surface_[g], obstacles);
+      if (with_old)
+        for (const Tri& o : open_faces) shell.try_add(o, {});
+      return shell.stitch_holes(obstacles);
+    };
+    int fills = 0;
+    for (int variant = 0; variant < 4 && fills < 2; ++variant) {
+      ShellBuilder shell(mesh_);
+      if (!build_shell(variant == 0 || variant == 2, variant <= 1, shell)) continue;
+      ++fills;
+      // Vertices of the removed tets that are not on the new shell must be used inside.
+      std::vector<Index> on_shell;
+      for (const Tri& t : shell.faces()) on_shell.insert(on_shell.end(), t.begin(), t.end());
+      std::sort(on_shell.begin(), on_shell.end());
+      on_shell.erase(std::unique(on_shell.begin(), on_shell.end()), on_shell.end());
+      std::vector<Index> free_points;
+      std::set_difference(cavity.vertices.begin(), cavity.vertices.end(), on_shell.begin(),
+                          on_shell.end(), std::back_inserter(free_points));
+      std::vector<Tri> constraints;
+      for (const Tri& face : cavity.interior_faces) {
+        auto it = faces_.find(sorted_face(face));
+        if (it != faces_.end()) constraints.push_back(surface_[it->second]);
+      }
+      // An interior Θ face that became a shell face is no constraint.
+      std::set<Tri> shell_keys;
+      for (const Tri& t : shell.faces()) shell_keys.insert(sorted_face(t));
+      constraints.erase(std::remove_if(constraints.begin(), constraints.end(),
+                                       [&](const Tri& t) {
+                                         return shell_keys.count(sorted_face(t)) > 0;
+                                       }),
+                        constraints.end());
 
-    // Vertices of the removed tets that are not on the new shell must be used inside.
-    std::vector<Index> on_shell;
-    for (const Tri& t : shell.faces()) on_shell.insert(on_shell.end(), t.begin(), t.end());
-    std::sort(on_shell.begin(), on_shell.end());
-    on_shell.erase(std::unique(on_shell.begin(), on_shell.end()), on_shell.end());
-    std::vector<Index> free_points;
-    std::set_difference(cavity.vertices.begin(), cavity.vertices.end(), on_shell.begin(),
-                        on_shell.end(), std::back_inserter(free_points));
-    std::vector<Tri> constraints;
-    for (const Tri& face : cavity.interior_faces) {
-      auto it = faces_.find(sorted_face(face));
-      if (it != faces_.end()) constraints.push_back(surface_[it->second]);
+      CavityResult r = fill(Cavity{cavity.tets, shell.faces(), shell.outside(), {}, {}, {}, {}, {}},
+                            constraints, free_points);
+      if (r.status == CavityStatus::optimal || r.status == CavityStatus::feasible) {
+        Cavity capped = cavity;
+        capped.shell = shell.faces();
+        capped.shell_outside = shell.outside();
+        if (commit(capped, r.tets)) return present_[f] ? FaceOutcome::recovered : FaceOutcome::budget;
+      }
+      last = r.status;
     }
-    // An interior Θ face that became a shell face is no constraint.
-    std::set<Tri> shell_keys;
-    for (const Tri& t : shell.faces()) shell_keys.insert(sorted_face(t));
-    constraints.erase(std::remove_if(constraints.begin(), constraints.end(),
-                                     [&](const Tri& t) { return shell_keys.count(sorted_face(t)); }),
-                      constraints.end());
-
-    CavityResult r = fill(Cavity{cavity.tets, shell.faces(), shell.outside(), {}, {}, {}, {}, {}},
-                          constraints, free_points);
-    if (r.status == CavityStatus::optimal || r.status == CavityStatus::feasible) {
-      Cavity capped = cavity;
-      capped.shell = shell.faces();
-      capped.shell_outside = shell.outside();
-      if (commit(capped, r.tets)) return present_[f] ? FaceOutcome::recovered : FaceOutcome::budget;
-    }
-    last = r.status;
   }
   return last == CavityStatus::infeasible ? FaceOutcome::infeasible : FaceOutcome::budget;
 }
