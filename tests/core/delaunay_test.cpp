@@ -405,6 +405,28 @@ TEST(Delaunay, RandomDegenerateConfigurationsStress) {
   EXPECT_GT(rejected, 0);
 }
 
+TEST(Delaunay, HugeCavityLinksThroughTheHashTable) {
+  // 400 points near a sphere, then its centre: the centre conflicts with
+  // almost every tet, so the cavity boundary has far more vertices than the
+  // edge matrix handles and the hash table links the new tets.
+  std::mt19937_64 rng(14);
+  std::normal_distribution<double> g(0, 1);
+  std::vector<Point> pts;
+  for (int i = 0; i < 400; ++i) {
+    const double x = g(rng), y = g(rng), z = g(rng), r = std::sqrt(x * x + y * y + z * z);
+    pts.push_back({x / r, y / r, z / r});
+  }
+  pts.push_back({0, 0, 0});
+  std::vector<Index> order(pts.size());
+  for (Index i = 0; i < static_cast<Index>(order.size()); ++i) order[i] = i;
+  internal::DelaunayTriangulation t(view(pts), order, true);
+  t.build();
+  DelaunayResult r;
+  r.tets = t.finite_tets();
+  expect_valid_delaunay(pts, r);
+  EXPECT_EQ(canonical(r.tets), canonical(delaunay(view(pts)).tets));
+}
+
 TEST(Delaunay, ExactPathWithoutFiltersGivesTheSameTriangulation) {
   // Used when coordinates are outside the filters' safe range.
   EXPECT_FALSE(internal::filters_are_safe(std::array<double, 3>{1, std::ldexp(1.0, -120), 0}.data(), 3));
