@@ -32,8 +32,9 @@ constexpr DirectedEdges make_directed_edges() {
 }
 constexpr DirectedEdges kDirected = make_directed_edges();
 
-// Neighbour codes pack 4 * tet + face into 32 bits.
-constexpr std::int64_t kMaxSlots = std::int64_t{1} << 30;
+// Neighbour codes pack 4 * tet + face into 32 bits, computed in Index (int32)
+// arithmetic: 4 * tet must stay below 2^31 (about 80 million points).
+constexpr std::int64_t kMaxSlots = std::int64_t{1} << 29;
 // Above this many boundary vertices, edges are matched by hashing instead of
 // a K×K matrix.
 constexpr Index kMaxMatrixVertices = 192;
