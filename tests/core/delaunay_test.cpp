@@ -231,6 +231,21 @@ TEST(Delaunay, CosphericalIntegerPoints) {
   expect_valid_delaunay(pts, delaunay(view(pts)));
 }
 
+TEST(Delaunay, NearlyCosphericalSphereSampling) {
+  // Normalized random directions: cospherical up to rounding, so the filters
+  // often cannot decide and the exact predicates do; all points on the hull.
+  std::mt19937_64 rng(15);
+  std::normal_distribution<double> g(0, 1);
+  std::vector<Point> pts;
+  for (int i = 0; i < 600; ++i) {
+    const double x = g(rng), y = g(rng), z = g(rng), r = std::sqrt(x * x + y * y + z * z);
+    pts.push_back({x / r, y / r, z / r});
+  }
+  const DelaunayResult r = delaunay(view(pts));
+  expect_valid_delaunay(pts, r);
+  EXPECT_EQ(canonical(r.tets), canonical(delaunay(view(pts), {21}).tets));
+}
+
 TEST(Delaunay, PointsOnHullFacesAndEdges) {
   // Cube corners, dyadic points on its faces and edges, random inside.
   std::vector<Point> pts = grid(2, 4.0);
