@@ -193,6 +193,30 @@ TEST(BoundaryRecovery, CarvedPathOpenCavities) {
   expect_full_recovery(s, tets, r, "carved folded sphere");
 }
 
+TEST(BoundaryRecovery, CarvedNestedShellsInterfacesAsClosedCavities) {
+  Shape s = recovery_shapes::bumpy_sphere(3, 1.0, 0.3);
+  recovery_shapes::append(s, recovery_shapes::bumpy_sphere(2, 0.5, 0.3));
+  std::vector<Tet> tets = carve_by_centroid(view(s.points), delaunay_of(s.points), s.surface);
+  ASSERT_FALSE(missing_faces(tets, s.surface).empty());
+  RecoveryResult r = recover_boundary(view(s.points), tets, s.surface);
+  EXPECT_EQ(r.path_used, RecoveryPath::carved);
+  expect_full_recovery(s, tets, r, "carved nested shells");
+  std::set<Index> ids(r.materials.begin(), r.materials.end());
+  EXPECT_EQ(ids.size(), 2u);
+}
+
+TEST(BoundaryRecovery, ForcedHullPathOnCarvedMeshNeverClaimsValid) {
+  Shape s = recovery_shapes::bumpy_sphere(2, 1.0, 0.3);
+  std::vector<Tet> tets = carve_by_centroid(view(s.points), delaunay_of(s.points), s.surface);
+  RecoveryOptions o;
+  o.path = RecoveryPath::hull;
+  RecoveryResult r = recover_boundary(view(s.points), tets, s.surface, {}, o);
+  EXPECT_EQ(r.path_used, RecoveryPath::hull);
+  EXPECT_EQ(r.valid, validate(view(r.points), r.tets, s.surface, r.materials).valid());
+  EXPECT_EQ(r.valid, r.missing_faces_after == 0);
+  EXPECT_EQ(static_cast<Index>(r.unrecovered.size()), r.missing_faces_after);
+}
+
 TEST(BoundaryRecovery, BudgetKeepsWhatWasRecovered) {
   Shape s = recovery_shapes::bumpy_sphere(3, 1.0, 0.3);
   std::vector<Tet> tets = delaunay_of(s.points);

@@ -94,6 +94,13 @@ bool FaceRecoverer::enclose(CavityBuilder& builder, const Tri& tri, Cavity& cavi
       const Tri& s = cavity.shell[i];
       const int shared = shared_vertices(s, tri);
       if (shared == 3 || !boxes_meet(tb, box_of(mesh_, s))) continue;
+      if (shared == 2) {
+        // Sharing an edge, the two meet beyond it only when coplanar.
+        Index other = s[0];
+        for (Index v : s)
+          if (v != tri[0] && v != tri[1] && v != tri[2]) other = v;
+        if (orient3d(a, b, c, mesh_.point(other)) != 0) continue;
+      }
       Contact contact = triangle_triangle(a, b, c, mesh_.point(s[0]), mesh_.point(s[1]),
                                           mesh_.point(s[2]));
       if (contact == Contact::crossing || (contact == Contact::touching && shared == 0)) {
@@ -226,9 +233,17 @@ FaceOutcome FaceRecoverer::recover(Index f) {
   // Smallest cavity first: the tets the triangle passes through (then closed
   // under crossings by `enclose`), then one layer more, then the paper's cavity
   // (the vertex stars), then `max_growth` layers.
+  const Box tri_box = box_of(mesh_, tri);
   for (Index v : tri)
     for (Index t : mesh_.vertex_tets[v]) {
       const Tet& tt = mesh_.tets[t];
+      if (builder_.contains(t)) continue;
+      Box tet_box = box_of(mesh_, {tt[0], tt[1], tt[2]});
+      for (int k = 0; k < 3; ++k) {
+        tet_box.lo[k] = std::min(tet_box.lo[k], mesh_.point(tt[3])[k]);
+        tet_box.hi[k] = std::max(tet_box.hi[k], mesh_.point(tt[3])[k]);
+      }
+      if (!boxes_meet(tri_box, tet_box)) continue;
       if (triangle_meets_open_tet(a, b, c, mesh_.point(tt[0]), mesh_.point(tt[1]),
                                   mesh_.point(tt[2]), mesh_.point(tt[3])))
         builder_.add(t);
