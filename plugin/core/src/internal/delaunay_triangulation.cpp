@@ -1,6 +1,7 @@
 #include "internal/delaunay_triangulation.h"
 
 #include <string>
+#include <utility>
 
 #include "internal/delaunay_predicates.h"
 #include "lastresort/errors.h"
