@@ -81,9 +81,8 @@ bool Front::has_candidate_above(const FrontFace& f, double bound) const {
   return false;
 }
 
-Front::Block Front::tet_conflicts_with_face(const Tet& tet, const FrontFace& h,
-                                            const CavityGeometry::TetSides* tet_sides) {
-  if (geometry_.face_blocks_tet(h.v.data(), h.side, tet.data(), tet_sides)) return Block::by_face;
+Front::Block Front::tet_conflicts_with_face(const Tet& tet, const FrontFace& h) {
+  if (geometry_.face_blocks_tet(h.v.data(), h.side, tet.data())) return Block::by_face;
   // The three faces of the tet other than its base (outward orientation).
   for (int i = 0; i < 3; ++i) {
     const auto& lf = kTetFaces[i];
@@ -104,6 +103,7 @@ Front::Block Front::tet_conflicts_with_face(const Tet& tet, const FrontFace& h,
 void Front::build_candidates(int slot, double bound) {
   FrontFace& f = faces_[slot];
   const Index a = f.v[0], b = f.v[1], c = f.v[2];
+  int last_blocker = -1;
   for (Index apex = 0; apex < problem_.size(); ++apex) {
     if (f.side[apex] <= 0) continue;  // also skips the face's own vertices
     const double q = geometry_.usable_quality(a, b, c, apex);
@@ -115,14 +115,23 @@ void Front::build_candidates(int slot, double bound) {
       tbox.lo[k] = std::min(tbox.lo[k], p[k]);
       tbox.hi[k] = std::max(tbox.hi[k], p[k]);
     }
-    const CavityGeometry::TetSides tet_sides = geometry_.tet_sides(tet.data());
+    // The face that blocked the previous apex often blocks this one too: try
+    // it first (the verdict is the same, only found sooner).
     Block block = Block::none;
     int blocker = 0;
-    for (int s = 0; s < face_count_ && block == Block::none; ++s) {
+    auto test = [&](int s) {
       const FrontFace& h = faces_[s];
-      if (!h.active || s == slot || h.box.disjoint(tbox)) continue;
-      block = tet_conflicts_with_face(tet, h, &tet_sides);
+      if (!h.active || s == slot || h.box.disjoint(tbox)) return false;
+      block = tet_conflicts_with_face(tet, h);
       blocker = h.created_level;
+      return block != Block::none;
+    };
+    if (last_blocker < 0 || !test(last_blocker)) {
+      for (int s = 0; s < face_count_; ++s)
+        if (s != last_blocker && test(s)) {
+          last_blocker = s;
+          break;
+        }
     }
     if (block == Block::none) {
       f.candidates.push_back({apex, true, 0, q});

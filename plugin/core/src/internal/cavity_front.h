@@ -88,8 +88,7 @@ class Front {
   // The tet on `tet` (base face first) may not be placed next to the new faces.
   bool conflicts_with_new_faces(const Tet& tet, const Level& level);
   enum class Block { none, by_face, by_front };
-  Block tet_conflicts_with_face(const Tet& tet, const FrontFace& h,
-                                const CavityGeometry::TetSides* tet_sides = nullptr);
+  Block tet_conflicts_with_face(const Tet& tet, const FrontFace& h);
 
   const CavityProblem& problem_;
   CavityGeometry& geometry_;

@@ -49,7 +49,7 @@ Box CavityGeometry::box_of(const Index* v, int count) const {
 
 bool CavityGeometry::empty_of_other_points(const Tet& t) {
   const Box b = box_of(t.data(), 4);
-  const TetSides sides = tet_sides(t.data());
+  const double* q[4] = {point(t[0]), point(t[1]), point(t[2]), point(t[3])};
   for (Index i = 0; i < problem_.size(); ++i) {
     if (i == t[0] || i == t[1] || i == t[2] || i == t[3]) continue;
     const double* p = point(i);
@@ -57,20 +57,14 @@ bool CavityGeometry::empty_of_other_points(const Tet& t) {
         p[2] > b.hi[2])
       continue;
     // In the closed positive tet: on the inner closed side of every outward face.
-    if (sides.outward[0][i] <= 0 && sides.outward[1][i] <= 0 && sides.outward[2][i] <= 0 &&
-        sides.outward[3][i] <= 0)
-      return false;
+    bool inside = true;
+    for (int f = 0; f < 4 && inside; ++f) {
+      const auto& lf = kTetFaces[f];
+      inside = orient3d(q[lf[0]], q[lf[1]], q[lf[2]], p) <= 0;
+    }
+    if (inside) return false;
   }
   return true;
-}
-
-CavityGeometry::TetSides CavityGeometry::tet_sides(const Index* tet) {
-  TetSides s;
-  for (int f = 0; f < 4; ++f) {
-    const auto& lf = kTetFaces[f];
-    s.outward[f] = sides(tet[lf[0]], tet[lf[1]], tet[lf[2]]);
-  }
-  return s;
 }
 
 CavityGeometry::TetInfo CavityGeometry::compute(const Tet& s) {
@@ -156,7 +150,7 @@ const std::int8_t* CavityGeometry::sides(Index a, Index b, Index c) {
 }
 
 bool CavityGeometry::face_blocks_tet(const Index* tri, const std::int8_t* tri_sides,
-                                     const Index* tet, const TetSides* known_tet_sides) {
+                                     const Index* tet) {
   auto in_tet = [&](Index v) { return v == tet[0] || v == tet[1] || v == tet[2] || v == tet[3]; };
   if (in_tet(tri[0]) && in_tet(tri[1]) && in_tet(tri[2]))
     return false;  // a face of the tet; the caller decides about its sides
@@ -177,9 +171,12 @@ bool CavityGeometry::face_blocks_tet(const Index* tri, const std::int8_t* tri_si
   }
   if (box_of(tri, 3).disjoint(box_of(tet, 4))) return false;
   // Separated by the plane of a tet face: the triangle on its closed outer side.
-  const TetSides ts = known_tet_sides ? *known_tet_sides : tet_sides(tet);
-  for (const std::int8_t* s : ts.outward)
-    if (s[tri[0]] >= 0 && s[tri[1]] >= 0 && s[tri[2]] >= 0) return false;
+  for (const auto& lf : kTetFaces) {
+    const Index a = tet[lf[0]], b = tet[lf[1]], c = tet[lf[2]];
+    if (orient_(a, b, c, tri[0]) >= 0 && orient_(a, b, c, tri[1]) >= 0 &&
+        orient_(a, b, c, tri[2]) >= 0)
+      return false;
+  }
   return library_meets(tri, tet);
 }
 

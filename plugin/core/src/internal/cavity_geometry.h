@@ -48,16 +48,8 @@ class CavityGeometry {
   // first, apex last): the closed triangle meets the open tet, or one of the
   // tet's three other faces overlaps the coplanar triangle without having the
   // same vertices. Exact; memoized where the library is called.
-  // sides() of the four outward faces kTetFaces[i] of a positive tet.
-  struct TetSides {
-    const std::int8_t* outward[4];
-  };
-  TetSides tet_sides(const Index* tet);
-
-  // `tri_sides` is sides(tri): the test starts with the plane of the triangle;
-  // `tet_sides` (optional) is tet_sides(tet), for callers testing many triangles.
-  bool face_blocks_tet(const Index* tri, const std::int8_t* tri_sides, const Index* tet,
-                       const TetSides* tet_sides = nullptr);
+  // `tri_sides` is sides(tri): the test starts with the plane of the triangle.
+  bool face_blocks_tet(const Index* tri, const std::int8_t* tri_sides, const Index* tet);
 
   // orient3d(a, b, c, p) for every cavity point p, computed once per oriented
   // triangle; the pointer stays valid for the lifetime of this object.
