@@ -288,6 +288,29 @@ void write_output(const FilterParams& params, const std::vector<Point>& points, 
   out.log.push_back("wrote " + std::to_string(tets.size()) + " tets to " + params.output_file);
 }
 
+#if LASTRESORT_HAS_IMPROVE
+// Runs the core's quality improvement on (points, tets, materials) in place, keeping `surface`.
+void improve_in_place(const std::vector<Point>& points, std::vector<Tet>& tets, std::vector<Index>& materials,
+                      const std::vector<Tri>& surface, const FilterParams& params, Outcome& out) {
+  ImproveOptions options;
+  options.threshold = params.threshold;
+  options.measure = params.measure;
+  ImproveResult r = improve_quality(view(points), tets, surface, materials, options);
+  std::map<std::string, Index> reasons;
+  for (const UnimprovedElement& u : r.unimproved) ++reasons[to_string(u.reason)];
+  std::string line = "quality improvement: " + std::to_string(r.improved_elements) + " elements improved, worst " +
+                     to_string(params.measure) + " " + format("%.4g", r.min_quality_before) + " -> " +
+                     format("%.4g", r.min_quality_after) + ", mean " + format("%.4g", r.mean_quality_before) +
+                     " -> " + format("%.4g", r.mean_quality_after) + " (" + std::to_string(r.cavities) +
+                     " cavities, " + std::to_string(r.nodes) + " search nodes); " + std::to_string(r.tets.size()) +
+                     " tets; " + (r.valid ? "valid" : "NOT valid");
+  for (const auto& [reason, n] : reasons) line += "; " + std::to_string(n) + " left: " + reason;
+  out.log.push_back(line);
+  tets = std::move(r.tets);
+  materials = std::move(r.materials);
+}
+#endif
+
 }  // namespace
 
 Outcome select_missing_faces(const SurfaceLayer& layer, const TetSource& source) {
@@ -345,7 +368,7 @@ Outcome recover_boundary_filter(const SurfaceLayer& layer, const TetSource& sour
     for (const auto& [reason, n] : reasons) line += "; " + std::to_string(n) + " unrecovered: " + reason;
     out.log.push_back(line);
 #if LASTRESORT_HAS_IMPROVE
-    if (params.improve_after) improve_result(p, r, params, out);
+    if (params.improve_after) improve_in_place(r.points, r.tets, r.materials, p.surface, params, out);
 #endif
     out.layers.push_back(boundary_layer("boundary before", p.mesh.points, p.mesh.tets));
     out.layers.push_back(boundary_layer("boundary after", r.points, r.tets));
@@ -357,10 +380,19 @@ Outcome recover_boundary_filter(const SurfaceLayer& layer, const TetSource& sour
 Outcome improve_quality_filter(const SurfaceLayer& layer, const TetSource& source, const FilterParams& params) {
   return run("Tetrahedral Quality Improvement", layer, [&](Prepared& p, Outcome& out) {
     prepare(layer, source, true, p);
+#if LASTRESORT_HAS_IMPROVE
+    out.log.push_back(mesh_summary(p));
+    std::vector<Tet> tets = p.mesh.tets;
+    std::vector<Index> materials = p.mesh.materials;
+    improve_in_place(p.mesh.points, tets, materials, p.surface, params, out);
+    out.layers.push_back(low_quality_layer(p.mesh.points, tets, params, out));
+    write_output(params, p.mesh.points, tets, materials, p.surface, out);
+#else
     (void)params;
     (void)out;
     throw Error(ErrorCode::invalid_argument,
                 "this build has no quality improvement (lastresort/improve.h is not in the core yet)");
+#endif
   });
 }
 

@@ -85,6 +85,7 @@ def run_meshlab(server: Path, inputs: list[Path], script: Path, outputs: list[tu
 MISSING = "Select Missing Boundary Faces"
 LOW_QUALITY = "Select Low-Quality Tetrahedra"
 RECOVERY = "Tetrahedral Boundary Recovery (LAST RESORT)"
+IMPROVEMENT = "Tetrahedral Quality Improvement (LAST RESORT)"
 
 
 def mlx(filter_name: str, **values) -> str:
@@ -94,8 +95,9 @@ def mlx(filter_name: str, **values) -> str:
               "interior_points": ("RichMesh", 0)}
     if filter_name != MISSING:
         params["threshold"] = ("RichFloat", 0.1)
-    if filter_name == RECOVERY:
+    if filter_name in (RECOVERY, IMPROVEMENT):
         params["output_tet_mesh_file"] = ("RichSaveFile", "")
+    if filter_name == RECOVERY:
         params["improve_after"] = ("RichBool", False)
     for name, value in values.items():
         assert name in params, name
@@ -323,3 +325,27 @@ def test_boundary_recovery_matches_core_and_writes_the_mesh(meshlab, sample):
     assert len(read_ply(d / "before.ply")["face"]) < len(sample["faces"])
     if after == 0:
         assert len(read_ply(d / "after.ply")["face"]) == len(sample["faces"])
+
+
+@needs("recover")
+@needs("improve")
+def test_quality_improvement_after_recovery(meshlab, sample):
+    """Recovery, then improvement of the file it wrote, in one script: the
+    improved mesh keeps every surface face and its worst tet is no worse."""
+    d = sample["dir"]
+    threshold = 0.3
+    script = write_script(
+        d / "improve.mlx",
+        mlx(RECOVERY, tet_mesh_file=d / "tets.mesh", threshold=0.0, output_tet_mesh_file=d / "recovered.mesh"),
+        mlx(IMPROVEMENT, tet_mesh_file=d / "recovered.mesh", threshold=threshold,
+            output_tet_mesh_file=d / "improved.mesh"))
+    run = run_meshlab(meshlab, [d / "surface.ply"], script, [(d / "out.ply", 0)], d)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "Tetrahedral Quality Improvement: quality improvement: " in run.stdout
+    recovered_missing = core_tool("missing", d / "recovered.mesh", d / "surface.txt")
+    assert core_tool("missing", d / "improved.mesh", d / "surface.txt") == recovered_missing
+
+    def worst(path):
+        return min(float(q) for _, q in (line.split() for line in core_tool("quality", path, 2.0)))
+
+    assert worst(d / "improved.mesh") >= worst(d / "recovered.mesh")
