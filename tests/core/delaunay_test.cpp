@@ -339,6 +339,72 @@ TEST(Delaunay, NonFiniteCoordinatesAreNamed) {
   EXPECT_EQ(elements, (std::vector<std::vector<Index>>{{7}, {13}}));
 }
 
+TEST(Delaunay, TinyAndHugeCoordinatesAreScaledExactly) {
+  const auto ref = random_points(300, 11);
+  const auto expected = canonical(delaunay(view(ref)).tets);
+  for (int shift : {-160, -101, 101, 300}) {
+    auto pts = ref;
+    for (auto& p : pts)
+      for (double& c : p) c = std::ldexp(c, shift);
+    EXPECT_EQ(canonical(delaunay(view(pts)).tets), expected) << "shift " << shift;
+  }
+  // Degenerate input far out of range: a scaled lattice keeps its SoS triangulation.
+  auto lattice = grid(4);
+  const auto lattice_expected = canonical(delaunay(view(lattice)).tets);
+  for (auto& p : lattice)
+    for (double& c : p) c = std::ldexp(c, -200);
+  EXPECT_EQ(canonical(delaunay(view(lattice)).tets), lattice_expected);
+  // A span beyond 2^200 cannot be brought into the exact range.
+  auto wide = random_points(10, 12, 1, 2);
+  wide[3][1] = 1e-70;
+  std::vector<std::vector<Index>> elements;
+  EXPECT_EQ(error_code_of([&] { delaunay(view(wide)); }, &elements), ErrorCode::invalid_argument);
+  ASSERT_EQ(elements.size(), 2u);
+  EXPECT_EQ(elements[0], std::vector<Index>{3});
+}
+
+// True when the distinct points span no tet (checked exactly, brute force).
+bool all_coplanar(const std::vector<Point>& pts) {
+  const Index n = static_cast<Index>(pts.size());
+  for (Index a = 0; a < n; ++a)
+    for (Index b = a + 1; b < n; ++b)
+      for (Index c = b + 1; c < n; ++c)
+        for (Index d = c + 1; d < n; ++d)
+          if (orient3d(pts[a].data(), pts[b].data(), pts[c].data(), pts[d].data()) != 0)
+            return false;
+  return true;
+}
+
+TEST(Delaunay, RandomDegenerateConfigurationsStress) {
+  // Small integer boxes: many duplicates, coplanar and cospherical subsets,
+  // points on hull faces and edges; every result is checked exactly.
+  std::mt19937 rng(13);
+  int built = 0, rejected = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const int side = 2 + trial % 4;
+    std::uniform_int_distribution<int> coord(0, side - 1);
+    std::uniform_int_distribution<int> count(4, 40);
+    std::vector<Point> pts(count(rng));
+    for (auto& p : pts) p = {double(coord(rng)), double(coord(rng)), double(coord(rng))};
+    if (trial % 3 == 1)  // a sheared copy: no axis-aligned structure
+      for (auto& p : pts) p = {p[0] + 0.5 * p[1], p[1] - 0.25 * p[2], p[2] + 0.125 * p[0]};
+    if (trial % 10 == 0)  // all on the plane z = x - 2y + 1
+      for (auto& p : pts) p[2] = p[0] - 2 * p[1] + 1;
+    try {
+      const DelaunayResult r = delaunay(view(pts), {static_cast<unsigned>(trial)});
+      expect_valid_delaunay(pts, r);
+      ++built;
+    } catch (const Error& e) {
+      ASSERT_EQ(e.code(), ErrorCode::degenerate_input) << e.what();
+      EXPECT_TRUE(all_coplanar(pts)) << "trial " << trial;
+      ++rejected;
+    }
+    if (HasFatalFailure() || HasFailure()) FAIL() << "trial " << trial;
+  }
+  EXPECT_GT(built, 100);
+  EXPECT_GT(rejected, 0);
+}
+
 TEST(Delaunay, ExactPathWithoutFiltersGivesTheSameTriangulation) {
   // Used when coordinates are outside the filters' safe range.
   EXPECT_FALSE(internal::filters_are_safe(std::array<double, 3>{1, std::ldexp(1.0, -120), 0}.data(), 3));
@@ -439,7 +505,7 @@ int oracle_insphere(const double* a, const double* b, const double* c, const dou
 TEST(DelaunayFilters, AgreeWithExactPredicates) {
   std::mt19937_64 rng(10);
   std::uniform_real_distribution<double> u(-1, 1);
-  int checked_near = 0;
+  int checked_near = 0, uncertified_generic = 0, uncertified_near = 0;
   for (int trial = 0; trial < 20000; ++trial) {
     Point p[5];
     for (auto& q : p) q = {u(rng), u(rng), u(rng)};
@@ -460,8 +526,49 @@ TEST(DelaunayFilters, AgreeWithExactPredicates) {
     ASSERT_EQ(internal::insphere_sos_filtered<true>(p[0].data(), p[1].data(), p[2].data(),
                                                     p[3].data(), p[4].data(), 0, 1, 2, 3, 4),
               exact);
+    // The filter itself: a certified sign is the exact one.
+    const int filtered =
+        internal::insphere_filter(p[0].data(), p[1].data(), p[2].data(), p[3].data(), p[4].data());
+    if (filtered != 0) ASSERT_EQ(filtered, exact);
+    if (trial % 2 == 0 && filtered == 0) ++uncertified_generic;
+    // Nearly cospherical e: on the circumsphere up to rounding of its construction.
+    const double* q[4] = {p[0].data(), p[1].data(), p[2].data(), p[3].data()};
+    {
+      // A nearly cospherical point: on the circumsphere up to rounding.
+      double m[3][3], r[3];
+      for (int i = 0; i < 3; ++i) {
+        double sq = 0;
+        for (int k = 0; k < 3; ++k) {
+          m[i][k] = q[i + 1][k] - q[0][k];
+          sq += m[i][k] * m[i][k];
+        }
+        r[i] = sq / 2;
+      }
+      auto det3 = [](double x[3][3]) {
+        return x[0][0] * (x[1][1] * x[2][2] - x[1][2] * x[2][1]) -
+               x[0][1] * (x[1][0] * x[2][2] - x[1][2] * x[2][0]) +
+               x[0][2] * (x[1][0] * x[2][1] - x[1][1] * x[2][0]);
+      };
+      const double dm = det3(m);
+      double center[3];
+      for (int k = 0; k < 3; ++k) {  // Cramer's rule
+        double mk[3][3];
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) mk[i][j] = j == k ? r[i] : m[i][j];
+        center[k] = q[0][k] + det3(mk) / dm;
+      }
+      const double radius = std::sqrt((center[0] - q[0][0]) * (center[0] - q[0][0]) +
+                                      (center[1] - q[0][1]) * (center[1] - q[0][1]) +
+                                      (center[2] - q[0][2]) * (center[2] - q[0][2]));
+      Point on = {center[0] + radius, center[1], center[2]};
+      const int f = internal::insphere_filter(q[0], q[1], q[2], q[3], on.data());
+      if (f != 0) ASSERT_EQ(f, insphere(q[0], q[1], q[2], q[3], on.data()));
+      else ++uncertified_near;
+    }
   }
   EXPECT_GT(checked_near, 0);
+  EXPECT_LT(uncertified_generic, 20);  // the filter almost always certifies generic input
+  EXPECT_GT(uncertified_near, 1000);   // and defers on nearly degenerate input
   // Exactly cospherical: the filter must defer to the perturbation.
   const double a[3] = {1, 0, 0}, b[3] = {0, 1, 0}, c[3] = {0, 0, 1}, d[3] = {-1, 0, 0},
                e[3] = {0, -1, 0};
