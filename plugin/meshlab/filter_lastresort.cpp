@@ -175,8 +175,11 @@ void FilterLastResortPlugin::initParameterSet(QAction* a, MeshDocument& md, Rich
                         "With the Delaunay option: a layer whose vertices are added inside. Choose this layer "
                         "itself for none."));
   const int id = ID(a);
+  const lr::FilterKind kind = id == FP_SELECT_LOW_QUALITY ? lr::FilterKind::select_low_quality
+                              : id == FP_RECOVER          ? lr::FilterKind::recover
+                                                          : lr::FilterKind::improve;
   if (id != FP_SELECT_MISSING)
-    par.addParam(RichFloat("threshold", 0.1f, "Quality threshold",
+    par.addParam(RichFloat("threshold", float(lr::default_threshold(kind)), "Quality threshold",
                            "Volume ratio (1 for the regular tet, 0 for a flat one). Selection: tets at or below "
                            "it. Recovery and improvement: new tets must be above it."));
   if (id == FP_RECOVER || id == FP_IMPROVE)

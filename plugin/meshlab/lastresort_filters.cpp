@@ -335,6 +335,16 @@ Outcome select_low_quality_tets(const SurfaceLayer& layer, const TetSource& sour
 
 bool quality_improvement_available() { return LASTRESORT_HAS_IMPROVE; }
 
+double default_threshold(FilterKind kind) {
+  switch (kind) {
+    case FilterKind::recover: return RecoveryOptions{}.threshold;
+#if LASTRESORT_HAS_IMPROVE
+    case FilterKind::improve: return ImproveOptions{}.threshold;
+#endif
+    default: return 0.1;
+  }
+}
+
 Outcome recover_boundary_filter(const SurfaceLayer& layer, const TetSource& source, const FilterParams& params) {
   return run("Tetrahedral Boundary Recovery", layer, [&](Prepared& p, Outcome& out) {
     prepare(layer, source, true, p);

@@ -28,7 +28,9 @@ struct TetSource {
 };
 
 struct FilterParams {
-  double threshold = 0.1;  // quality threshold (volume ratio): select below, fill above
+  // Quality threshold (volume ratio): selection takes tets at or below it; recovery
+  // fills and improvement results must be above it. Defaults: default_threshold().
+  double threshold = 0.1;
   QualityMeasure measure = QualityMeasure::volume_ratio;
   std::string output_file;     // write the resulting tet mesh here (.mesh/.node/.ele), or ""
   bool improve_after = false;  // recovery: run the quality improvement on its result
@@ -51,6 +53,11 @@ struct Outcome {
   std::vector<NewLayer> layers;
   std::vector<std::string> log;
 };
+
+enum class FilterKind { select_missing, select_low_quality, recover, improve };
+// The threshold a filter starts with: the core's default for recovery and
+// improvement (RecoveryOptions, ImproveOptions), 0.1 for the selection.
+double default_threshold(FilterKind kind);
 
 // "Select Missing Boundary Faces": the layer's faces that are not tet faces.
 Outcome select_missing_faces(const SurfaceLayer& layer, const TetSource& source);
