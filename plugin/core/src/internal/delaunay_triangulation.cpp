@@ -1,6 +1,7 @@
 #include "internal/delaunay_triangulation.h"
 
 #include <string>
+#include <utility>
 
 #include "internal/delaunay_predicates.h"
 #include "lastresort/errors.h"
@@ -32,8 +33,9 @@ constexpr DirectedEdges make_directed_edges() {
 }
 constexpr DirectedEdges kDirected = make_directed_edges();
 
-// Neighbour codes pack 4 * tet + face into 32 bits.
-constexpr std::int64_t kMaxSlots = std::int64_t{1} << 30;
+// Neighbour codes pack 4 * tet + face into 32 bits, computed in Index (int32)
+// arithmetic: 4 * tet must stay below 2^31 (about 80 million points).
+constexpr std::int64_t kMaxSlots = std::int64_t{1} << 29;
 // Above this many boundary vertices, edges are matched by hashing instead of
 // a K×K matrix.
 constexpr Index kMaxMatrixVertices = 192;
@@ -129,7 +131,7 @@ void DelaunayTriangulation::make_first_tet() {
 }
 
 template <bool Filtered>
-bool DelaunayTriangulation::finite_in_conflict(Index t, const double* p, Index id_p) const {
+inline bool DelaunayTriangulation::finite_in_conflict(Index t, const double* p, Index id_p) const {
   const Cell& c = cells_[t];
   const double *a = point(c.v[0]), *b = point(c.v[1]), *d = point(c.v[2]), *e = point(c.v[3]);
   if constexpr (Filtered) {
@@ -147,7 +149,7 @@ bool DelaunayTriangulation::exact_in_conflict(Index t, const double* p, Index id
 }
 
 template <bool Filtered>
-bool DelaunayTriangulation::in_conflict(Index t, const double* p, Index id_p) const {
+inline bool DelaunayTriangulation::in_conflict(Index t, const double* p, Index id_p) const {
   if (__builtin_expect(!is_ghost(cells_[t]), 1)) return finite_in_conflict<Filtered>(t, p, id_p);
   return ghost_in_conflict<Filtered>(t, p, id_p);
 }
@@ -177,22 +179,29 @@ Index DelaunayTriangulation::locate(const double* p) {
   for (std::int64_t step = 0; step < budget; ++step) {
     const Cell& c = cells_[t];
     const double* q[4] = {point(c.v[0]), point(c.v[1]), point(c.v[2]), point(c.v[3])};
-    // Deterministic pseudo-random first face, so that the walk does not
-    // favour one direction (the "stochastic" walk).
-    rng = rng * 1664525u + 1013904223u;
-    const int first = static_cast<int>(rng >> 30);
-    int exit = -1;
-    for (int k = 0; k < 4; ++k) {
-      const int i = (first + k) & 3;
-      if (i == from) continue;
+    auto beyond = [&](int i) {  // p strictly beyond face i
       const double* saved = q[i];
       q[i] = p;
       const int o = orient3d_filtered<Filtered>(q[0], q[1], q[2], q[3]);
       q[i] = saved;
-      if (o < 0) {
-        exit = i;
-        break;
-      }
+      return o < 0;
+    };
+    // Deterministic pseudo-random first face, so that the walk does not
+    // favour one direction (the "stochastic" walk). After the first step the
+    // face just crossed is skipped by taking the other three from kTetFaces
+    // (no branch on the random entry face).
+    rng = rng * 1664525u + 1013904223u;
+    int exit = -1;
+    if (from < 0) {
+      const int first = static_cast<int>(rng >> 30);
+      for (int k = 0; k < 4 && exit < 0; ++k)
+        if (beyond((first + k) & 3)) exit = (first + k) & 3;
+    } else {
+      static constexpr int kMod3[5] = {0, 1, 2, 0, 1};
+      const int first = static_cast<int>(((rng >> 16) * 3) >> 16);  // in [0, 3)
+      const auto& others = kTetFaces[from];
+      for (int k = 0; k < 3 && exit < 0; ++k)
+        if (beyond(others[kMod3[first + k]])) exit = others[kMod3[first + k]];
     }
     if (exit < 0) {
       walk_rng_ = rng;
@@ -242,16 +251,25 @@ void DelaunayTriangulation::insert(Index v) {
   // Conflict region by breadth-first search from the located tet (which is in
   // conflict: p is in it, or strictly beyond its hull face).
   cavity_.clear();
+  cavity_entry_.clear();
   mark_[start] = kInCavity;
   cavity_.push_back(start);
+  cavity_entry_.push_back(0);
   for (std::size_t k = 0; k < cavity_.size(); ++k) {
     const Index t = cavity_[k];
-    for (int i = 0; i < 4; ++i) {
-      const Index n = static_cast<Index>(cells_[t].n[i] >> 2);
+    // The faces after the one the search came through (which leads back into
+    // the cavity), in cyclic order: no branch on the random entry face. All
+    // four for the start tet.
+    const int entry = cavity_entry_[k];
+    for (int r = (k == 0 ? 0 : 1); r < 4; ++r) {
+      const int i = (entry + r) & 3;
+      const std::uint32_t code = cells_[t].n[i];
+      const Index n = static_cast<Index>(code >> 2);
       if (mark_[n] != kUntested) continue;
       if (in_conflict<Filtered>(n, p, id_p)) {
         mark_[n] = kInCavity;
         cavity_.push_back(n);
+        cavity_entry_.push_back(static_cast<std::uint8_t>(code & 3));
         // Its neighbours are tested later in the search: start loading them.
         for (int j = 0; j < 4; ++j) {
           const std::uint32_t next = cells_[n].n[j] >> 2;
@@ -308,7 +326,7 @@ void DelaunayTriangulation::insert(Index v) {
     mark_[b.outer >> 2] = kUntested;
   }
   link_new_cells();
-  hint_ = slots_[count - 1];
+  hint_ = slots_[0];  // from the first boundary face found, near where p was located
 }
 
 void DelaunayTriangulation::link_new_cells() {
