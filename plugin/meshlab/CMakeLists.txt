@@ -34,10 +34,7 @@ target_link_libraries(lastresort_meshlab_glue PUBLIC lastresort::core)
 target_compile_options(lastresort_meshlab_glue PRIVATE -Wall -Wextra)
 # Core parts that land during development: a filter whose core function is not
 # in this tree yet reports so instead of failing to link.
-# (improve: not yet wired in lastresort_filters.cpp, so kept off.)
-target_compile_definitions(lastresort_meshlab_glue PRIVATE LASTRESORT_HAS_IMPROVE=0)
-set(LASTRESORT_HAS_IMPROVE OFF)
-foreach(part delaunay boundary_recovery)
+foreach(part delaunay boundary_recovery improve)
   string(TOUPPER ${part} PART)
   if(EXISTS ${PROJECT_SOURCE_DIR}/plugin/core/src/${part}.cpp)
     target_compile_definitions(lastresort_meshlab_glue PRIVATE LASTRESORT_HAS_${PART}=1)

@@ -188,6 +188,10 @@ void FilterLastResortPlugin::initParameterSet(QAction* a, MeshDocument& md, Rich
   if (id == FP_RECOVER)
     par.addParam(RichBool("improve_after", false, "Improve after recovery",
                           "Run the quality improvement on the recovered mesh."));
+  if (id == FP_RECOVER && lr::quality_improvement_available())
+    par.addParam(RichFloat("improve_threshold", float(lr::default_threshold(lr::FilterKind::improve)),
+                           "Improvement threshold",
+                           "With 'improve after recovery': the tets at or below this quality are improved."));
 }
 
 bool FilterLastResortPlugin::applyFilter(QAction* a, MeshDocument& md, const RichParameterList& par,
@@ -209,6 +213,7 @@ bool FilterLastResortPlugin::applyFilter(QAction* a, MeshDocument& md, const Ric
   if (par.hasParameter("output_tet_mesh_file"))
     params.output_file = par.getSaveFileName("output_tet_mesh_file").toStdString();
   if (par.hasParameter("improve_after")) params.improve_after = par.getBool("improve_after");
+  if (par.hasParameter("improve_threshold")) params.improve_threshold = par.getFloat("improve_threshold");
 
   lr::Outcome out;
   switch (id) {

@@ -378,7 +378,11 @@ Outcome recover_boundary_filter(const SurfaceLayer& layer, const TetSource& sour
     for (const auto& [reason, n] : reasons) line += "; " + std::to_string(n) + " unrecovered: " + reason;
     out.log.push_back(line);
 #if LASTRESORT_HAS_IMPROVE
-    if (params.improve_after) improve_in_place(r.points, r.tets, r.materials, p.surface, params, out);
+    if (params.improve_after) {
+      FilterParams improve = params;
+      improve.threshold = params.improve_threshold;
+      improve_in_place(r.points, r.tets, r.materials, p.surface, improve, out);
+    }
 #endif
     out.layers.push_back(boundary_layer("boundary before", p.mesh.points, p.mesh.tets));
     out.layers.push_back(boundary_layer("boundary after", r.points, r.tets));

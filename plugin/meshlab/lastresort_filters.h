@@ -34,6 +34,7 @@ struct FilterParams {
   QualityMeasure measure = QualityMeasure::volume_ratio;
   std::string output_file;     // write the resulting tet mesh here (.mesh/.node/.ele), or ""
   bool improve_after = false;  // recovery: run the quality improvement on its result
+  double improve_threshold = 0.3;  // with improve_after: its targets (quality at or below this)
 };
 
 // A new layer to add: triangles over its own points (the tet file's doubles).

@@ -99,6 +99,8 @@ def mlx(filter_name: str, **values) -> str:
         params["output_tet_mesh_file"] = ("RichSaveFile", "")
     if filter_name == RECOVERY:
         params["improve_after"] = ("RichBool", False)
+        if "improve" in core_features():
+            params["improve_threshold"] = ("RichFloat", 0.3)
     for name, value in values.items():
         assert name in params, name
         params[name] = (params[name][0], value)
@@ -349,3 +351,19 @@ def test_quality_improvement_after_recovery(meshlab, sample):
         return min(float(q) for _, q in (line.split() for line in core_tool("quality", path, 2.0)))
 
     assert worst(d / "improved.mesh") >= worst(d / "recovered.mesh")
+
+
+@needs("recover")
+@needs("improve")
+def test_recovery_with_improve_after(meshlab, sample):
+    d = sample["dir"]
+    script = write_script(d / "after.mlx", mlx(RECOVERY, tet_mesh_file=d / "tets.mesh", threshold=0.0,
+                                               output_tet_mesh_file=d / "both.mesh", improve_after=True,
+                                               improve_threshold=0.3))
+    run = run_meshlab(meshlab, [d / "surface.ply"], script, [(d / "out.ply", 0)], d)
+    assert run.returncode == 0, run.stdout + run.stderr
+    line = next(l for l in run.stdout.splitlines() if "quality improvement: " in l)
+    before, after = map(float, re.search(r"worst volume_ratio (\S+) -> (\S+),", line).groups())
+    assert after >= before
+    core_worst = min(float(q) for _, q in (l.split() for l in core_tool("quality", d / "both.mesh", 2.0)))
+    assert core_worst == pytest.approx(after, rel=1e-3)
