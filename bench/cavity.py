@@ -68,6 +68,7 @@ def main() -> None:
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--per-kind", type=int, default=150)
+    parser.add_argument("--budget", type=int, default=20000, help="search nodes per cavity")
     parser.add_argument("--json")
     args = parser.parse_args()
 
@@ -84,7 +85,7 @@ def main() -> None:
     for name, options in CONFIGS.items():
         for kind, shell, free in work:
             start = time.perf_counter()
-            fill = lastresort.fill_cavity(points, shell, free_points=free, **options)
+            fill = lastresort.fill_cavity(points, shell, free_points=free, budget=args.budget, **options)
             seconds = time.perf_counter() - start
             results[name].append({"kind": kind, "faces": len(shell), "points": len(np.unique(shell)) + len(free),
                                   "seconds": seconds, "nodes": fill.nodes, "status": fill.status})
