@@ -21,7 +21,7 @@ struct CavityOptions {
   // budget can depend on machine speed; the node budget alone is deterministic.
   double time_budget_seconds = 0.0;
   // After the first complete fill keep searching for a better worst element
-  // (then mean) until optimality is proven or the budget ends.
+  // (branch and bound) until optimality is proven or the budget ends.
   bool optimize = true;
   // The paper's rule: expand the front face with the fewest valid candidates.
   // Off: expand the first active face (for benchmarks of the rule's effect).
@@ -35,7 +35,10 @@ struct CavityOptions {
 };
 
 enum class CavityStatus {
-  optimal,     // a fill whose worst (then mean) quality is proven best
+  // A fill whose worst element quality is proven best. Among fills with that
+  // worst element, the one returned is the first found in best-quality-first
+  // order; its mean is not proven best.
+  optimal,
   feasible,    // a fill was found; the budget ended before optimality was proven
   infeasible,  // proven: no fill exists above the threshold with these vertices
   budget,      // budget ended before any fill was found

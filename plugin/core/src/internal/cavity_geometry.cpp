@@ -9,6 +9,10 @@
 namespace lastresort::internal {
 namespace {
 
+// Beyond this many remembered library answers, new ones are recomputed when
+// needed again (bounded memory on long searches; the answers are the same).
+constexpr std::size_t kMemoCapacity = std::size_t{1} << 22;
+
 // Sorts four distinct ids and returns the parity of the permutation (+1 even).
 int sort_with_parity(Tet& t) {
   int parity = 1;
@@ -110,7 +114,7 @@ bool CavityGeometry::library_meets(const Index* tri, const Index* tet) {
   const bool meets = lastresort::triangle_meets_open_tet(point(tri[0]), point(tri[1]), point(tri[2]),
                                                          point(tet[0]), point(tet[1]),
                                                          point(tet[2]), point(tet[3]));
-  meets_memo_.emplace(key, meets);
+  if (meets_memo_.size() < kMemoCapacity) meets_memo_.emplace(key, meets);
   return meets;
 }
 
@@ -122,7 +126,7 @@ bool CavityGeometry::library_overlap(const Index* t, const Index* u) {
   if (it != overlap_memo_.end()) return it->second;
   const bool overlap = lastresort::coplanar_triangles_overlap(
       point(t[0]), point(t[1]), point(t[2]), point(u[0]), point(u[1]), point(u[2]));
-  overlap_memo_.emplace(key, overlap);
+  if (overlap_memo_.size() < kMemoCapacity) overlap_memo_.emplace(key, overlap);
   return overlap;
 }
 
