@@ -47,6 +47,17 @@ TEST(CavitySearch, CubeWithCentreUsesTheFreePoint) {
   EXPECT_EQ(r.tets.size(), 12u);  // the only fill: a cone over the 12 shell triangles
 }
 
+TEST(CavitySearch, GridCubeWithManyCoplanarPoints) {
+  for (bool centre : {true, false}) {
+    const Cavity c = cavity_test::grid_cube(centre);
+    CavityOptions o;
+    o.node_budget = 5000;
+    const CavityResult r = fill(c, o);
+    SCOPED_TRACE(centre ? "with centre" : "without centre");
+    expect_valid_fill(c, r);
+  }
+}
+
 TEST(CavitySearch, PrismsWithFillableDiagonalsAreFilled) {
   for (double twist : {0.0, 0.3, -0.3}) {
     const Cavity c = cavity_test::twisted_prism(twist, false);

@@ -84,6 +84,41 @@ inline Cavity unit_cube() {
   return c;
 }
 
+// The cube [0,2]^3 with the 3x3x3 grid points: each face a 2x2 grid of squares
+// split by diagonals (48 shell triangles, many coplanar points); with `centre`
+// the middle point (1,1,1) is a free point.
+inline Cavity grid_cube(bool centre) {
+  Cavity c;
+  auto id = [](int i, int j, int k) { return static_cast<Index>(9 * i + 3 * j + k); };
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) c.points.push_back({double(i), double(j), double(k)});
+  // For each axis and side, the outward quads (a,b,c,d) counter-clockwise from outside.
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 3; side += 2)
+      for (int u = 0; u < 2; ++u)
+        for (int v = 0; v < 2; ++v) {
+          auto at = [&](int du, int dv) {
+            int x[3];
+            x[axis] = side;
+            x[(axis + 1) % 3] = u + du;
+            x[(axis + 2) % 3] = v + dv;
+            return id(x[0], x[1], x[2]);
+          };
+          Index q[4] = {at(0, 0), at(1, 0), at(1, 1), at(0, 1)};  // CCW seen from +axis
+          if (side == 0) std::swap(q[1], q[3]);
+          if ((u + v) % 2) {
+            c.shell.push_back({q[0], q[1], q[2]});
+            c.shell.push_back({q[0], q[2], q[3]});
+          } else {
+            c.shell.push_back({q[0], q[1], q[3]});
+            c.shell.push_back({q[1], q[2], q[3]});
+          }
+        }
+  if (centre) c.free_points.push_back(id(1, 1, 1));
+  return c;
+}
+
 // Triangular prism: bottom triangle at z=0, top rotated by `twist` radians at z=h.
 // Side quads are split by the diagonal from bottom i to top i+1 (cyclic), so
 // with a positive twist this is Schönhardt's polyhedron; with a negative twist
