@@ -32,18 +32,6 @@ add_library(lastresort_meshlab_glue STATIC lastresort_filters.cpp point_matching
 target_include_directories(lastresort_meshlab_glue PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lastresort_meshlab_glue PUBLIC lastresort::core)
 target_compile_options(lastresort_meshlab_glue PRIVATE -Wall -Wextra)
-# Core parts that land during development: a filter whose core function is not
-# in this tree yet reports so instead of failing to link.
-foreach(part delaunay boundary_recovery improve)
-  string(TOUPPER ${part} PART)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/plugin/core/src/${part}.cpp)
-    target_compile_definitions(lastresort_meshlab_glue PRIVATE LASTRESORT_HAS_${PART}=1)
-    set(LASTRESORT_HAS_${PART} ON)
-  else()
-    target_compile_definitions(lastresort_meshlab_glue PRIVATE LASTRESORT_HAS_${PART}=0)
-    set(LASTRESORT_HAS_${PART} OFF)
-  endif()
-endforeach()
 
 # The adapter: every MeshLab API call lives in filter_lastresort.cpp.
 add_library(filter_lastresort MODULE filter_lastresort.cpp filter_lastresort.h)

@@ -99,8 +99,7 @@ void add_layer(MeshDocument& md, const lr::NewLayer& layer) {
 }  // namespace
 
 FilterLastResortPlugin::FilterLastResortPlugin() {
-  typeList << FP_SELECT_MISSING << FP_SELECT_LOW_QUALITY << FP_RECOVER;
-  if (lr::quality_improvement_available()) typeList << FP_IMPROVE;
+  typeList << FP_SELECT_MISSING << FP_SELECT_LOW_QUALITY << FP_RECOVER << FP_IMPROVE;
   for (FilterIDType t : typeList) actionList << new QAction(filterName(t), this);
 }
 
@@ -188,10 +187,11 @@ void FilterLastResortPlugin::initParameterSet(QAction* a, MeshDocument& md, Rich
   if (id == FP_RECOVER)
     par.addParam(RichBool("improve_after", false, "Improve after recovery",
                           "Run the quality improvement on the recovered mesh."));
-  if (id == FP_RECOVER && lr::quality_improvement_available())
+  if (id == FP_RECOVER)
     par.addParam(RichFloat("improve_threshold", float(lr::default_threshold(lr::FilterKind::improve)),
                            "Improvement threshold",
-                           "With 'improve after recovery': the tets at or below this quality are improved."));
+                           "The tets at or below this quality are improved (with 'improve after recovery') "
+                           "and shown in the 'low-quality tetrahedra' layer."));
 }
 
 bool FilterLastResortPlugin::applyFilter(QAction* a, MeshDocument& md, const RichParameterList& par,

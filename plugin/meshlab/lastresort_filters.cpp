@@ -11,11 +11,8 @@
 #include "lastresort/boundary_recovery.h"
 #include "lastresort/delaunay.h"
 #include "lastresort/errors.h"
-#include "lastresort/medit_io.h"
-// LASTRESORT_HAS_<PART> (CMakeLists.txt): whether the core has that part yet.
-#if LASTRESORT_HAS_IMPROVE
 #include "lastresort/improve.h"
-#endif
+#include "lastresort/medit_io.h"
 
 namespace lastresort::meshlab {
 namespace {
@@ -61,12 +58,7 @@ void prepare(const SurfaceLayer& layer, const TetSource& source, bool need_surfa
     points.reserve(layer.vertices.size() + source.interior_points.size());
     for (const FloatPoint& v : layer.vertices) points.push_back({v[0], v[1], v[2]});
     for (const FloatPoint& v : source.interior_points) points.push_back({v[0], v[1], v[2]});
-#if LASTRESORT_HAS_DELAUNAY
     DelaunayResult d = delaunay(view(points));
-#else
-    DelaunayResult d;
-    throw Error(ErrorCode::invalid_argument, "this build has no Delaunay tetrahedralization (src/delaunay.cpp)");
-#endif
     p.mesh.tets = std::move(d.tets);
     p.origin = "the Delaunay tetrahedralization of " + std::to_string(points.size()) + " points";
     // Layer vertex i is point i; a duplicated layer vertex is two layer vertices on one point.
@@ -288,7 +280,6 @@ void write_output(const FilterParams& params, const std::vector<Point>& points, 
   out.log.push_back("wrote " + std::to_string(tets.size()) + " tets to " + params.output_file);
 }
 
-#if LASTRESORT_HAS_IMPROVE
 // Runs the core's quality improvement on (points, tets, materials) in place, keeping `surface`.
 void improve_in_place(const std::vector<Point>& points, std::vector<Tet>& tets, std::vector<Index>& materials,
                       const std::vector<Tri>& surface, const FilterParams& params, Outcome& out) {
@@ -309,7 +300,6 @@ void improve_in_place(const std::vector<Point>& points, std::vector<Tet>& tets, 
   tets = std::move(r.tets);
   materials = std::move(r.materials);
 }
-#endif
 
 }  // namespace
 
@@ -333,14 +323,10 @@ Outcome select_low_quality_tets(const SurfaceLayer& layer, const TetSource& sour
   });
 }
 
-bool quality_improvement_available() { return LASTRESORT_HAS_IMPROVE; }
-
 double default_threshold(FilterKind kind) {
   switch (kind) {
     case FilterKind::recover: return RecoveryOptions{}.threshold;
-#if LASTRESORT_HAS_IMPROVE
     case FilterKind::improve: return ImproveOptions{}.threshold;
-#endif
     default: return 0.1;
   }
 }
@@ -348,18 +334,10 @@ double default_threshold(FilterKind kind) {
 Outcome recover_boundary_filter(const SurfaceLayer& layer, const TetSource& source, const FilterParams& params) {
   return run("Tetrahedral Boundary Recovery", layer, [&](Prepared& p, Outcome& out) {
     prepare(layer, source, true, p);
-    if (params.improve_after && !quality_improvement_available())
-      throw Error(ErrorCode::invalid_argument,
-                  "this build has no quality improvement (lastresort/improve.h): uncheck 'improve after recovery'");
     RecoveryOptions options;
     options.threshold = params.threshold;
     options.measure = params.measure;
-#if LASTRESORT_HAS_BOUNDARY_RECOVERY
     RecoveryResult r = recover_boundary(view(p.mesh.points), p.mesh.tets, p.surface, p.mesh.materials, options);
-#else
-    RecoveryResult r;
-    throw Error(ErrorCode::invalid_argument, "this build has no boundary recovery (src/boundary_recovery.cpp)");
-#endif
     out.log.push_back(mesh_summary(p));
     std::vector<Index> unrecovered;
     std::map<std::string, Index> reasons;
@@ -377,16 +355,13 @@ Outcome recover_boundary_filter(const SurfaceLayer& layer, const TetSource& sour
                        std::to_string(r.tets.size()) + " tets; " + (r.valid ? "valid" : "NOT valid");
     for (const auto& [reason, n] : reasons) line += "; " + std::to_string(n) + " unrecovered: " + reason;
     out.log.push_back(line);
-#if LASTRESORT_HAS_IMPROVE
-    if (params.improve_after) {
-      FilterParams improve = params;
-      improve.threshold = params.improve_threshold;
-      improve_in_place(r.points, r.tets, r.materials, p.surface, improve, out);
-    }
-#endif
+    // The improvement's threshold picks its targets, and the tets shown as low quality.
+    FilterParams improve = params;
+    improve.threshold = params.improve_threshold;
+    if (params.improve_after) improve_in_place(r.points, r.tets, r.materials, p.surface, improve, out);
     out.layers.push_back(boundary_layer("boundary before", p.mesh.points, p.mesh.tets));
     out.layers.push_back(boundary_layer("boundary after", r.points, r.tets));
-    out.layers.push_back(low_quality_layer(r.points, r.tets, params, out));
+    out.layers.push_back(low_quality_layer(r.points, r.tets, improve, out));
     write_output(params, r.points, r.tets, r.materials, p.surface, out);
   });
 }
@@ -394,19 +369,12 @@ Outcome recover_boundary_filter(const SurfaceLayer& layer, const TetSource& sour
 Outcome improve_quality_filter(const SurfaceLayer& layer, const TetSource& source, const FilterParams& params) {
   return run("Tetrahedral Quality Improvement", layer, [&](Prepared& p, Outcome& out) {
     prepare(layer, source, true, p);
-#if LASTRESORT_HAS_IMPROVE
     out.log.push_back(mesh_summary(p));
     std::vector<Tet> tets = p.mesh.tets;
     std::vector<Index> materials = p.mesh.materials;
     improve_in_place(p.mesh.points, tets, materials, p.surface, params, out);
     out.layers.push_back(low_quality_layer(p.mesh.points, tets, params, out));
     write_output(params, p.mesh.points, tets, materials, p.surface, out);
-#else
-    (void)params;
-    (void)out;
-    throw Error(ErrorCode::invalid_argument,
-                "this build has no quality improvement (lastresort/improve.h is not in the core yet)");
-#endif
   });
 }
 

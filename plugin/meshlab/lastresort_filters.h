@@ -34,7 +34,9 @@ struct FilterParams {
   QualityMeasure measure = QualityMeasure::volume_ratio;
   std::string output_file;     // write the resulting tet mesh here (.mesh/.node/.ele), or ""
   bool improve_after = false;  // recovery: run the quality improvement on its result
-  double improve_threshold = 0.3;  // with improve_after: its targets (quality at or below this)
+  // Recovery: the improvement's targets (quality at or below this), and the tets
+  // its "low-quality tetrahedra" layer shows.
+  double improve_threshold = 0.3;
 };
 
 // A new layer to add: triangles over its own points (the tet file's doubles).
@@ -74,10 +76,8 @@ Outcome select_low_quality_tets(const SurfaceLayer& layer, const TetSource& sour
 Outcome recover_boundary_filter(const SurfaceLayer& layer, const TetSource& source,
                                 const FilterParams& params);
 
-// Whether this build has the core's quality improvement (lastresort/improve.h).
-bool quality_improvement_available();
-
-// "Tetrahedral Quality Improvement (LAST RESORT)". Only when available.
+// "Tetrahedral Quality Improvement (LAST RESORT)": improve_quality keeping the
+// layer's faces; adds "low-quality tetrahedra" of the result.
 Outcome improve_quality_filter(const SurfaceLayer& layer, const TetSource& source,
                                const FilterParams& params);
 

@@ -183,7 +183,6 @@ TEST_F(GlueTest, UnreadableFileIsAParseErrorMessage) {
   EXPECT_NE(out.error.find("[parse_error]"), std::string::npos) << out.error;
 }
 
-#if LASTRESORT_HAS_DELAUNAY
 TEST_F(GlueTest, DelaunayOfTheLayerVerticesAndInteriorPoints) {
   TetSource source;
   source.delaunay = true;
@@ -203,7 +202,6 @@ TEST_F(GlueTest, DelaunayOfTheLayerVerticesAndInteriorPoints) {
   EXPECT_NE(out.error.find("[unmatched_vertex]"), std::string::npos) << out.error;
   EXPECT_EQ(out.selected_vertices, (std::vector<Index>{0, 1, 2, 3, 4}));
 }
-#endif
 
 }  // namespace
 }  // namespace lastresort::meshlab

@@ -4,7 +4,6 @@
 //   quality TETS THRESHOLD       "tet quality" for each tet with quality <= THRESHOLD
 //   recover TETS SURFACE THRESHOLD   a line of counts, then the unrecovered faces
 //   delaunay POINTS OUT.mesh     writes the Delaunay tetrahedralization of POINTS ("x y z" lines)
-//   features                     the core parts in this build: delaunay, recover, improve
 // TETS is .mesh/.node/.ele; SURFACE is a text file of triangles "i j k" over TETS's points.
 #include <cstdio>
 #include <cstdlib>
@@ -33,22 +32,16 @@ std::vector<lastresort::Tri> read_triangles(const std::string& path) {
 int usage() {
   std::fprintf(stderr,
                "usage: missing TETS SURFACE | quality TETS THRESHOLD | recover TETS SURFACE THRESHOLD | "
-               "delaunay POINTS OUT.mesh | features\n");
+               "delaunay POINTS OUT.mesh\n");
   return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 2 && std::string(argv[1]) == "features") {
-    std::printf("%s%s%s\n", LASTRESORT_HAS_DELAUNAY ? "delaunay " : "", LASTRESORT_HAS_BOUNDARY_RECOVERY ? "recover " : "",
-                LASTRESORT_HAS_IMPROVE ? "improve" : "");
-    return 0;
-  }
   if (argc < 4) return usage();
   const std::string command = argv[1];
   try {
-#if LASTRESORT_HAS_DELAUNAY
     if (command == "delaunay") {
       std::ifstream in(argv[2]);
       lastresort::TetMeshFile file;
@@ -58,7 +51,6 @@ int main(int argc, char** argv) {
       lastresort::write_medit(argv[3], file);
       return 0;
     }
-#endif
     lastresort::TetMesh mesh = lastresort::read_tet_mesh_file(argv[2]).mesh;
     lastresort::orient_tets_positive(mesh);
     if (command == "missing") {
@@ -69,7 +61,6 @@ int main(int argc, char** argv) {
       const auto q = lastresort::tet_qualities(lastresort::view(mesh.points), mesh.tets);
       for (std::size_t t = 0; t < q.size(); ++t)
         if (q[t] <= threshold) std::printf("%zu %.17g\n", t, q[t]);
-#if LASTRESORT_HAS_BOUNDARY_RECOVERY
     } else if (command == "recover" && argc == 5) {
       lastresort::RecoveryOptions options;
       options.threshold = std::strtod(argv[4], nullptr);
@@ -78,7 +69,6 @@ int main(int argc, char** argv) {
       std::printf("before %d after %d tets %zu valid %d\n", r.missing_faces_before, r.missing_faces_after,
                   r.tets.size(), r.valid ? 1 : 0);
       for (const auto& u : r.unrecovered) std::printf("%d\n", u.face);
-#endif
     } else {
       return usage();
     }

@@ -99,8 +99,7 @@ def mlx(filter_name: str, **values) -> str:
         params["output_tet_mesh_file"] = ("RichSaveFile", "")
     if filter_name == RECOVERY:
         params["improve_after"] = ("RichBool", False)
-        if "improve" in core_features():
-            params["improve_threshold"] = ("RichFloat", 0.3)
+        params["improve_threshold"] = ("RichFloat", 0.3)
     for name, value in values.items():
         assert name in params, name
         params[name] = (params[name][0], value)
@@ -263,15 +262,6 @@ def test_low_quality_layer_matches_core(meshlab, sample):
     assert selected(read_ply(d / "surface_out.ply")["face"]) == []
 
 
-def core_features() -> set[str]:
-    return set(core_tool("features")[0].split()) if _reason is None else set()
-
-
-def needs(feature: str):
-    return pytest.mark.skipif(feature not in core_features(),
-                              reason=f"the core in this build has no '{feature}' yet")
-
-
 def write_points_ply(path: Path, points: np.ndarray) -> None:
     lines = ["ply", "format ascii 1.0", f"element vertex {len(points)}", "property float x",
              "property float y", "property float z", "element face 0",
@@ -280,7 +270,6 @@ def write_points_ply(path: Path, points: np.ndarray) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
-@needs("delaunay")
 def test_delaunay_option_with_interior_points_matches_core(meshlab, sample):
     """'Tetrahedralize this layer's vertices' with a point-cloud layer inside:
     the core's Delaunay of the same float32 points must miss the same faces."""
@@ -302,7 +291,6 @@ def test_delaunay_option_with_interior_points_matches_core(meshlab, sample):
     assert selected(read_ply(d / "out.ply")["face"]) == expected
 
 
-@needs("recover")
 def test_boundary_recovery_matches_core_and_writes_the_mesh(meshlab, sample):
     d = sample["dir"]
     missing = [int(x) for x in core_tool("missing", d / "tets.mesh", d / "surface.txt")]
@@ -329,8 +317,6 @@ def test_boundary_recovery_matches_core_and_writes_the_mesh(meshlab, sample):
         assert len(read_ply(d / "after.ply")["face"]) == len(sample["faces"])
 
 
-@needs("recover")
-@needs("improve")
 def test_quality_improvement_after_recovery(meshlab, sample):
     """Recovery, then improvement of the file it wrote, in one script: the
     improved mesh keeps every surface face and its worst tet is no worse."""
@@ -353,8 +339,6 @@ def test_quality_improvement_after_recovery(meshlab, sample):
     assert worst(d / "improved.mesh") >= worst(d / "recovered.mesh")
 
 
-@needs("recover")
-@needs("improve")
 def test_recovery_with_improve_after(meshlab, sample):
     d = sample["dir"]
     script = write_script(d / "after.mlx", mlx(RECOVERY, tet_mesh_file=d / "tets.mesh", threshold=0.0,
