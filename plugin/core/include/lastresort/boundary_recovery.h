@@ -25,9 +25,9 @@ struct RecoveryOptions {
   // Cavity fills use only tets with quality above this (volume ratio by default).
   double threshold = 0.0;
   QualityMeasure measure = QualityMeasure::volume_ratio;
-  // Per-cavity search budget (nodes); the cavity grows by one layer of tets
-  // after a failure, at most `max_growth` times, before the face waits at the
-  // back of the queue.
+  // Per-cavity search budget (nodes). After a failed fill the cavity grows
+  // (see max_growth); when the largest fails, the face waits at the back of the
+  // queue, and passes repeat until one recovers nothing.
   std::int64_t cavity_node_budget = 100000;
   // Growth: the first cavity is the tets the missing triangle passes through
   // (closed under the shell faces it crosses), the next adds one layer of face
@@ -95,7 +95,22 @@ struct RecoveryResult {
 // that Θ triangles lying on the hull are interior faces too; every tet using a
 // ghost point is exterior and dropped. Regions (hull path) touching the hull
 // boundary through a non-Θ face, and regions with no tet on the inner side of
-// a Θ triangle, are exterior. Carved path: only the latter are dropped.
+// a Θ triangle, are exterior. Carved path: only the latter are dropped. A
+// region that is both (Θ leaks through unrecovered triangles) is split tet by
+// tet with the exact ray test of carve_by_centroid.
+//
+// Carved path: a missing triangle on the mesh boundary gets the paper's open
+// cavity: the tets around its edges (then its vertices, then layers) are
+// removed, the hole is capped with the triangle, the other missing Θ triangles
+// the rim allows and the old boundary faces that still fit, and what is left
+// is stitched with ear triangles (each addition checked exactly: oriented,
+// edge-manifold, crossing neither the shell nor nearby boundary faces); the
+// closed shell is then filled. Interior and interface triangles use closed
+// cavities as in the hull path.
+//
+// Each cavity is filled by fill_cavity (LAST RESORT) with the cavity's vertices
+// only; Θ triangles already inside it are constraints, and so are other
+// missing Θ triangles spanned by its vertices and lying inside it.
 RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
                                 const std::vector<Tri>& surface,
                                 const std::vector<Index>& materials = {},
