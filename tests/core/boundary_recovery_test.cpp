@@ -230,6 +230,18 @@ TEST(BoundaryRecovery, BudgetKeepsWhatWasRecovered) {
   EXPECT_TRUE(validate(view(r.points), r.tets, {}).valid());
 }
 
+TEST(BoundaryRecovery, TimeBudgetStopsEarly) {
+  Shape s = recovery_shapes::bumpy_sphere(3, 1.0, 0.3);
+  std::vector<Tet> tets = delaunay_of(s.points);
+  RecoveryOptions o;
+  o.time_budget_seconds = 1e-9;
+  RecoveryResult r = recover_boundary(view(s.points), tets, s.surface, {}, o);
+  EXPECT_EQ(r.missing_faces_after, r.missing_faces_before);
+  EXPECT_FALSE(r.valid);
+  for (const auto& u : r.unrecovered) EXPECT_EQ(u.reason, UnrecoveredReason::budget);
+  EXPECT_TRUE(validate(view(r.points), r.tets, {}).valid());
+}
+
 TEST(BoundaryRecovery, SchonhardtIsInfeasibleWithoutSteiner) {
   Shape s = recovery_shapes::schonhardt();
   std::vector<Tet> tets = delaunay_of(s.points);
