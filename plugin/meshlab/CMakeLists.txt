@@ -42,7 +42,10 @@ target_include_directories(filter_lastresort SYSTEM PRIVATE
 target_link_libraries(filter_lastresort PRIVATE lastresort_meshlab_glue ${MESHLAB_COMMON_LIBRARY}
   Qt5::Core Qt5::Gui Qt5::Widgets Qt5::OpenGL Qt5::Xml OpenGL::GL GLEW::GLEW Eigen3::Eigen)
 target_link_options(filter_lastresort PRIVATE -Wl,--no-undefined)
-install(TARGETS filter_lastresort LIBRARY DESTINATION ${MESHLAB_PLUGIN_INSTALL_DIR} COMPONENT meshlab)
+# Into the system MeshLab's folder, so only on request (cmake --install BUILD --component meshlab),
+# never as part of installing the core under a prefix.
+install(TARGETS filter_lastresort LIBRARY DESTINATION ${MESHLAB_PLUGIN_INSTALL_DIR}
+        COMPONENT meshlab EXCLUDE_FROM_ALL)
 
 # The test helper and the glue's GoogleTest suite in tests/meshlab (testing is
 # enabled here too: the top level enables it only after this directory).
