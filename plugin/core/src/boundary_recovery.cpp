@@ -200,7 +200,7 @@ RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
   // Regions separated by Θ; drop the exterior and the ghost cones.
   // A carved mesh may reach its boundary through faces not yet on Θ, so there
   // only regions with no tet inside a Θ triangle are exterior.
-  internal::Regions regions = internal::flood_regions(mesh, surface, faces, first_ghost,
+  internal::Regions regions = internal::flood_regions(mesh, surface, first_ghost,
                                                       result.path_used == RecoveryPath::hull);
 
   std::vector<Index> slots;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "lastresort/intersections.h"
 #include "lastresort/predicates.h"
@@ -23,13 +24,31 @@ bool same_orientation(const Tri& x, const Tri& y) {
 
 }  // namespace
 
-Regions flood_regions(const WorkMesh& mesh, const std::vector<Tri>& surface,
-                      const FaceIndex& faces, Index first_ghost,
+Regions flood_regions(const WorkMesh& mesh, const std::vector<Tri>& surface, Index first_ghost,
                       bool boundary_is_exterior) {
   Regions r;
   const Index n = static_cast<Index>(mesh.tets.size());
   r.of_slot.assign(n, -1);
-  std::vector<char> inner_contact;
+  // Per tet slot: bit i set when face i is a Θ triangle; bit 4+i when the tet
+  // is on its inner side. Found from the surface (one face lookup per Θ
+  // triangle), not by hashing every face of every tet.
+  std::vector<std::uint8_t> theta(n, 0);
+  for (const Tri& s : surface) {
+    FaceRef ref = mesh.find_face(s[0], s[1], s[2]);
+    if (ref.tet < 0) continue;
+    for (int side = 0; side < 2; ++side) {
+      Index t = side == 0 ? ref.tet : mesh.adjacent[ref.tet][ref.local];
+      if (t < 0) continue;
+      int local = ref.local;
+      if (side == 1) {
+        for (int j = 0; j < 4; ++j)
+          if (mesh.adjacent[t][j] == ref.tet) local = j;
+      }
+      theta[t] |= static_cast<std::uint8_t>(1u << local);
+      if (same_orientation(tet_face(mesh.tets[t], local), s))
+        theta[t] |= static_cast<std::uint8_t>(1u << (4 + local));
+    }
+  }
   std::vector<Index> stack;
   for (Index seed = 0; seed < n; ++seed) {
     if (!mesh.alive(seed) || r.of_slot[seed] >= 0) continue;
@@ -43,14 +62,10 @@ Regions flood_regions(const WorkMesh& mesh, const std::vector<Tri>& surface,
       const Tet& tt = mesh.tets[t];
       for (Index v : tt)
         if (v >= first_ghost) exterior = true;
+      if (theta[t] >> 4) inner = true;
       for (int i = 0; i < 4; ++i) {
-        Tri f = tet_face(tt, i);
-        auto it = faces.find(sorted_face(f));
+        if (theta[t] & (1u << i)) continue;  // Θ separates regions
         Index nb = mesh.adjacent[t][i];
-        if (it != faces.end()) {
-          if (same_orientation(f, surface[it->second])) inner = true;
-          continue;  // Θ separates regions
-        }
         if (nb < 0) {
           if (boundary_is_exterior) exterior = true;
           continue;

@@ -21,8 +21,7 @@ struct Regions {
 // when (`boundary_is_exterior`) it reaches a mesh boundary face that is not on Θ, or when one of its tets
 // uses a point index >= `first_ghost` (temporary hull-path points). Region ids
 // follow the smallest tet slot (deterministic).
-Regions flood_regions(const WorkMesh& mesh, const std::vector<Tri>& surface,
-                      const FaceIndex& faces, Index first_ghost,
+Regions flood_regions(const WorkMesh& mesh, const std::vector<Tri>& surface, Index first_ghost,
                       bool boundary_is_exterior);
 
 // For each tet: is it inside Θ? Decided exactly by a ray from a representable
