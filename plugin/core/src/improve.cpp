@@ -97,64 +97,76 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
       if (spent()) break;
       if (!mesh.alive(t) || quality[t] != q0 || quality[t] > options.threshold) continue;
       const Tet target = mesh.tets[t];
+      // Level 0: the element and its face neighbours (cheap, like a flip);
+      // level 1: the paper's cavity (every tet sharing a vertex with it), grown
+      // by `grow` layers.
       builder.clear();
       builder.restrict_to_label(mesh.labels[t]);
-      for (Index v : target) builder.add_vertex_star(v);
-      for (int g = 0; g < options.grow; ++g) builder.grow_layer();
-      Cavity cavity = builder.extract_manifold();
-      if (!cavity.nonmanifold_edges.empty()) {
-        last_reason[target] = UnimprovedReason::no_better_fill;
-        continue;
-      }
-      double worst = 1e300, mean = 0;
-      for (Index c : cavity.tets) {
-        worst = std::min(worst, quality[c]);
-        mean += quality[c];
-      }
-      mean /= static_cast<double>(cavity.tets.size());
-      // Θ triangles inside the cavity stay (interfaces are on the shell already).
-      std::vector<Tri> constraints;
-      for (const Tri& f : cavity.interior_faces) {
-        auto it = faces.find(sorted_face(f));
-        if (it != faces.end()) constraints.push_back(surface[it->second]);
-      }
-      CavityOptions co;
-      co.threshold = worst;  // strictly better worst element, or nothing
-      co.measure = options.measure;
-      co.optimize = true;
-      co.node_budget = options.cavity_node_budget;
-      if (options.total_node_budget > 0) {
-        std::int64_t left = std::max<std::int64_t>(1, options.total_node_budget - result.nodes);
-        co.node_budget = co.node_budget > 0 ? std::min(co.node_budget, left) : left;
-      }
-      if (options.time_budget_seconds > 0)
-        co.time_budget_seconds = std::max(1e-6, options.time_budget_seconds - elapsed());
-      CavityResult r;
-      try {
-        r = fill_cavity(mesh.view(), cavity.shell, constraints, cavity.free_points, co);
-      } catch (const Error& e) {
-        if (e.code() != ErrorCode::invalid_argument) throw;
-        r = CavityResult{};
-        r.status = CavityStatus::infeasible;
-      }
-      result.nodes += r.nodes;
-      ++result.cavities;
-      const bool found = r.status == CavityStatus::optimal || r.status == CavityStatus::feasible;
-      // Accept a strictly better worst element whose mean is not worse (so a
-      // refill cannot trade one bad tet for many mediocre ones).
-      if (found && r.min_quality > worst && r.mean_quality >= mean) {
-        std::vector<Index> ids;
-        if (internal::replace_cavity(mesh, cavity, r.tets, mesh.labels[t], &ids)) {
-          if (quality.size() < mesh.tets.size()) quality.resize(mesh.tets.size());
-          for (Index id : ids) quality[id] = quality_of(mesh, mesh.tets[id], options.measure);
-          ++result.improved_elements;
-          improved_any = true;
-          last_reason.erase(target);
-          continue;
+      builder.add(t);
+      for (int i = 0; i < 4; ++i) builder.add(mesh.adjacent[t][i]);
+      CavityStatus status = CavityStatus::infeasible;
+      bool accepted = false;
+      for (int level = 0; level < 2 && !accepted && !spent(); ++level) {
+        if (level == 1) {
+          for (Index v : target) builder.add_vertex_star(v);
+          for (int g = 0; g < options.grow; ++g) builder.grow_layer();
+        }
+        Cavity cavity = builder.extract_manifold();
+        if (!cavity.nonmanifold_edges.empty()) continue;
+        double worst = 1e300, mean = 0;
+        for (Index c : cavity.tets) {
+          worst = std::min(worst, quality[c]);
+          mean += quality[c];
+        }
+        mean /= static_cast<double>(cavity.tets.size());
+        // Θ triangles inside the cavity stay (interfaces are on the shell already).
+        std::vector<Tri> constraints;
+        for (const Tri& f : cavity.interior_faces) {
+          auto it = faces.find(sorted_face(f));
+          if (it != faces.end()) constraints.push_back(surface[it->second]);
+        }
+        CavityOptions co;
+        co.threshold = worst;  // strictly better worst element, or nothing
+        co.measure = options.measure;
+        co.optimize = true;
+        co.node_budget = options.cavity_node_budget;
+        if (options.total_node_budget > 0) {
+          std::int64_t left = std::max<std::int64_t>(1, options.total_node_budget - result.nodes);
+          co.node_budget = co.node_budget > 0 ? std::min(co.node_budget, left) : left;
+        }
+        if (options.time_budget_seconds > 0)
+          co.time_budget_seconds = std::max(1e-6, options.time_budget_seconds - elapsed());
+        CavityResult r;
+        try {
+          r = fill_cavity(mesh.view(), cavity.shell, constraints, cavity.free_points, co);
+        } catch (const Error& e) {
+          if (e.code() != ErrorCode::invalid_argument) throw;
+          r = CavityResult{};
+          r.status = CavityStatus::infeasible;
+        }
+        result.nodes += r.nodes;
+        ++result.cavities;
+        status = r.status;
+        const bool found = r.status == CavityStatus::optimal || r.status == CavityStatus::feasible;
+        // Accept a strictly better worst element whose mean is not worse (so a
+        // refill cannot trade one bad tet for many mediocre ones).
+        if (found && r.min_quality > worst && r.mean_quality >= mean) {
+          std::vector<Index> ids;
+          if (internal::replace_cavity(mesh, cavity, r.tets, mesh.labels[t], &ids)) {
+            if (quality.size() < mesh.tets.size()) quality.resize(mesh.tets.size());
+            for (Index id : ids) quality[id] = quality_of(mesh, mesh.tets[id], options.measure);
+            accepted = true;
+          }
         }
       }
-      last_reason[target] = r.status == CavityStatus::budget ? UnimprovedReason::budget
-                                                               : UnimprovedReason::no_better_fill;
+      if (accepted) {
+        ++result.improved_elements;
+        improved_any = true;
+        last_reason.erase(target);
+      } else {
+        last_reason[target] = status == CavityStatus::budget ? UnimprovedReason::budget
+                                                             : UnimprovedReason::no_better_fill;
+      }
     }
     if (!improved_any) break;
   }

@@ -25,8 +25,9 @@ struct ImproveOptions {
   // Whole-run budgets; <= 0 means unlimited.
   std::int64_t total_node_budget = 0;
   double time_budget_seconds = 0.0;
-  // The cavity is every tet sharing a vertex with the element (the paper),
-  // grown by this many layers of face neighbours.
+  // The first cavity is the element and its face neighbours; the second is
+  // every tet sharing a vertex with the element (the paper), grown by this many
+  // layers of face neighbours.
   int grow = 0;
 };
 
