@@ -25,6 +25,8 @@ if [ ${#targets[@]} -eq 0 ]; then
   done
 fi
 
+# fuzz_medit_io writes its inputs to files: keep them in memory when possible.
+if [ -z "${TMPDIR:-}" ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 status=0

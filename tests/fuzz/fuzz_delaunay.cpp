@@ -39,14 +39,17 @@ bool spans_3d(const std::vector<Point>& p) {
   return false;
 }
 
-// Nonzero coordinate magnitudes spanning more than 2^200 are refused
-// (delaunay.cpp scales narrower spans into the predicates' exact range).
-bool span_too_wide(const std::vector<Point>& p) {
+// delaunay.cpp scales the input by a power of two into the predicates' exact
+// range [2^-100, 2^100]; that is always possible when the nonzero coordinate
+// magnitudes span at most 2^199 (within a factor 2 of 2^200 it depends on the
+// mantissas), so only wider spans may be refused. Accepted input, of any
+// span, is held to the exact oracle.
+bool span_may_be_refused(const std::vector<Point>& p) {
   double lo = HUGE_VAL, hi = 0;
   for (const auto& q : p)
     for (double c : q)
       if (c != 0) lo = std::min(lo, std::fabs(c)), hi = std::max(hi, std::fabs(c));
-  return hi > 0 && std::ldexp(lo, 200) < hi;
+  return hi > 0 && std::ldexp(lo, 199) < hi;
 }
 
 void check_result(const std::vector<Point>& p, const DelaunayResult& r) {
@@ -132,7 +135,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::check_error(e, "delaunay");
     switch (e.code()) {
       case ErrorCode::invalid_argument:
-        FUZZ_CHECK(p.size() < 4 || (all_finite(p) && span_too_wide(p) && e.elements().size() == 2),
+        FUZZ_CHECK(p.size() < 4 || (all_finite(p) && span_may_be_refused(p) && e.elements().size() == 2),
                    "invalid_argument for %zu points: %s", p.size(), e.what());
         break;
       case ErrorCode::non_finite: {
@@ -155,7 +158,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     return 0;
   }
-  FUZZ_CHECK(p.size() >= 4 && all_finite(p) && !span_too_wide(p),
+  FUZZ_CHECK(p.size() >= 4 && all_finite(p),
              "delaunay accepted %zu points (finite: %d)", p.size(), int(all_finite(p)));
   check_result(p, r);
   return 0;

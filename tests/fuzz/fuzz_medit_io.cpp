@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -29,6 +30,16 @@ std::string scratch_dir() {
     if (!::mkdtemp(templ.data())) std::abort();
     return templ;
   }();
+  static const bool cleanup_registered = [] {
+    std::atexit([] {
+      for (const char* name : {"in.mesh", "in.node", "in.ele", "in.face", "out.mesh", "out.node", "out.ele",
+                               "out.face"})
+        std::remove((dir + "/" + name).c_str());
+      ::rmdir(dir.c_str());
+    });
+    return true;
+  }();
+  (void)cleanup_registered;
   return dir;
 }
 
