@@ -346,6 +346,35 @@ TEST(BadInputScale, QualityIsScaleInvariant) {
   EXPECT_NEAR(q1[0], 1.0, 1e-12);  // the central tet is regular
 }
 
+// A needle: three vertices near the origin, the apex at ~9.5e29 (all inside
+// the predicates' range; exactly positive). Found by tests/fuzz/fuzz_cavity.
+// Today tet_quality depends on the vertex order: with the apex first, every
+// measure but min_dihedral is 0, min_dihedral is 2.55 (> 1, impossible) and
+// dihedral_angle_range is 180..180; other orders give 3.6e-59 (volume ratio)
+// and 0.28, 0.47 or 1.80 (min_dihedral). fill_cavity inherits this (an
+// "optimal" fill worse than another, "infeasible" for a one-tet shell).
+// Expected: the same value (to rounding) for every even permutation, within
+// [0, 1]. DISABLED until quality.cpp computes from well-conditioned differences.
+TEST(BadInputScale, DISABLED_QualityOfANeedleIsOrderIndependentAndAtMostOne) {
+  const double h = 0x1.7e43c8800759cp+99;
+  const std::vector<Point> p = {{h, h, h}, {0x1.0000000000001p+0, -4, 0}, {-0x1.f6p+1, 4, -4},
+                                {0x1.8p+1, 0x1.0000000000008p+0, -1}};
+  ASSERT_GT(orient3d(p[0].data(), p[1].data(), p[2].data(), p[3].data()), 0);
+  for (QualityMeasure m : {QualityMeasure::volume_ratio, QualityMeasure::radius_ratio,
+                           QualityMeasure::mean_ratio, QualityMeasure::min_dihedral}) {
+    // The 12 even permutations keep the orientation.
+    std::vector<Tet> orders = {{0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}, {1, 0, 3, 2}, {1, 2, 0, 3},
+                               {1, 3, 2, 0}, {2, 0, 1, 3}, {2, 1, 3, 0}, {2, 3, 0, 1}, {3, 0, 2, 1},
+                               {3, 1, 0, 2}, {3, 2, 1, 0}};
+    const std::vector<double> q = tet_qualities(view(p), orders, m);
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      EXPECT_GT(q[k], 0) << to_string(m) << " order " << k;
+      EXPECT_LE(q[k], 1) << to_string(m) << " order " << k;
+      EXPECT_NEAR(q[k], q[0], 1e-6 * std::fabs(q[0]) + 1e-300) << to_string(m) << " order " << k;
+    }
+  }
+}
+
 TEST(BadInputScale, FilesRoundTripHugeAndTinyCoordinatesExactly) {
   TempDir dir;
   TetMeshFile f;

@@ -8,7 +8,9 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "libFuzzer needs clang (CMAKE_CXX_COMPILER=clang++)")
 endif()
 
-set(CORE ${CMAKE_CURRENT_SOURCE_DIR}/../../plugin/core)
+# The core to fuzz; another checkout's core can be given to fuzz work in progress.
+set(LASTRESORT_CORE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../plugin/core CACHE PATH "plugin/core to fuzz")
+set(CORE ${LASTRESORT_CORE_DIR})
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CORE}/src/*.cpp ${CORE}/src/internal/*.cpp)
 set(SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 

@@ -28,14 +28,23 @@ bool all_finite(const std::vector<Point>& p) {
   return true;
 }
 
-// Whether some 4 of the distinct points span a tet (exact).
+// Whether some 4 of the points span a tet (exact): with p0, a point p1 != p0
+// and a point p2 off the line p0p1, some point is off their plane iff any 4 are.
 bool spans_3d(const std::vector<Point>& p) {
   const std::size_t n = p.size();
-  for (std::size_t a = 0; a < n; ++a)
-    for (std::size_t b = a + 1; b < n; ++b)
-      for (std::size_t c = b + 1; c < n; ++c)
-        for (std::size_t d = c + 1; d < n; ++d)
-          if (fuzz::exact_orient3d(p[a].data(), p[b].data(), p[c].data(), p[d].data()) != 0) return true;
+  std::size_t i1 = 1;
+  while (i1 < n && p[i1] == p[0]) ++i1;
+  if (i1 >= n) return false;
+  const auto collinear = [&](const Point& q) {
+    mpq_class u[3], v[3];
+    for (int k = 0; k < 3; ++k) u[k] = mpq_class(p[i1][k]) - mpq_class(p[0][k]), v[k] = mpq_class(q[k]) - mpq_class(p[0][k]);
+    return u[1] * v[2] == u[2] * v[1] && u[2] * v[0] == u[0] * v[2] && u[0] * v[1] == u[1] * v[0];
+  };
+  std::size_t i2 = 0;
+  while (i2 < n && collinear(p[i2])) ++i2;
+  if (i2 >= n) return false;
+  for (std::size_t i3 = 0; i3 < n; ++i3)
+    if (fuzz::exact_orient3d(p[0].data(), p[i1].data(), p[i2].data(), p[i3].data()) != 0) return true;
   return false;
 }
 

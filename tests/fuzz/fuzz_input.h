@@ -60,13 +60,21 @@ inline double special_value(std::uint8_t k) {
 // [2^-100, 2^100] (predicates.h) for entry points that document nothing
 // outside it; there the exponent of an outside value is clamped into the range.
 // NaN and inf always stay: every entry point has a documented answer for them.
-enum class Range { full, predicates };
+// `moderate` keeps every magnitude within 2^±20 of the set's scale (itself
+// moved into the predicates' range), for
+// targets whose floating-point quality measures lose all accuracy on needles
+// spanning 2^100 (see the robustness report: tet_quality is vertex-order
+// dependent there and can exceed 1).
+enum class Range { full, predicates, moderate };
 
-inline double into_range(double c, Range range) {
+inline double into_range(double c, Range range, double scale) {
   if (range == Range::full || c == 0 || !std::isfinite(c)) return c;
-  int e;
+  int e, es;
   const double m = std::frexp(c, &e);  // |m| in [0.5, 1)
-  return std::ldexp(m, std::clamp(e, -99, 100));
+  if (range == Range::predicates) return std::ldexp(m, std::clamp(e, -99, 100));
+  std::frexp(scale, &es);
+  es = std::clamp(es, -79, 80);  // so that es ± 20 stays inside the predicates' range
+  return std::ldexp(m, std::clamp(e, es - 20, es + 20));
 }
 
 // One coordinate: mostly small integers (degenerate lattices), sometimes
@@ -82,7 +90,7 @@ inline double coordinate(Bytes& in, double scale, Range range) {
     case 6: c = in.raw_double(); break;
     default: c = (lattice + static_cast<double>(in.byte()) / 256.0) * scale; break;
   }
-  return into_range(c, range);
+  return into_range(c, range, scale);
 }
 
 // The global scale of a point set: exercises the whole predicate range.

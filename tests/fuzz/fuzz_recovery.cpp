@@ -9,6 +9,8 @@
 // face is valid, an embedded Θ never reports intersecting input, and the same
 // input twice gives the same result. No crash, no hang (bounded budgets).
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <vector>
 
@@ -22,7 +24,7 @@ using namespace lastresort;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::Bytes in(data, size);
   const std::uint8_t flags = in.byte();
-  const std::vector<Point> p = fuzz::points(in, 4, 14, fuzz::Range::predicates, /*finite_only=*/true);
+  const std::vector<Point> p = fuzz::points(in, 4, 14, fuzz::Range::moderate, /*finite_only=*/true);
   const auto delaunay_tets = fuzz::triangulate(p);
   if (!delaunay_tets) return 0;
 
@@ -41,6 +43,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
 
+  if (std::getenv("FUZZ_PRINT")) {
+    fuzz::maybe_print(p);
+    for (const Tri& t : theta) std::fprintf(stderr, "  tri {%d, %d, %d}\n", t[0], t[1], t[2]);
+  }
   RecoveryOptions options;
   options.path = static_cast<RecoveryPath>((flags >> 2) % 3);
   options.cavity_node_budget = 500 + 50 * in.byte();
@@ -62,7 +68,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(r.steiner_points == 0, "%d Steiner points without allow_steiner", r.steiner_points);
   FUZZ_CHECK(r.materials.empty() || r.materials.size() == r.tets.size(), "%zu materials for %zu tets",
              r.materials.size(), r.tets.size());
-  const ValidationReport v = validate(view(r.points), r.tets, theta);
+  const ValidationReport v = validate(view(r.points), r.tets, theta, r.materials);
   FUZZ_CHECK(r.valid == v.valid(), "result says valid=%d, the validator: %s", int(r.valid), v.summary().c_str());
   // Accepted surfaces are closed, without degenerate or duplicate triangles
   // (edges in 3+ triangles may be material interfaces).

@@ -1,0 +1,358 @@
+// The bad-input catalogue for fill_cavity (cavity_search.h) and
+// recover_boundary (boundary_recovery.h): the specific ErrorCode and the
+// offending elements, or the correct output where the input must work.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <set>
+
+#include "lastresort/boundary_recovery.h"
+#include "lastresort/cavity_search.h"
+#include "lastresort/delaunay.h"
+#include "lastresort/errors.h"
+#include "lastresort/predicates.h"
+#include "lastresort/tet_mesh.h"
+#include "lastresort/validate.h"
+#include "meshcore_fixtures.h"
+
+namespace {
+
+using namespace lastresort;
+using Elements = std::vector<std::vector<Index>>;
+
+Error expect_error(const std::function<void()>& f, ErrorCode code) {
+  try {
+    f();
+  } catch (const Error& e) {
+    EXPECT_EQ(to_string(e.code()), std::string(to_string(code))) << e.what();
+    return e;
+  }
+  ADD_FAILURE() << "no Error thrown, expected " << to_string(code);
+  return Error(ErrorCode::internal, "not thrown");
+}
+
+std::vector<Point> cube_points(double scale = 1.0) {
+  std::vector<Point> p = meshcore_fixtures::cube_points();
+  for (Point& q : p)
+    for (double& c : q) c *= scale;
+  return p;
+}
+std::vector<Tri> cube_surface() { return meshcore_fixtures::cube5().surface; }
+
+std::vector<Tri> tet_shell(Index a, Index b, Index c, Index d) {
+  const Tet t{a, b, c, d};
+  std::vector<Tri> s;
+  for (const auto& f : kTetFaces) s.push_back({t[f[0]], t[f[1]], t[f[2]]});
+  return s;
+}
+
+std::size_t find_triangle(const std::vector<Tri>& s, Tri t) {
+  for (std::size_t f = 0; f < s.size(); ++f)
+    if (sorted_face(s[f]) == sorted_face(t)) return f;
+  throw std::logic_error("triangle not in surface");
+}
+
+bool filled(const CavityResult& r) {
+  return r.status == CavityStatus::optimal || r.status == CavityStatus::feasible;
+}
+
+// A fill of the shell (and constraints) that the exact validator accepts.
+void expect_valid_fill(const std::vector<Point>& p, const std::vector<Tri>& shell, const CavityResult& r,
+                       const std::vector<Tri>& constraints = {}) {
+  ASSERT_TRUE(filled(r)) << to_string(r.status);
+  std::vector<Tri> theta = shell;
+  theta.insert(theta.end(), constraints.begin(), constraints.end());
+  const ValidationReport v = validate(view(p), r.tets, theta);
+  EXPECT_TRUE(v.valid()) << v.summary();
+}
+
+// ============================================================ fill_cavity
+
+TEST(BadInputCavity, NonFiniteShellVertexIsNamed) {
+  std::vector<Point> p = cube_points();
+  p[6][1] = std::numeric_limits<double>::quiet_NaN();
+  const Error e = expect_error([&] { fill_cavity(view(p), cube_surface(), {}, {}); }, ErrorCode::non_finite);
+  EXPECT_EQ(e.element_kind(), ElementKind::vertex);
+  EXPECT_EQ(e.elements(), (Elements{{6}}));
+}
+
+TEST(BadInputCavity, IndicesOutOfRange) {
+  const std::vector<Point> p = cube_points();
+  std::vector<Tri> shell = cube_surface();
+  shell[3][1] = 8;
+  Error e = expect_error([&] { fill_cavity(view(p), shell, {}, {}); }, ErrorCode::invalid_argument);
+  EXPECT_EQ(e.element_kind(), ElementKind::face);
+  EXPECT_EQ(e.elements(), (Elements{{3}}));
+  e = expect_error([&] { fill_cavity(view(p), cube_surface(), {{0, 1, -1}}, {}); },
+                   ErrorCode::invalid_argument);
+  EXPECT_EQ(e.elements(), (Elements{{0}}));
+  e = expect_error([&] { fill_cavity(view(p), cube_surface(), {}, {8}); }, ErrorCode::invalid_argument);
+  EXPECT_EQ(e.element_kind(), ElementKind::vertex);
+  EXPECT_EQ(e.elements(), (Elements{{8}}));
+}
+
+TEST(BadInputCavity, EmptyAndTooSmallShells) {
+  const std::vector<Point> p = cube_points();
+  expect_error([&] { fill_cavity(view(p), {}, {}, {}); }, ErrorCode::invalid_argument);
+  expect_error([&] { fill_cavity(view(p), {{0, 1, 2}, {0, 2, 1}}, {}, {}); }, ErrorCode::invalid_argument);
+  expect_error([&] { fill_cavity(PointsView{nullptr, 8}, cube_surface(), {}, {}); }, ErrorCode::invalid_argument);
+}
+
+TEST(BadInputCavity, OpenShellNamesBorderEdges) {
+  const std::vector<Point> p = cube_points();
+  std::vector<Tri> shell = cube_surface();
+  shell.erase(shell.begin() + find_triangle(shell, {1, 2, 3}));
+  const Error e = expect_error([&] { fill_cavity(view(p), shell, {}, {}); }, ErrorCode::invalid_argument);
+  EXPECT_EQ(e.element_kind(), ElementKind::edge);
+  ASSERT_EQ(e.elements().size(), 3u);
+  for (const auto& edge : e.elements()) {
+    ASSERT_EQ(edge.size(), 2u);
+    const std::set<Index> ends(edge.begin(), edge.end());
+    EXPECT_TRUE(std::includes(std::set<Index>{1, 2, 3}.begin(), std::set<Index>{1, 2, 3}.end(), ends.begin(),
+                              ends.end()));
+  }
+}
+
+TEST(BadInputCavity, NonManifoldAndMisorientedShells) {
+  // Two tets sharing only the edge 0-1: directed edges used twice.
+  const std::vector<Point> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.4, 1}, {0.2, -1, 0}, {0.4, -0.3, -1}};
+  std::vector<Tri> shell = tet_shell(0, 1, 2, 3);
+  const bool positive = orient3d(p[0].data(), p[1].data(), p[4].data(), p[5].data()) > 0;
+  for (Tri t : positive ? tet_shell(0, 1, 4, 5) : tet_shell(1, 0, 4, 5)) shell.push_back(t);
+  Error e = expect_error([&] { fill_cavity(view(p), shell, {}, {}); }, ErrorCode::invalid_argument);
+  EXPECT_EQ(e.element_kind(), ElementKind::edge);
+  // One flipped triangle of a cube.
+  std::vector<Tri> flipped = cube_surface();
+  std::swap(flipped[5][0], flipped[5][1]);
+  e = expect_error([&] { fill_cavity(view(cube_points()), flipped, {}, {}); }, ErrorCode::invalid_argument);
+  EXPECT_EQ(e.element_kind(), ElementKind::edge);
+}
+
+TEST(BadInputCavity, DegenerateAndDuplicateTriangles) {
+  const std::vector<Point> p = cube_points();
+  std::vector<Tri> shell = cube_surface();
+  shell.push_back({0, 0, 1});
+  Error e = expect_error([&] { fill_cavity(view(p), shell, {}, {}); }, ErrorCode::invalid_argument);
+  EXPECT_EQ(e.elements(), (Elements{{12}}));
+  shell = cube_surface();
+  shell.push_back({shell[4][1], shell[4][0], shell[4][2]});
+  e = expect_error([&] { fill_cavity(view(p), shell, {}, {}); }, ErrorCode::invalid_argument);
+  EXPECT_EQ(e.element_kind(), ElementKind::face);
+  EXPECT_EQ(e.elements(), (Elements{{4, 12}}));
+}
+
+TEST(BadInputCavity, FlatTetShellIsInfeasible) {
+  // Four coplanar points as a "tet" shell: no positive tet exists.
+  const std::vector<Point> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  const CavityResult r = fill_cavity(view(p), tet_shell(0, 1, 2, 3), {}, {});
+  EXPECT_EQ(r.status, CavityStatus::infeasible);
+  EXPECT_TRUE(r.tets.empty());
+}
+
+TEST(BadInputCavity, InvertedShellIsInfeasible) {
+  // The cube's surface oriented inward encloses no volume to fill.
+  std::vector<Tri> inward = cube_surface();
+  for (Tri& t : inward) std::swap(t[0], t[1]);
+  const CavityResult r = fill_cavity(view(cube_points()), inward, {}, {});
+  EXPECT_EQ(r.status, CavityStatus::infeasible);
+}
+
+TEST(BadInputCavity, HugeAndTinyCoordinatesFillTheCube) {
+  for (double s : {1.0, 1e30, 1e-30}) {
+    const std::vector<Point> p = cube_points(s);
+    const CavityResult r = fill_cavity(view(p), cube_surface(), {}, {});
+    expect_valid_fill(p, cube_surface(), r);
+    EXPECT_EQ(r.status, CavityStatus::optimal) << s;
+    EXPECT_NEAR(r.min_quality, fill_cavity(view(cube_points()), cube_surface(), {}, {}).min_quality, 1e-9);
+  }
+}
+
+TEST(BadInputCavity, CosphericalCubeWithCentreAndConstraint) {
+  // Cube corners are cospherical; the centre as a free point; a constraint
+  // triangle through the centre must become an interior face.
+  std::vector<Point> p = cube_points();
+  p.push_back({0.5, 0.5, 0.5});  // 8
+  const CavityResult r = fill_cavity(view(p), cube_surface(), {}, {8});
+  expect_valid_fill(p, cube_surface(), r);
+  bool uses_centre = false;
+  for (const Tet& t : r.tets) uses_centre |= std::find(t.begin(), t.end(), 8) != t.end();
+  EXPECT_TRUE(uses_centre);
+  const std::vector<Tri> constraint = {{0, 3, 8}};
+  const CavityResult c = fill_cavity(view(p), cube_surface(), constraint, {8});
+  expect_valid_fill(p, cube_surface(), c, constraint);
+}
+
+TEST(BadInputCavity, FreePointCoincidingWithAShellVertexIsNeverUsedAsADuplicate) {
+  // A free point at a shell vertex's position cannot be a vertex of a positive
+  // tet next to that vertex: the search proves it infeasible (or refuses it).
+  std::vector<Point> p = cube_points();
+  p.push_back(p[0]);  // 8 duplicates 0
+  try {
+    const CavityResult r = fill_cavity(view(p), cube_surface(), {}, {8});
+    EXPECT_NE(r.status, CavityStatus::optimal);
+    EXPECT_NE(r.status, CavityStatus::feasible);
+  } catch (const Error& e) {
+    EXPECT_NE(e.code(), ErrorCode::internal) << e.what();
+  }
+}
+
+TEST(BadInputCavity, BudgetEndsTheSearch) {
+  CavityOptions options;
+  options.node_budget = 1;
+  std::vector<Point> p = cube_points();
+  p.push_back({0.5, 0.5, 0.5});
+  const CavityResult r = fill_cavity(view(p), cube_surface(), {}, {8}, options);
+  EXPECT_TRUE(r.status == CavityStatus::budget || r.status == CavityStatus::feasible) << to_string(r.status);
+  EXPECT_LE(r.nodes, 2);
+}
+
+// ============================================================ recover_boundary
+
+struct Case {
+  std::vector<Point> points;
+  std::vector<Tet> tets;
+};
+Case cube_delaunay(double scale = 1.0) {
+  Case c{cube_points(scale), {}};
+  c.tets = delaunay(view(c.points)).tets;
+  return c;
+}
+
+TEST(BadInputRecovery, NonFiniteCoordinatesAreNamed) {
+  Case c = cube_delaunay();
+  c.points[5][2] = std::numeric_limits<double>::infinity();
+  const Error e = expect_error([&] { recover_boundary(view(c.points), c.tets, cube_surface()); },
+                               ErrorCode::non_finite);
+  EXPECT_EQ(e.elements(), (Elements{{5}}));
+}
+
+TEST(BadInputRecovery, IndicesOutOfRangeAndEmptyInputs) {
+  Case c = cube_delaunay();
+  std::vector<Tet> tets = c.tets;
+  tets[1][2] = 8;
+  Error e = expect_error([&] { recover_boundary(view(c.points), tets, cube_surface()); }, ErrorCode::invalid_argument);
+  EXPECT_EQ(e.element_kind(), ElementKind::tet);
+  EXPECT_EQ(e.elements(), (Elements{{1}}));
+  std::vector<Tri> surface = cube_surface();
+  surface[7][0] = -1;
+  e = expect_error([&] { recover_boundary(view(c.points), c.tets, surface); }, ErrorCode::invalid_argument);
+  EXPECT_EQ(e.element_kind(), ElementKind::face);
+  EXPECT_EQ(e.elements(), (Elements{{7}}));
+  expect_error([&] { recover_boundary(view(c.points), c.tets, {}); }, ErrorCode::invalid_argument);
+  expect_error([&] { recover_boundary(PointsView{}, {}, cube_surface()); }, ErrorCode::invalid_argument);
+  expect_error([&] { recover_boundary(view(c.points), c.tets, cube_surface(), {1, 2}); },
+               ErrorCode::invalid_argument);
+  // No tets: every Θ vertex is unmatched.
+  e = expect_error([&] { recover_boundary(view(c.points), {}, cube_surface()); }, ErrorCode::unmatched_vertex);
+  EXPECT_EQ(e.elements().size(), 8u);
+}
+
+TEST(BadInputRecovery, SurfaceDefectsHaveTheirCodes) {
+  const Case c = cube_delaunay();
+  std::vector<Tri> s = cube_surface();
+  s.push_back({2, 2, 5});
+  Error e = expect_error([&] { recover_boundary(view(c.points), c.tets, s); }, ErrorCode::degenerate_triangle);
+  EXPECT_EQ(e.elements(), (Elements{{12}}));
+  s = cube_surface();
+  s.push_back(s[2]);
+  e = expect_error([&] { recover_boundary(view(c.points), c.tets, s); }, ErrorCode::duplicate_triangle);
+  EXPECT_EQ(e.elements(), (Elements{{12}}));
+  s = cube_surface();
+  s.erase(s.begin() + find_triangle(s, {1, 2, 3}));
+  e = expect_error([&] { recover_boundary(view(c.points), c.tets, s); }, ErrorCode::open_surface);
+  EXPECT_EQ(e.element_kind(), ElementKind::edge);
+  EXPECT_EQ(e.elements(), (Elements{{1, 2}, {1, 3}, {2, 3}}));
+  s = cube_surface();
+  const std::size_t f = find_triangle(s, {2, 6, 7});
+  std::swap(s[f][0], s[f][1]);
+  e = expect_error([&] { recover_boundary(view(c.points), c.tets, s); }, ErrorCode::inconsistent_orientation);
+  EXPECT_EQ(e.elements(), (Elements{{2, 6}, {2, 7}, {6, 7}}));
+}
+
+TEST(BadInputRecovery, UnmatchedVertexIsNamed) {
+  Case c = cube_delaunay();
+  c.points.push_back({0.5, 0.5, 2});  // 8: used by Θ, not by any tet
+  std::vector<Tri> s = cube_surface();
+  s.erase(s.begin() + find_triangle(s, {4, 5, 7}));
+  s.erase(s.begin() + find_triangle(s, {4, 6, 7}));
+  for (Tri t : {Tri{4, 5, 8}, Tri{5, 7, 8}, Tri{7, 6, 8}, Tri{6, 4, 8}}) s.push_back(t);
+  const Error e = expect_error([&] { recover_boundary(view(c.points), c.tets, s); }, ErrorCode::unmatched_vertex);
+  EXPECT_EQ(e.elements(), (Elements{{8}}));
+}
+
+TEST(BadInputRecovery, HugeAndTinyCoordinates) {
+  // Θ = the boundary of the 5-tet cube; the Delaunay mesh of the cube uses 6
+  // tets or other diagonals, so some faces must be recovered.
+  for (double s : {1.0, 1e30, 1e-30}) {
+    const Case c = cube_delaunay(s);
+    const RecoveryResult r = recover_boundary(view(c.points), c.tets, cube_surface());
+    EXPECT_TRUE(r.valid) << "scale " << s;
+    EXPECT_EQ(r.missing_faces_after, 0) << "scale " << s;
+    EXPECT_EQ(r.points, c.points);
+    EXPECT_TRUE(validate(view(r.points), r.tets, cube_surface()).valid()) << "scale " << s;
+  }
+}
+
+TEST(BadInputRecovery, SelfIntersectingSurfaceIsReportedNotRecovered) {
+  // Two crossing tets' surfaces; the mesh: Delaunay of their 8 points.
+  std::vector<Point> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int i = 0; i < 4; ++i) p.push_back({p[i][0] + 0.2, p[i][1] + 0.2, p[i][2] + 0.2});
+  std::vector<Tri> s = tet_shell(0, 1, 2, 3);
+  for (Tri t : tet_shell(4, 5, 6, 7)) s.push_back(t);
+  const std::vector<Tet> tets = delaunay(view(p)).tets;
+  const RecoveryResult r = recover_boundary(view(p), tets, s);
+  EXPECT_FALSE(r.valid);
+  for (const UnrecoveredFace& u : r.unrecovered)
+    if (u.reason == UnrecoveredReason::intersecting_input) EXPECT_FALSE(u.intersecting_faces.empty());
+  EXPECT_EQ(r.points, p);
+}
+
+TEST(BadInputRecovery, DegenerateLatticeBoxInsideAGrid) {
+  // 4×4×4 lattice (cospherical and coplanar everywhere); Θ = the boundary of
+  // the inner box [1,2]^3 split with the "other" diagonals (Kuhn around 2-...):
+  // recovery must succeed without new vertices.
+  std::vector<Point> p;
+  for (int z = 0; z < 4; ++z)
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 4; ++x) p.push_back({double(x), double(y), double(z)});
+  auto id = [](int x, int y, int z) { return static_cast<Index>(x + 4 * y + 16 * z); };
+  // Inner cube corners, local index = x + 2y + 4z, split into 5 tets like cube5.
+  std::vector<Index> corner(8);
+  for (int i = 0; i < 8; ++i) corner[i] = id(1 + (i & 1), 1 + ((i >> 1) & 1), 1 + ((i >> 2) & 1));
+  std::vector<Tri> s;
+  for (const Tri& t : cube_surface()) s.push_back({corner[t[0]], corner[t[1]], corner[t[2]]});
+  const std::vector<Tet> tets = delaunay(view(p)).tets;
+  const RecoveryResult r = recover_boundary(view(p), tets, s);
+  EXPECT_TRUE(r.valid) << r.missing_faces_after << " missing";
+  EXPECT_EQ(r.missing_faces_after, 0);
+  EXPECT_EQ(r.steiner_points, 0);
+}
+
+TEST(BadInputRecovery, InvertedOrNonConformingInputMeshIsRefusedOrRepaired) {
+  // Input tets that are inverted or share a face three times are not a mesh:
+  // refused with invalid_mesh naming tets (or, if accepted, the output must
+  // still be validated honestly).
+  Case c = cube_delaunay();
+  std::vector<Tet> tets = c.tets;
+  std::swap(tets[0][0], tets[0][1]);
+  try {
+    const RecoveryResult r = recover_boundary(view(c.points), tets, cube_surface());
+    EXPECT_EQ(r.valid, validate(view(r.points), r.tets, cube_surface(), r.materials).valid());
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::invalid_mesh) << e.what();
+    EXPECT_EQ(e.elements(), (Elements{{0}}));
+  }
+  tets = c.tets;
+  tets.push_back(tets[0]);  // the same tet twice: every face of it overshared
+  try {
+    const RecoveryResult r = recover_boundary(view(c.points), tets, cube_surface());
+    EXPECT_EQ(r.valid, validate(view(r.points), r.tets, cube_surface(), r.materials).valid());
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::invalid_mesh) << e.what();
+  }
+}
+
+}  // namespace
