@@ -85,6 +85,7 @@ def run_meshlab(server: Path, inputs: list[Path], script: Path, outputs: list[tu
 MISSING = "Select Missing Boundary Faces"
 LOW_QUALITY = "Select Low-Quality Tetrahedra"
 RECOVERY = "Tetrahedral Boundary Recovery (LAST RESORT)"
+IMPROVEMENT = "Tetrahedral Quality Improvement (LAST RESORT)"
 
 
 def mlx(filter_name: str, **values) -> str:
@@ -94,9 +95,12 @@ def mlx(filter_name: str, **values) -> str:
               "interior_points": ("RichMesh", 0)}
     if filter_name != MISSING:
         params["threshold"] = ("RichFloat", 0.1)
-    if filter_name == RECOVERY:
+    if filter_name in (RECOVERY, IMPROVEMENT):
         params["output_tet_mesh_file"] = ("RichSaveFile", "")
+    if filter_name == RECOVERY:
         params["improve_after"] = ("RichBool", False)
+        if "improve" in core_features():
+            params["improve_threshold"] = ("RichFloat", 0.3)
     for name, value in values.items():
         assert name in params, name
         params[name] = (params[name][0], value)
@@ -323,3 +327,43 @@ def test_boundary_recovery_matches_core_and_writes_the_mesh(meshlab, sample):
     assert len(read_ply(d / "before.ply")["face"]) < len(sample["faces"])
     if after == 0:
         assert len(read_ply(d / "after.ply")["face"]) == len(sample["faces"])
+
+
+@needs("recover")
+@needs("improve")
+def test_quality_improvement_after_recovery(meshlab, sample):
+    """Recovery, then improvement of the file it wrote, in one script: the
+    improved mesh keeps every surface face and its worst tet is no worse."""
+    d = sample["dir"]
+    threshold = 0.3
+    script = write_script(
+        d / "improve.mlx",
+        mlx(RECOVERY, tet_mesh_file=d / "tets.mesh", threshold=0.0, output_tet_mesh_file=d / "recovered.mesh"),
+        mlx(IMPROVEMENT, tet_mesh_file=d / "recovered.mesh", threshold=threshold,
+            output_tet_mesh_file=d / "improved.mesh"))
+    run = run_meshlab(meshlab, [d / "surface.ply"], script, [(d / "out.ply", 0)], d)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "Tetrahedral Quality Improvement: quality improvement: " in run.stdout
+    recovered_missing = core_tool("missing", d / "recovered.mesh", d / "surface.txt")
+    assert core_tool("missing", d / "improved.mesh", d / "surface.txt") == recovered_missing
+
+    def worst(path):
+        return min(float(q) for _, q in (line.split() for line in core_tool("quality", path, 2.0)))
+
+    assert worst(d / "improved.mesh") >= worst(d / "recovered.mesh")
+
+
+@needs("recover")
+@needs("improve")
+def test_recovery_with_improve_after(meshlab, sample):
+    d = sample["dir"]
+    script = write_script(d / "after.mlx", mlx(RECOVERY, tet_mesh_file=d / "tets.mesh", threshold=0.0,
+                                               output_tet_mesh_file=d / "both.mesh", improve_after=True,
+                                               improve_threshold=0.3))
+    run = run_meshlab(meshlab, [d / "surface.ply"], script, [(d / "out.ply", 0)], d)
+    assert run.returncode == 0, run.stdout + run.stderr
+    line = next(l for l in run.stdout.splitlines() if "quality improvement: " in l)
+    before, after = map(float, re.search(r"worst volume_ratio (\S+) -> (\S+),", line).groups())
+    assert after >= before
+    core_worst = min(float(q) for _, q in (l.split() for l in core_tool("quality", d / "both.mesh", 2.0)))
+    assert core_worst == pytest.approx(after, rel=1e-3)
