@@ -180,7 +180,7 @@ TEST(BadInputCavity, CosphericalCubeWithCentreAndConstraint) {
   bool uses_centre = false;
   for (const Tet& t : r.tets) uses_centre |= std::find(t.begin(), t.end(), 8) != t.end();
   EXPECT_TRUE(uses_centre);
-  const std::vector<Tri> constraint = {{0, 3, 8}};
+  const std::vector<Tri> constraint = {{1, 2, 8}};  // on the shell's bottom diagonal 1-2
   const CavityResult c = fill_cavity(view(p), cube_surface(), constraint, {8});
   expect_valid_fill(p, cube_surface(), c, constraint);
 }
@@ -333,14 +333,28 @@ TEST(BadInputRecovery, DegenerateLatticeBoxInsideAGrid) {
 
 TEST(BadInputRecovery, InvertedOrNonConformingInputMeshIsRefusedOrRepaired) {
   // Input tets that are inverted or share a face three times are not a mesh:
-  // refused with invalid_mesh naming tets (or, if accepted, the output must
-  // still be validated honestly).
+  // refused with invalid_mesh naming tets (the inverted one and the neighbours
+  // whose shared faces it misorients), or, if accepted, the output must still
+  // be validated honestly.
   Case c = cube_delaunay();
   std::vector<Tet> tets = c.tets;
   std::swap(tets[0][0], tets[0][1]);
   try {
     const RecoveryResult r = recover_boundary(view(c.points), tets, cube_surface());
     EXPECT_EQ(r.valid, validate(view(r.points), r.tets, cube_surface(), r.materials).valid());
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::invalid_mesh) << e.what();
+    EXPECT_EQ(e.element_kind(), ElementKind::tet);
+    ASSERT_FALSE(e.elements().empty());
+    EXPECT_EQ(e.elements().front(), std::vector<Index>{0});
+  }
+  // A lone inverted tet misorients no shared face.
+  const std::vector<Point> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  try {
+    const RecoveryResult r = recover_boundary(view(p), {{0, 2, 1, 3}}, tet_shell(0, 1, 2, 3));
+    EXPECT_EQ(r.valid, validate(view(r.points), r.tets, tet_shell(0, 1, 2, 3), r.materials).valid());
+    for (const Tet& t : r.tets)
+      EXPECT_GT(orient3d(p[t[0]].data(), p[t[1]].data(), p[t[2]].data(), p[t[3]].data()), 0);
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::invalid_mesh) << e.what();
     EXPECT_EQ(e.elements(), (Elements{{0}}));
