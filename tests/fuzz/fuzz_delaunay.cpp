@@ -28,25 +28,37 @@ bool all_finite(const std::vector<Point>& p) {
   return true;
 }
 
-// Whether some 4 of the distinct points span a tet (exact).
+// Whether some 4 of the points span a tet (exact): with p0, a point p1 != p0
+// and a point p2 off the line p0p1, some point is off their plane iff any 4 are.
 bool spans_3d(const std::vector<Point>& p) {
   const std::size_t n = p.size();
-  for (std::size_t a = 0; a < n; ++a)
-    for (std::size_t b = a + 1; b < n; ++b)
-      for (std::size_t c = b + 1; c < n; ++c)
-        for (std::size_t d = c + 1; d < n; ++d)
-          if (fuzz::exact_orient3d(p[a].data(), p[b].data(), p[c].data(), p[d].data()) != 0) return true;
+  std::size_t i1 = 1;
+  while (i1 < n && p[i1] == p[0]) ++i1;
+  if (i1 >= n) return false;
+  const auto collinear = [&](const Point& q) {
+    mpq_class u[3], v[3];
+    for (int k = 0; k < 3; ++k) u[k] = mpq_class(p[i1][k]) - mpq_class(p[0][k]), v[k] = mpq_class(q[k]) - mpq_class(p[0][k]);
+    return u[1] * v[2] == u[2] * v[1] && u[2] * v[0] == u[0] * v[2] && u[0] * v[1] == u[1] * v[0];
+  };
+  std::size_t i2 = 0;
+  while (i2 < n && collinear(p[i2])) ++i2;
+  if (i2 >= n) return false;
+  for (std::size_t i3 = 0; i3 < n; ++i3)
+    if (fuzz::exact_orient3d(p[0].data(), p[i1].data(), p[i2].data(), p[i3].data()) != 0) return true;
   return false;
 }
 
-// Nonzero coordinate magnitudes spanning more than 2^200 are refused
-// (delaunay.cpp scales narrower spans into the predicates' exact range).
-bool span_too_wide(const std::vector<Point>& p) {
+// delaunay.cpp scales the input by a power of two into the predicates' exact
+// range [2^-100, 2^100]; that is always possible when the nonzero coordinate
+// magnitudes span at most 2^199 (within a factor 2 of 2^200 it depends on the
+// mantissas), so only wider spans may be refused. Accepted input, of any
+// span, is held to the exact oracle.
+bool span_may_be_refused(const std::vector<Point>& p) {
   double lo = HUGE_VAL, hi = 0;
   for (const auto& q : p)
     for (double c : q)
       if (c != 0) lo = std::min(lo, std::fabs(c)), hi = std::max(hi, std::fabs(c));
-  return hi > 0 && std::ldexp(lo, 200) < hi;
+  return hi > 0 && std::ldexp(lo, 199) < hi;
 }
 
 void check_result(const std::vector<Point>& p, const DelaunayResult& r) {
@@ -132,7 +144,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::check_error(e, "delaunay");
     switch (e.code()) {
       case ErrorCode::invalid_argument:
-        FUZZ_CHECK(p.size() < 4 || (all_finite(p) && span_too_wide(p) && e.elements().size() == 2),
+        FUZZ_CHECK(p.size() < 4 || (all_finite(p) && span_may_be_refused(p) && e.elements().size() == 2),
                    "invalid_argument for %zu points: %s", p.size(), e.what());
         break;
       case ErrorCode::non_finite: {
@@ -155,7 +167,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     return 0;
   }
-  FUZZ_CHECK(p.size() >= 4 && all_finite(p) && !span_too_wide(p),
+  FUZZ_CHECK(p.size() >= 4 && all_finite(p),
              "delaunay accepted %zu points (finite: %d)", p.size(), int(all_finite(p)));
   check_result(p, r);
   return 0;
