@@ -32,18 +32,6 @@ add_library(lastresort_meshlab_glue STATIC lastresort_filters.cpp point_matching
 target_include_directories(lastresort_meshlab_glue PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lastresort_meshlab_glue PUBLIC lastresort::core)
 target_compile_options(lastresort_meshlab_glue PRIVATE -Wall -Wextra)
-# Core parts that land during development: a filter whose core function is not
-# in this tree yet reports so instead of failing to link.
-foreach(part delaunay boundary_recovery improve)
-  string(TOUPPER ${part} PART)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/plugin/core/src/${part}.cpp)
-    target_compile_definitions(lastresort_meshlab_glue PRIVATE LASTRESORT_HAS_${PART}=1)
-    set(LASTRESORT_HAS_${PART} ON)
-  else()
-    target_compile_definitions(lastresort_meshlab_glue PRIVATE LASTRESORT_HAS_${PART}=0)
-    set(LASTRESORT_HAS_${PART} OFF)
-  endif()
-endforeach()
 
 # The adapter: every MeshLab API call lives in filter_lastresort.cpp.
 add_library(filter_lastresort MODULE filter_lastresort.cpp filter_lastresort.h)
@@ -54,7 +42,10 @@ target_include_directories(filter_lastresort SYSTEM PRIVATE
 target_link_libraries(filter_lastresort PRIVATE lastresort_meshlab_glue ${MESHLAB_COMMON_LIBRARY}
   Qt5::Core Qt5::Gui Qt5::Widgets Qt5::OpenGL Qt5::Xml OpenGL::GL GLEW::GLEW Eigen3::Eigen)
 target_link_options(filter_lastresort PRIVATE -Wl,--no-undefined)
-install(TARGETS filter_lastresort LIBRARY DESTINATION ${MESHLAB_PLUGIN_INSTALL_DIR} COMPONENT meshlab)
+# Into the system MeshLab's folder, so only on request (cmake --install BUILD --component meshlab),
+# never as part of installing the core under a prefix.
+install(TARGETS filter_lastresort LIBRARY DESTINATION ${MESHLAB_PLUGIN_INSTALL_DIR}
+        COMPONENT meshlab EXCLUDE_FROM_ALL)
 
 # The test helper and the glue's GoogleTest suite in tests/meshlab (testing is
 # enabled here too: the top level enables it only after this directory).
