@@ -118,25 +118,31 @@ class Search {
   int choose_face(int depth, LevelSet& conflict) {
     ++stamp_;
     int best = -1, best_count = 0;
+    double best_top = 0;  // the chosen face's best candidate quality
     std::uint64_t best_key = 0;
     for (int s = 0; s < front_.face_slots(); ++s) {
       const FrontFace& f = front_.face(s);
       if (!f.active) continue;
       int count = 0;
+      double top = 0;
       for (const Candidate& c : f.candidates) {
         if (c.quality <= bound_) break;
         if (!c.alive) continue;
-        ++count;
+        if (count++ == 0) top = c.quality;
         apex_stamp_[c.apex] = stamp_;
       }
       if (count == 0) {
         add_reasons(f, conflict);
         return -1;
       }
-      const bool better = options_.fail_first
-                              ? best < 0 || count < best_count || (count == best_count && f.key < best_key)
-                              : best < 0;
-      if (better) best = s, best_count = count, best_key = f.key;
+      // Fewest candidates; among equals the face whose best tet is worst (the
+      // bottleneck of branch and bound); then the key, for determinism.
+      const bool better =
+          options_.fail_first
+              ? best < 0 || count < best_count ||
+                    (count == best_count && (top < best_top || (top == best_top && f.key < best_key)))
+              : best < 0;
+      if (better) best = s, best_count = count, best_top = top, best_key = f.key;
     }
     for (Index v : problem_.free_points)
       if (front_.uses(v) == 0 && apex_stamp_[v] != stamp_) {
