@@ -183,6 +183,35 @@ TEST_F(GlueTest, UnreadableFileIsAParseErrorMessage) {
   EXPECT_NE(out.error.find("[parse_error]"), std::string::npos) << out.error;
 }
 
+TEST_F(GlueTest, RecoveryOfAnOpenSurfaceSelectsTheFacesAtItsBorder) {
+  layer_.faces.pop_back();  // drop face 3 (0, 2, 1): edges 0-1, 1-2, 2-0 become border edges
+  TetSource source;
+  source.tet_file = tets_;
+  const Outcome out = recover_boundary_filter(layer_, source, FilterParams{});
+  EXPECT_FALSE(out.ok);
+  EXPECT_NE(out.error.find("[open_surface]"), std::string::npos) << out.error;
+  EXPECT_EQ(out.selected_faces, (std::vector<Index>{0, 1, 2}));
+  EXPECT_EQ(out.selected_vertices, (std::vector<Index>{0, 1, 2, 3}));
+}
+
+TEST_F(GlueTest, RecoveryOfAClosedSurfaceKeepsItAsTheBoundary) {
+  TetSource source;
+  source.tet_file = tets_;
+  FilterParams params;
+  params.threshold = 0;
+  params.output_file = (dir_ / "out.mesh").string();
+  const Outcome out = recover_boundary_filter(layer_, source, params);
+  ASSERT_TRUE(out.ok) << out.error;
+  EXPECT_TRUE(out.selected_faces.empty());
+  ASSERT_EQ(out.layers.size(), 3u);
+  EXPECT_EQ(out.layers[0].name, "boundary before");
+  EXPECT_EQ(out.layers[1].name, "boundary after");
+  EXPECT_EQ(out.layers[1].faces.size(), 4u);
+  const TetMeshFile written = read_medit(params.output_file);
+  EXPECT_EQ(written.mesh.tets.size(), 4u);
+  EXPECT_EQ(written.triangles.size(), 4u);  // the surface, for the next tool
+}
+
 TEST_F(GlueTest, DelaunayOfTheLayerVerticesAndInteriorPoints) {
   TetSource source;
   source.delaunay = true;
