@@ -8,11 +8,12 @@ Arrays: points are (n, 3) float64; tets (m, 4), surfaces (f, 3) integer indices
 into the points. A tet (a, b, c, d) is positively oriented when
 det[b-a, c-a, d-a] > 0; surface triangles are oriented outward.
 """
-from .analysis import (QUALITY_MEASURES, SurfaceReport, ValidationReport, check_surface,
-                       missing_edges, missing_faces, quality_stats, tet_quality, validate)
+from .analysis import (QUALITY_MEASURES, SurfaceReport, ValidationReport, boundary_faces,
+                       check_surface, missing_edges, missing_faces, quality_stats, tet_quality, validate)
 from .errors import (InputError, InternalError, LastResortError, MeshError, MeshFileError,
                      SurfaceError, UnmatchedVertexError)
-from .meshing import CavityFill, RecoveryResult, delaunay, fill_cavity, recover_boundary
+from .meshing import (CavityFill, ImproveResult, RecoveryResult, delaunay, fill_cavity,
+                      improve_quality, recover_boundary)
 from .tetmesh import TetMesh
 
 __version__ = "0.1.0"
@@ -24,9 +25,12 @@ __all__ = [
     "SurfaceReport",
     "TetMesh",
     "ValidationReport",
+    "boundary_faces",
     "check_surface",
     "delaunay",
     "fill_cavity",
+    "improve_quality",
+    "ImproveResult",
     "missing_edges",
     "missing_faces",
     "quality_stats",

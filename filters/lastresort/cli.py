@@ -92,7 +92,22 @@ def _parser() -> argparse.ArgumentParser:
                    help="hull: the mesh covers the convex hull (any Delaunay); carved: it is "
                    "already the volume inside the surface; auto: decided from the mesh")
     _quality_options(p)
+    p.add_argument("--improve", action="store_true",
+                   help="then improve quality (see 'improve'); its threshold is --improve-threshold")
+    p.add_argument("--improve-threshold", type=float, default=0.3)
     p.set_defaults(run=_recover)
+
+    p = sub.add_parser("improve", help="raise the worst elements (LAST RESORT cavity refills)",
+                       description="Elements with quality <= threshold are re-meshed worst first "
+                       "by the cavity search; surface triangles and material interfaces stay "
+                       "faces; no vertex is added or moved.")
+    p.add_argument("tetmesh")
+    p.add_argument("--surface", help="the surface whose triangles must stay faces (and be checked)")
+    p.add_argument("-o", "--output", required=True)
+    p.add_argument("--report", metavar="R.json")
+    p.add_argument("--threshold", type=float, default=0.3, help="η: elements at or below it are targets")
+    p.add_argument("--measure", choices=analysis.QUALITY_MEASURES, default="volume_ratio")
+    p.set_defaults(run=_improve)
 
     p = sub.add_parser("demo", help="the main job on a bundled sample, into a folder",
                        description="Tetrahedralizes a bundled sample surface (with interior "
@@ -191,6 +206,12 @@ def _recover(args) -> int:
         mesh.points, mesh.tets, surface, None if np.all(mesh.materials == 0) else mesh.materials,
         path=args.path, threshold=args.threshold, measure=args.measure)
     points = report.pop("points")
+    if args.improve:
+        tets, materials, improvement = meshing.improve_quality(
+            points, tets, surface, materials, threshold=args.improve_threshold, measure=args.measure)
+        report["improvement"] = improvement
+        report["quality_after"] = improvement["quality_after"]
+        report["valid"] = report["valid"] and improvement["valid"]
     write_tetmesh(args.output, TetMesh(points, tets, materials))
     report["seconds"] = time.perf_counter() - start
     if args.report:
@@ -201,6 +222,25 @@ def _recover(args) -> int:
     for u in report["unrecovered"]:
         print(f"unrecovered face {u['index']} {u['face']}: {u['reason']}")
     return EXIT_OK if report["missing_faces_after"] == 0 and report["valid"] else EXIT_INCOMPLETE
+
+
+def _improve(args) -> int:
+    start = time.perf_counter()
+    if args.surface:
+        mesh, surface = _load_pair(args.surface, args.tetmesh)
+    else:
+        mesh, surface = read_tetmesh(args.tetmesh), None
+    tets, materials, report = meshing.improve_quality(mesh.points, mesh.tets, surface, mesh.materials,
+                                                      threshold=args.threshold, measure=args.measure)
+    write_tetmesh(args.output, TetMesh(mesh.points, tets, materials))
+    report["seconds"] = time.perf_counter() - start
+    if args.report:
+        write_json(args.report, report)
+    b, a = report["quality_before"], report["quality_after"]
+    print(f"improved {report['improved_elements']} elements: {args.measure} min {b['min']:.4f} -> "
+          f"{a['min']:.4f}, mean {b['mean']:.4f} -> {a['mean']:.4f}, slivers "
+          f"{report['slivers_before']} -> {report['slivers_after']}, valid={report['valid']} -> {args.output}")
+    return EXIT_OK if report["valid"] else EXIT_INCOMPLETE
 
 
 def _demo(args) -> int:
@@ -215,8 +255,10 @@ def _demo(args) -> int:
     raw = meshing.delaunay(points)
     write_tetmesh(out / "delaunay.mesh", TetMesh(points, raw))
     missing = analysis.missing_faces(raw, surface)
-    tets, materials, report = meshing.recover_boundary(points, raw, surface)
+    recovered, materials, report = meshing.recover_boundary(points, raw, surface)
     report.pop("points")
+    tets, materials, improvement = meshing.improve_quality(points, recovered, surface, materials)
+    report["improvement"] = improvement
     result = TetMesh(points, tets, materials)
     write_tetmesh(out / "recovered.mesh", result)
     write_tetmesh(out / "recovered.vtu", result)
@@ -225,19 +267,23 @@ def _demo(args) -> int:
     report["interior_points"] = int(len(interior))
     write_json(out / "report.json", report)
     plot_recovery(out / "recovery.png", points, surface, missing,
-                  analysis.tet_quality(points, raw), analysis.tet_quality(points, tets),
-                  analysis.missing_faces(tets, surface),
+                  analysis.tet_quality(points, recovered), analysis.tet_quality(points, tets),
+                  analysis.missing_faces(tets, surface), labels=("recovered", "improved"),
                   title=f"{Path(args.sample).name}: LAST RESORT boundary recovery, no new vertex")
-    q = report["quality_after"]
+    q, qi = report["quality_after"], improvement["quality_after"]
     print(f"{Path(args.sample).name}: {len(triangles)} surface triangles, {len(points)} points "
           f"({len(interior)} interior)")
     print(f"Delaunay: {len(raw)} tets, {len(missing)} surface triangles missing")
     print(f"recovered {report['recovered_faces']}, left {report['missing_faces_after']}, "
           f"Steiner points {report['steiner_points']}, valid {report['valid']}; "
-          f"{len(tets)} tets inside, volume ratio min {q['min']:.3f} mean {q['mean']:.3f}")
+          f"{len(recovered)} tets inside, volume ratio min {q['min']:.3f} mean {q['mean']:.3f}")
+    print(f"improved {improvement['improved_elements']} elements: volume ratio min {qi['min']:.3f} "
+          f"mean {qi['mean']:.3f}, slivers {improvement['slivers_before']} -> "
+          f"{improvement['slivers_after']}, valid {improvement['valid']}")
     print(f"wrote {out}/: delaunay.mesh recovered.mesh recovered.vtu report.json recovery.png "
           f"({report['seconds']:.2f} s)")
-    return EXIT_OK if report["missing_faces_after"] == 0 and report["valid"] else EXIT_INCOMPLETE
+    ok = report["missing_faces_after"] == 0 and report["valid"] and improvement["valid"]
+    return EXIT_OK if ok else EXIT_INCOMPLETE
 
 
 if __name__ == "__main__":

@@ -10,7 +10,8 @@ from . import _core
 from ._arrays import as_indices, as_materials, as_points, as_surface, as_tets
 from .analysis import quality_stats
 
-__all__ = ["delaunay", "CavityFill", "fill_cavity", "RecoveryResult", "recover_boundary"]
+__all__ = ["delaunay", "CavityFill", "fill_cavity", "RecoveryResult", "recover_boundary",
+           "ImproveResult", "improve_quality"]
 
 
 def delaunay(points, seed: int = 0, return_duplicates: bool = False):
@@ -169,6 +170,74 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         "points": new_points,
     }
     return RecoveryResult(new_tets, new_materials, report)
+
+
+class ImproveResult(NamedTuple):
+    """``improve_quality``'s result; unpacks as ``tets, materials, report``."""
+
+    tets: np.ndarray
+    materials: np.ndarray
+    report: dict
+
+
+def improve_quality(points, tets, surface=None, materials=None, threshold: float = 0.3,
+                    measure: str = "volume_ratio", cavity_budget: int = 2000, max_passes: int = 3,
+                    total_budget: int = 0, time_budget: float = 0.0, grow: int = 0) -> ImproveResult:
+    """Raises the worst elements by LAST RESORT cavity refills, adding or moving no vertex.
+
+    Elements with quality <= ``threshold`` are processed worst first: the tets
+    sharing a vertex with the element (grown by ``grow`` layers) are carved out
+    and refilled by the search that maximizes the worst quality; a refill is
+    kept only when the cavity's worst element strictly improves (and its mean
+    does not drop). Surface triangles and material interfaces are kept as faces.
+
+    Parameters
+    ----------
+    points : (n, 3) float array
+    tets : (m, 4) int array
+    surface : (f, 3) int array, optional
+        Θ: its triangles stay faces; the validator checks the result against it.
+    materials : (m,) int array, optional
+        Cavities never cross a material interface.
+    threshold : float
+        The paper's η_e.
+    measure : str
+        See ``tet_quality``.
+    cavity_budget, max_passes, total_budget, time_budget, grow
+        Search nodes per cavity, passes over the targets, nodes for the run (0:
+        unlimited), seconds (0: unlimited), cavity growth in layers.
+
+    Returns
+    -------
+    ImproveResult
+        ``tets``, ``materials`` and ``report``: ``improved_elements``,
+        ``unimproved`` (list of ``{tet, quality, reason}``), ``quality_before``,
+        ``quality_after``, ``slivers_before``, ``slivers_after``, ``valid``,
+        ``cavities``, ``nodes``.
+    """
+    points = as_points(points)
+    tets = as_tets(tets, len(points))
+    surface = as_surface(np.empty((0, 3), np.int32) if surface is None else surface, len(points))
+    material_ids = as_materials(materials, len(tets))
+    out = _core.improve_quality(points, tets, surface, material_ids, float(threshold), measure,
+                                int(cavity_budget), int(max_passes), int(total_budget),
+                                float(time_budget), int(grow))
+    before = quality_stats(points, tets, measure, threshold)
+    after = quality_stats(points, out["tets"], measure, threshold)
+    report = {
+        "improved_elements": out["improved_elements"],
+        "unimproved": [{"tet": list(u["tet"]), "quality": u["quality"], "reason": u["reason"]}
+                       for u in out["unimproved"]],
+        "quality_before": _summary(before),
+        "quality_after": _summary(after),
+        "slivers_before": before["slivers"],
+        "slivers_after": after["slivers"],
+        "valid": out["valid"],
+        "cavities": out["cavities"],
+        "nodes": out["nodes"],
+    }
+    new_materials = out["materials"] if len(out["materials"]) else np.zeros(len(out["tets"]), np.int32)
+    return ImproveResult(out["tets"], new_materials, report)
 
 
 def _summary(stats: dict) -> dict:

@@ -9,7 +9,8 @@ __all__ = ["plot_recovery"]
 
 
 def plot_recovery(path, points, surface, missing_before, quality_before, quality_after,
-                  missing_after=(), measure: str = "volume_ratio", title: str | None = None) -> None:
+                  missing_after=(), measure: str = "volume_ratio", title: str | None = None,
+                  labels=("before", "after")) -> None:
     """Writes a PNG: the surface with the faces missing before recovery highlighted
     (red; any still missing after in black), and the quality histograms before and after.
 
@@ -54,14 +55,14 @@ def plot_recovery(path, points, surface, missing_before, quality_before, quality
 
     ax = fig.add_subplot(1, 2, 2)
     bins = np.linspace(0, 1, 41)
-    ax.hist(np.clip(quality_before, 0, 1), bins=bins, alpha=0.55, label=f"before ({len(quality_before)} tets)",
-            color="tab:red")
-    ax.hist(np.clip(quality_after, 0, 1), bins=bins, alpha=0.55, label=f"after ({len(quality_after)} tets)",
-            color="tab:blue")
+    ax.hist(np.clip(quality_before, 0, 1), bins=bins, alpha=0.55,
+            label=f"{labels[0]} ({len(quality_before)} tets)", color="tab:red")
+    ax.hist(np.clip(quality_after, 0, 1), bins=bins, alpha=0.55,
+            label=f"{labels[1]} ({len(quality_after)} tets)", color="tab:blue")
     ax.set_yscale("log")
     ax.set_xlabel(measure.replace("_", " "))
     ax.set_ylabel("tetrahedra")
-    for q, colour, name in ((quality_before, "tab:red", "before"), (quality_after, "tab:blue", "after")):
+    for q, colour, name in ((quality_before, "tab:red", labels[0]), (quality_after, "tab:blue", labels[1])):
         if len(q):
             ax.axvline(np.min(q), color=colour, linestyle="--", linewidth=1,
                        label=f"worst {name}: {np.min(q):.3f}")

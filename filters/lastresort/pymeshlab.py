@@ -19,6 +19,8 @@ vertices raise ``UnmatchedVertexError`` and are left selected on Θ's layer.
 """
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pymeshlab
 
@@ -45,7 +47,6 @@ LAYER_BOUNDARY_AFTER = "boundary after"
 LAYER_LOW_QUALITY = "low-quality tetrahedra"
 LAYER_TET_BOUNDARY = "tet mesh boundary"
 
-_SELECTION_ATTRIBUTE = "lastresort_selected"
 
 
 def compute_selection_missing_boundary_faces(ms: pymeshlab.MeshSet, tetmesh, vertex_map=None) -> dict:
@@ -234,20 +235,47 @@ def _surface_on_tets(ms, tetmesh, vertex_map):
 def _select(ms, faces=None, vertices=None) -> None:
     """Sets the current layer's face selection to ``faces`` and its vertex selection to
     ``vertices`` (default: the selected faces' vertices). pymeshlab has no selection setter:
-    a per-element custom scalar marks the elements and a condition selects them."""
+    a condition over the element index selects them."""
     m = ms.current_mesh()
     if faces is not None:
-        mark = np.zeros(m.face_number())
-        mark[np.asarray(faces, dtype=int)] = 1.0
-        m.add_face_custom_scalar_attribute(mark, _SELECTION_ATTRIBUTE)
-        ms.compute_selection_by_condition_per_face(condselect=f"{_SELECTION_ATTRIBUTE} > 0")
+        faces = np.asarray(faces, dtype=np.int64)
+        ms.compute_selection_by_condition_per_face(condselect=_index_condition(ms, m, faces, "f"))
         if vertices is None:
-            vertices = np.unique(m.face_matrix()[np.asarray(faces, dtype=int)])
+            vertices = np.unique(m.face_matrix()[faces])
     if vertices is not None:
-        mark = np.zeros(m.vertex_number())
-        mark[np.asarray(vertices, dtype=int)] = 1.0
-        m.add_vertex_custom_scalar_attribute(mark, _SELECTION_ATTRIBUTE)
-        ms.compute_selection_by_condition_per_vertex(condselect=f"{_SELECTION_ATTRIBUTE} > 0")
+        vertices = np.asarray(vertices, dtype=np.int64)
+        ms.compute_selection_by_condition_per_vertex(condselect=_index_condition(ms, m, vertices, "v"))
+
+
+_MAX_CONDITION_RUNS = 2000
+
+
+def _index_condition(ms, mesh, indices, element: str) -> str:
+    """A muparser condition true exactly for the given indices: runs of consecutive
+    indices as ranges of ``fi``/``vi``. A selection of very many runs marks the
+    elements with a fresh custom attribute instead (pymeshlab cannot overwrite one)."""
+    index = f"{element}i"
+    indices = np.unique(indices)
+    if len(indices) == 0:
+        return f"({index} < 0)"
+    breaks = np.flatnonzero(np.diff(indices) != 1)
+    starts = np.concatenate([[indices[0]], indices[breaks + 1]])
+    ends = np.concatenate([indices[breaks], [indices[-1]]])
+    if len(starts) <= _MAX_CONDITION_RUNS:
+        return " || ".join(f"({index} == {a})" if a == b else f"({index} >= {a} && {index} <= {b})"
+                           for a, b in zip(starts.tolist(), ends.tolist()))
+    count = mesh.face_number() if element == "f" else mesh.vertex_number()
+    mark = np.zeros(count)
+    mark[indices] = 1.0
+    name = f"lastresort_selected_{ms.current_mesh_id()}_{next(_attribute_serial)}"
+    if element == "f":
+        mesh.add_face_custom_scalar_attribute(mark, name)
+    else:
+        mesh.add_vertex_custom_scalar_attribute(mark, name)
+    return f"{name} > 0"
+
+
+_attribute_serial = itertools.count()
 
 
 def _tet_faces(tets: np.ndarray) -> np.ndarray:

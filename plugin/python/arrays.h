@@ -72,5 +72,6 @@ void bind_mesh(nb::module_& m);
 void bind_delaunay(nb::module_& m);
 void bind_cavity(nb::module_& m);
 void bind_recovery(nb::module_& m);
+void bind_improve(nb::module_& m);
 
 }  // namespace lastresort::python

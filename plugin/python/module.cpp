@@ -38,4 +38,5 @@ NB_MODULE(_core, m) {
   lastresort::python::bind_delaunay(m);
   lastresort::python::bind_cavity(m);
   lastresort::python::bind_recovery(m);
+  lastresort::python::bind_improve(m);
 }
