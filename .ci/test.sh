@@ -6,8 +6,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${LASTRESORT_JOBS:-2}"
 
-echo "== C++ core: build and GoogleTest"
+echo "== C++ core and MeshLab plugin: build and GoogleTest"
+# The MeshLab SDK (Debian's meshlab + its source package headers), prepared by .ci/install.sh.
+sdk="$(bash .ci/meshlab_sdk.sh 2>/dev/null | tail -n1)"
 cmake -S . -B build/core -G Ninja -DCMAKE_BUILD_TYPE=Release -DLASTRESORT_BUILD_PYTHON=OFF \
+  -DLASTRESORT_BUILD_MESHLAB=ON -DMESHLAB_SDK_DIR="$sdk" \
   -DCMAKE_INSTALL_PREFIX="$PWD/build/prefix" >/dev/null
 cmake --build build/core -j "$jobs"
 (cd build/core && ctest --output-on-failure -j "$jobs")
@@ -18,5 +21,6 @@ cmake -S examples/find_package -B build/find_package -G Ninja -DCMAKE_PREFIX_PAT
 cmake --build build/find_package
 build/find_package/tetrahedralize_cube
 
-echo "== Python: pytest"
-.venv/bin/python -m pytest -q "$@"
+echo "== Python: pytest (API, CLI, pymeshlab filters, README, MeshLab plugin in meshlabserver)"
+# The MeshLab tests must run here, not skip: the plugin was built above.
+LASTRESORT_REQUIRE_MESHLAB=1 .venv/bin/python -m pytest -q "$@"

@@ -20,7 +20,7 @@ from .io import match_vertices, read_surface, read_tetmesh, write_tetmesh
 from .report import quality_summary, write_json
 from .tetmesh import TetMesh
 
-_DEFAULT_SAMPLE = Path(__file__).resolve().parent / "samples" / "folded_sphere.ply"
+_DEFAULT_SAMPLE = Path(__file__).parent / "samples" / "folded_sphere.ply"
 
 EXIT_OK, EXIT_INCOMPLETE, EXIT_USAGE, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3, 4
 

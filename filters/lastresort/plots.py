@@ -47,7 +47,7 @@ def plot_recovery(path, points, surface, missing_before, quality_before, quality
     centre, radius = (lo + hi) / 2, (hi - lo).max() / 2
     for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
         setter(c - radius, c + radius)
-    ax.set_box_aspect((1, 1, 1))
+    ax.set_box_aspect((1, 1, 1), zoom=1.45)
     ax.view_init(elev=20, azim=-60)
     ax.set_axis_off()
     ax.set_title(f"{len(missing_before)} of {len(surface)} surface triangles missing before "
