@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 export DEBIAN_FRONTEND=noninteractive
 SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 
-packages=(g++ cmake ninja-build libgtest-dev libgmp-dev python3-venv python3-dev python3-pip
+packages=(g++ cmake ninja-build libgtest-dev libgmp-dev clang libclang-rt-14-dev python3-venv python3-dev python3-pip
           xvfb xauth)
 missing=()
 for p in "${packages[@]}"; do
