@@ -183,7 +183,8 @@ bool Front::refresh(double bound, int* failed) {
   const Box placed_box = geometry_.box_of(placed_.back().tet.data(), 4);
   for (int s = 0; s < level.first_new_face; ++s) {
     FrontFace& f = faces_[s];
-    if (!f.active || f.box.disjoint(placed_box)) continue;
+    // No face-level box filter: a candidate tet reaches out to its apex.
+    if (!f.active) continue;
     bool killed = false;
     for (std::size_t i = 0; i < f.candidates.size(); ++i) {
       Candidate& c = f.candidates[i];
