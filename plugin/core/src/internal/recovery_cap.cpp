@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "internal/recovery_contacts.h"
 #include "lastresort/intersections.h"
 #include "lastresort/predicates.h"
 #include "lastresort/tet_mesh.h"
@@ -28,8 +29,7 @@ bool ShellBuilder::crosses(const Tri& t, const Tri& s) const {
   int shared = 0;
   for (Index v : t) shared += (v == s[0] || v == s[1] || v == s[2]);
   if (shared == 3) return true;  // the same triangle twice
-  Contact c = triangle_triangle(mesh_.point(t[0]), mesh_.point(t[1]), mesh_.point(t[2]),
-                                mesh_.point(s[0]), mesh_.point(s[1]), mesh_.point(s[2]));
+  const Contact c = triangle_contact(mesh_, t, s);
   // Touching without a shared vertex (a vertex on the other's edge, ...) is
   // not a conforming contact either.
   return c == Contact::crossing || (c == Contact::touching && shared == 0);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "internal/recovery_contacts.h"
 #include "lastresort/errors.h"
 #include "lastresort/intersections.h"
 #include "lastresort/predicates.h"
@@ -84,9 +85,6 @@ bool FaceRecoverer::vertex_in(const Cavity& cavity, Index v) const {
 
 bool FaceRecoverer::enclose(CavityBuilder& builder, const Tri& tri, Cavity& cavity) {
   const Box tb = box_of(mesh_, tri);
-  const double* a = mesh_.point(tri[0]);
-  const double* b = mesh_.point(tri[1]);
-  const double* c = mesh_.point(tri[2]);
   for (int round = 0; round < 64; ++round) {
     cavity = builder.extract_manifold();
     bool added = false, blocked = false;
@@ -94,15 +92,9 @@ bool FaceRecoverer::enclose(CavityBuilder& builder, const Tri& tri, Cavity& cavi
       const Tri& s = cavity.shell[i];
       const int shared = shared_vertices(s, tri);
       if (shared == 3 || !boxes_meet(tb, box_of(mesh_, s))) continue;
-      if (shared == 2) {
-        // Sharing an edge, the two meet beyond it only when coplanar.
-        Index other = s[0];
-        for (Index v : s)
-          if (v != tri[0] && v != tri[1] && v != tri[2]) other = v;
-        if (orient3d(a, b, c, mesh_.point(other)) != 0) continue;
-      }
-      Contact contact = triangle_triangle(a, b, c, mesh_.point(s[0]), mesh_.point(s[1]),
-                                          mesh_.point(s[2]));
+      // Sharing an edge, the two meet beyond it only when coplanar; in general,
+      // a plane through the shared vertices that separates the rest settles it.
+      const Contact contact = triangle_contact(mesh_, tri, s);
       if (contact == Contact::crossing || (contact == Contact::touching && shared == 0)) {
         if (cavity.shell_outside[i].tet >= 0) {
           builder.add(cavity.shell_outside[i].tet);
@@ -149,8 +141,7 @@ std::vector<Tri> FaceRecoverer::constraints_for(const Cavity& cavity, Index f,
     bool crosses_shell = false;
     for (const Tri& s : cavity.shell) {
       if (!boxes_meet(tb, box_of(mesh_, s))) continue;
-      if (triangle_triangle(a, b, c, mesh_.point(s[0]), mesh_.point(s[1]), mesh_.point(s[2])) ==
-          Contact::crossing) {
+      if (triangle_contact(mesh_, t, s) == Contact::crossing) {
         crosses_shell = true;
         break;
       }
@@ -158,9 +149,7 @@ std::vector<Tri> FaceRecoverer::constraints_for(const Cavity& cavity, Index f,
     if (crosses_shell) continue;
     bool inside = false;
     for (Index tid : cavity.tets) {
-      const Tet& tt = mesh_.tets[tid];
-      if (triangle_meets_open_tet(a, b, c, mesh_.point(tt[0]), mesh_.point(tt[1]),
-                                  mesh_.point(tt[2]), mesh_.point(tt[3]))) {
+      if (triangle_meets_open_tet_ids(mesh_, t, mesh_.tets[tid])) {
         inside = true;
         break;
       }
@@ -226,9 +215,6 @@ bool FaceRecoverer::commit(const Cavity& cavity, const std::vector<Tet>& fill_te
 FaceOutcome FaceRecoverer::recover(Index f) {
   if (present_[f]) return FaceOutcome::recovered;
   const Tri tri = surface_[f];
-  const double* a = mesh_.point(tri[0]);
-  const double* b = mesh_.point(tri[1]);
-  const double* c = mesh_.point(tri[2]);
   builder_.clear();
   // Smallest cavity first: the tets the triangle passes through (then closed
   // under crossings by `enclose`), then one layer more, then the paper's cavity
@@ -244,9 +230,7 @@ FaceOutcome FaceRecoverer::recover(Index f) {
         tet_box.hi[k] = std::max(tet_box.hi[k], mesh_.point(tt[3])[k]);
       }
       if (!boxes_meet(tri_box, tet_box)) continue;
-      if (triangle_meets_open_tet(a, b, c, mesh_.point(tt[0]), mesh_.point(tt[1]),
-                                  mesh_.point(tt[2]), mesh_.point(tt[3])))
-        builder_.add(t);
+      if (triangle_meets_open_tet_ids(mesh_, tri, tt)) builder_.add(t);
     }
   for (Index v : tri)
     if (builder_.members().empty()) builder_.add_vertex_star(v);

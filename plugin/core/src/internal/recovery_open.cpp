@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "internal/recovery_cap.h"
+#include "internal/recovery_contacts.h"
 #include "internal/recovery_faces.h"
 #include "lastresort/intersections.h"
 #include "lastresort/tet_mesh.h"
@@ -18,9 +19,6 @@ Tri tet_face(const Tet& t, int i) {
 }  // namespace
 
 void FaceRecoverer::enclose_open(CavityBuilder& builder, const Tri& tri, Cavity& cavity) {
-  const double* a = mesh_.point(tri[0]);
-  const double* b = mesh_.point(tri[1]);
-  const double* c = mesh_.point(tri[2]);
   for (int round = 0; round < 64; ++round) {
     cavity = builder.extract_manifold();
     bool added = false;
@@ -28,8 +26,7 @@ void FaceRecoverer::enclose_open(CavityBuilder& builder, const Tri& tri, Cavity&
       const FaceRef& out = cavity.shell_outside[i];
       if (out.tet < 0) continue;
       const Tri& s = cavity.shell[i];
-      if (triangle_triangle(a, b, c, mesh_.point(s[0]), mesh_.point(s[1]), mesh_.point(s[2])) ==
-          Contact::crossing) {
+      if (triangle_contact(mesh_, tri, s) == Contact::crossing) {
         builder.add(out.tet);
         added = true;
       }
