@@ -12,7 +12,7 @@ from .analysis import (QUALITY_MEASURES, SurfaceReport, ValidationReport, bounda
                        check_surface, missing_edges, missing_faces, quality_stats, tet_quality, validate)
 from .errors import (InputError, InternalError, LastResortError, MeshError, MeshFileError,
                      SurfaceError, UnmatchedVertexError)
-from .meshing import (CavityFill, ImproveResult, RecoveryResult, delaunay, fill_cavity,
+from .meshing import (CavityFill, ImproveResult, RecoveryResult, carve, delaunay, fill_cavity,
                       improve_quality, recover_boundary)
 from .tetmesh import TetMesh
 
@@ -26,6 +26,7 @@ __all__ = [
     "TetMesh",
     "ValidationReport",
     "boundary_faces",
+    "carve",
     "check_surface",
     "delaunay",
     "fill_cavity",

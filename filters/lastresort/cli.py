@@ -69,6 +69,9 @@ def _parser() -> argparse.ArgumentParser:
                    "used, or 'auto' for a seeded jittered lattice inside the surface at its mean "
                    "edge length, kept at least half a spacing away from the surface vertices")
     p.add_argument("--seed", type=int, default=0, help="seed of the insertion order and of 'auto'")
+    p.add_argument("--carve", action="store_true",
+                   help="keep only the tets whose centroid is inside the surface (the paper's "
+                   "preliminary carve, decided exactly): the input of 'recover --path carved'")
     p.set_defaults(run=_tetrahedralize)
 
     p = sub.add_parser("check", help="what a tet mesh lacks of a surface",
@@ -157,6 +160,8 @@ def _tetrahedralize(args) -> int:
         interior = _read_points_file(args.interior_points)
     points = _unique_rows(np.concatenate([points, interior]))
     tets = meshing.delaunay(points, seed=args.seed)
+    if args.carve:
+        tets = meshing.carve(points, tets, match_vertices(surface_points, points)[triangles])
     write_tetmesh(args.output, TetMesh(points, tets))
     print(f"{len(points)} points ({len(interior)} interior), {len(tets)} tets -> {args.output}")
     return EXIT_OK

@@ -10,7 +10,7 @@ from . import _core
 from ._arrays import as_indices, as_materials, as_points, as_surface, as_tets
 from .analysis import quality_stats
 
-__all__ = ["delaunay", "CavityFill", "fill_cavity", "RecoveryResult", "recover_boundary",
+__all__ = ["delaunay", "CavityFill", "fill_cavity", "RecoveryResult", "recover_boundary", "carve",
            "ImproveResult", "improve_quality"]
 
 
@@ -112,7 +112,8 @@ class RecoveryResult(NamedTuple):
 def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
                      threshold: float = 0.0, measure: str = "volume_ratio",
                      cavity_budget: int = 100000, max_growth: int = 3, total_budget: int = 0,
-                     time_budget: float = 0.0, allow_steiner: bool = False) -> RecoveryResult:
+                     time_budget: float = 0.0, allow_steiner: bool = False,
+                     optimize: bool = False) -> RecoveryResult:
     """Recovers every surface triangle as a face of the tet mesh, adding no vertex.
 
     Parameters
@@ -134,6 +135,9 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         faces recovered so far are kept.
     allow_steiner : bool
         Opt-in: a cavity proven infeasible may get one point strictly inside it.
+    optimize : bool
+        Search each cavity for its best fill (worst, then mean quality) rather than
+        the first valid one; slower. ``improve_quality`` afterwards is the usual way.
 
     Returns
     -------
@@ -150,7 +154,7 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
     material_ids = as_materials(materials, len(tets))
     out = _core.recover_boundary(points, tets, surface, material_ids, path, float(threshold),
                                  measure, int(cavity_budget), int(max_growth), int(total_budget),
-                                 float(time_budget), bool(allow_steiner))
+                                 float(time_budget), bool(allow_steiner), bool(optimize))
     new_points = out.pop("points")
     new_tets = out.pop("tets")
     new_materials = out.pop("materials")
@@ -170,6 +174,24 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         "points": new_points,
     }
     return RecoveryResult(new_tets, new_materials, report)
+
+
+def carve(points, tets, surface) -> np.ndarray:
+    """The paper's preliminary carve: the tets whose centroid is inside the surface.
+
+    The inclusion test is exact: a point exactly inside each tet stands for its
+    centroid (which doubles cannot represent) and exact rays count signed
+    crossings of the surface (nested shells and interfaces given once work).
+    The result is the input of the "carved" recovery path.
+
+    Returns
+    -------
+    (k, 4) int32 array: the kept tets, in input order.
+    """
+    points = as_points(points)
+    tets = as_tets(tets, len(points))
+    surface = as_surface(surface, len(points))
+    return _core.carve_by_centroid(points, tets, surface)
 
 
 class ImproveResult(NamedTuple):

@@ -10,7 +10,7 @@ void bind_recovery(nb::module_& m) {
                                const IndexArray& materials, const std::string& path, double threshold,
                                const std::string& measure, std::int64_t cavity_node_budget, int max_growth,
                                std::int64_t total_node_budget, double time_budget_seconds,
-                               bool allow_steiner) {
+                               bool allow_steiner, bool optimize) {
     RecoveryOptions options;
     options.path = parse_recovery_path(path);
     options.threshold = threshold;
@@ -20,6 +20,7 @@ void bind_recovery(nb::module_& m) {
     options.total_node_budget = total_node_budget;
     options.time_budget_seconds = time_budget_seconds;
     options.allow_steiner = allow_steiner;
+    options.optimize = optimize;
     const auto tet_rows = rows<4>(tets);
     const auto surface_rows = rows<3>(surface);
     const auto material_ids = indices(materials);
@@ -53,6 +54,16 @@ void bind_recovery(nb::module_& m) {
     d["cavities"] = r.cavities;
     d["valid"] = r.valid;
     return d;
+  });
+  m.def("carve_by_centroid", [](const PointsArray& points, const TetsArray& tets, const TrisArray& surface) {
+    const auto tet_rows = rows<4>(tets);
+    const auto surface_rows = rows<3>(surface);
+    std::vector<Tet> kept;
+    {
+      nb::gil_scoped_release release;
+      kept = carve_by_centroid(points_view(points), tet_rows, surface_rows);
+    }
+    return to_numpy(std::move(kept));
   });
 }
 

@@ -1,0 +1,158 @@
+"""Boundary recovery end to end: every missing face recovered, no Steiner point, the exact
+validator passes, materials right; on both paths, with and without interior points."""
+import json
+
+import meshio
+import numpy as np
+import pytest
+
+import lastresort
+from lastresort.cli import main
+from lastresort.interior import auto_interior_points
+from conftest import read_surface
+
+
+def with_interior(points, surface, interior):
+    if not interior:
+        return points
+    return np.concatenate([points, auto_interior_points(points, surface, seed=3)])
+
+
+def scipy_delaunay(points):
+    from scipy.spatial import Delaunay
+
+    tets = Delaunay(points).simplices.astype(np.int64)
+    negative = lastresort.tet_quality(points, tets) < 0
+    tets[negative] = tets[negative][:, [0, 2, 1, 3]]
+    return tets
+
+
+def check_recovered(points, surface, tets, report):
+    assert report["missing_faces_after"] == 0 and report["unrecovered"] == []
+    assert report["steiner_points"] == 0 and report["valid"]
+    validation = lastresort.validate(points, tets, surface)
+    assert validation.valid, validation.summary
+    assert len(lastresort.missing_faces(tets, surface)) == 0
+
+
+@pytest.mark.parametrize("interior", [False, True])
+@pytest.mark.parametrize("generator", ["lastresort", "scipy"])
+def test_hull_path_on_folded_sphere(samples, interior, generator):
+    points, surface = read_surface(samples / "folded_sphere_small.ply")
+    points = with_interior(points, surface, interior)
+    tets = lastresort.delaunay(points) if generator == "lastresort" else scipy_delaunay(points)
+    assert len(lastresort.missing_faces(tets, surface)) > 50
+    new_tets, materials, report = lastresort.recover_boundary(points, tets, surface)
+    assert report["path"] == "hull"
+    check_recovered(points, surface, new_tets, report)
+    assert report["recovered_faces"] == report["missing_faces_before"]
+
+
+@pytest.mark.parametrize("interior", [False, True])
+def test_carved_path_on_folded_sphere(samples, interior):
+    points, surface = read_surface(samples / "folded_sphere_small.ply")
+    points = with_interior(points, surface, interior)
+    carved = lastresort.carve(points, lastresort.delaunay(points), surface)
+    new_tets, materials, report = lastresort.recover_boundary(points, carved, surface)
+    assert report["path"] == "carved"
+    check_recovered(points, surface, new_tets, report)
+
+
+def region_boundaries(tets, materials):
+    """Per material: the set of sorted boundary triangles of its tets."""
+    out = {}
+    for m in np.unique(materials):
+        faces, _ = lastresort.boundary_faces(tets[materials == m])
+        out[int(m)] = {tuple(sorted(f)) for f in faces.tolist()}
+    return out
+
+
+@pytest.mark.parametrize("path", ["hull", "carved"])
+def test_nested_shells_give_two_materials_bounded_by_their_shells(samples, path):
+    points, surface = read_surface(samples / "nested_shells.ply")
+    points = with_interior(points, surface, True)
+    tets = lastresort.delaunay(points)
+    if path == "carved":
+        tets = lastresort.carve(points, tets, surface)
+    new_tets, materials, report = lastresort.recover_boundary(points, tets, surface, path=path)
+    check_recovered(points, surface, new_tets, report)
+    outer = {tuple(sorted(f)) for f in surface[:1280].tolist()}  # the first shell: 1,280 triangles
+    inner = {tuple(sorted(f)) for f in surface[1280:].tolist()}
+    boundaries = sorted(region_boundaries(new_tets, materials).values(), key=len)
+    assert len(boundaries) == 2
+    assert boundaries[0] == inner and boundaries[1] == outer | inner
+
+
+def test_twin_boxes_interface_is_kept_between_two_materials(samples):
+    points, surface = read_surface(samples / "twin_boxes.ply")
+    tets = lastresort.delaunay(points)
+    new_tets, materials, report = lastresort.recover_boundary(points, tets, surface)
+    check_recovered(points, surface, new_tets, report)
+    assert len(np.unique(materials)) == 2
+    validation = lastresort.validate(points, new_tets, surface, materials)
+    assert validation.valid, validation.summary
+
+
+@pytest.mark.parametrize("name", ["bone.ply", "airplane.obj"])
+def test_closed_pymeshlab_samples(pymeshlab_samples, name):
+    points, surface = read_surface(pymeshlab_samples / name)
+    tets = lastresort.delaunay(points)
+    new_tets, materials, report = lastresort.recover_boundary(points, tets, surface)
+    check_recovered(points, surface, new_tets, report)
+
+
+def test_self_intersecting_cow_recovers_the_rest_and_names_the_crossings(pymeshlab_samples):
+    points, surface = read_surface(pymeshlab_samples / "cow.obj")
+    # cow.obj repeats one vertex position: merge it, as `lastresort tetrahedralize` does.
+    unique, inverse = np.unique(points, axis=0, return_inverse=True)
+    surface = inverse.reshape(-1)[surface]
+    tets = lastresort.delaunay(unique)
+    new_tets, materials, report = lastresort.recover_boundary(unique, tets, surface)
+    crossing_faces = set(np.unique(lastresort.check_surface(unique, surface).intersecting_pairs).tolist())
+    assert crossing_faces
+    named = {u["index"] for u in report["unrecovered"] if u["reason"] == "intersecting_input"}
+    assert named and named <= crossing_faces
+    # What is still missing is exactly what the report names, and only crossing triangles are left.
+    still_missing = set(lastresort.missing_faces(new_tets, surface).tolist())
+    assert still_missing == {u["index"] for u in report["unrecovered"]}
+    assert still_missing <= crossing_faces
+    assert report["valid"] is False or report["missing_faces_after"] == len(still_missing)
+
+
+def test_recovery_is_deterministic(samples):
+    points, surface = read_surface(samples / "folded_sphere_small.ply")
+    tets = lastresort.delaunay(points)
+    a = lastresort.recover_boundary(points, tets, surface)
+    b = lastresort.recover_boundary(points, tets, surface)
+    assert np.array_equal(a.tets, b.tets) and np.array_equal(a.materials, b.materials)
+
+
+def test_cli_recover_keeps_points_and_writes_materials_and_report(samples, tmp_path):
+    surface_path = samples / "nested_shells.ply"
+    raw, out, report_path = tmp_path / "raw.mesh", tmp_path / "fixed.vtu", tmp_path / "r.json"
+    assert main(["tetrahedralize", str(surface_path), "-o", str(raw), "--interior-points", "auto"]) == 0
+    assert main(["recover", str(surface_path), str(raw), "-o", str(out), "--report", str(report_path)]) == 0
+    before, after = meshio.read(raw), meshio.read(out)
+    assert np.array_equal(before.points, after.points)
+    assert set(np.unique(after.cell_data["material"][0])) == {1, 2}
+    report = json.loads(report_path.read_text())
+    for key in ("path", "missing_faces_before", "missing_faces_after", "recovered_faces", "steiner_points",
+                "valid", "unrecovered", "quality_before", "quality_after", "seconds"):
+        assert key in report
+    assert report["valid"] and report["missing_faces_after"] == 0
+
+
+def test_cli_byte_identical_outputs(samples, tmp_path):
+    surface_path = samples / "folded_sphere_small.ply"
+    raw = tmp_path / "raw.mesh"
+    main(["tetrahedralize", str(surface_path), "-o", str(raw)])
+    for name in ("a", "b"):
+        main(["recover", str(surface_path), str(raw), "-o", str(tmp_path / f"{name}.mesh")])
+    assert (tmp_path / "a.mesh").read_bytes() == (tmp_path / "b.mesh").read_bytes()
+
+
+def test_cli_carve_then_recover_carved(samples, tmp_path):
+    surface_path = samples / "folded_sphere_small.ply"
+    carved, out = tmp_path / "carved.mesh", tmp_path / "out.mesh"
+    assert main(["tetrahedralize", str(surface_path), "-o", str(carved), "--carve"]) == 0
+    assert main(["recover", str(surface_path), str(carved), "-o", str(out), "--path", "carved"]) == 0
