@@ -116,7 +116,7 @@ def test_self_intersecting_cow_recovers_the_rest_and_names_the_crossings(pymeshl
     still_missing = set(lastresort.missing_faces(new_tets, surface).tolist())
     assert still_missing == {u["index"] for u in report["unrecovered"]}
     assert still_missing <= crossing_faces
-    assert report["valid"] is False or report["missing_faces_after"] == len(still_missing)
+    assert report["missing_faces_after"] == len(still_missing) and not report["valid"]
 
 
 def test_recovery_is_deterministic(samples):
