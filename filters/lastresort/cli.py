@@ -150,6 +150,26 @@ def _unique_rows(points: np.ndarray) -> np.ndarray:
     return points[np.sort(first)]
 
 
+class _Stages:
+    """A tqdm bar over the stages of a long command, shown only on a terminal."""
+
+    def __init__(self, names):
+        from tqdm import tqdm
+
+        self.names = list(names)
+        self.bar = tqdm(total=len(self.names), desc=self.names[0], unit="stage", leave=False,
+                        disable=not sys.stderr.isatty())
+
+    def next(self) -> None:
+        self.bar.update(1)
+        if self.bar.n < len(self.names):
+            self.bar.set_description(self.names[self.bar.n])
+
+    def close(self) -> None:
+        self.bar.update(len(self.names) - self.bar.n)
+        self.bar.close()
+
+
 def _tetrahedralize(args) -> int:
     surface_points, triangles = read_surface(args.surface)
     points = _unique_rows(surface_points)
@@ -253,17 +273,22 @@ def _demo(args) -> int:
 
     out = Path(args.out)
     start = time.perf_counter()
+    stages = _Stages(["read", "tetrahedralize", "recover", "improve", "write"])
     surface_points, triangles = read_surface(args.sample)
     interior = auto_interior_points(surface_points, triangles)
     points = _unique_rows(np.concatenate([_unique_rows(surface_points), interior]))
     surface = match_vertices(surface_points, points)[triangles]
+    stages.next()
     raw = meshing.delaunay(points)
     write_tetmesh(out / "delaunay.mesh", TetMesh(points, raw))
     missing = analysis.missing_faces(raw, surface)
+    stages.next()
     recovered, materials, report = meshing.recover_boundary(points, raw, surface)
     report.pop("points")
+    stages.next()
     tets, materials, improvement = meshing.improve_quality(points, recovered, surface, materials)
     report["improvement"] = improvement
+    stages.next()
     result = TetMesh(points, tets, materials)
     write_tetmesh(out / "recovered.mesh", result)
     write_tetmesh(out / "recovered.vtu", result)
@@ -275,6 +300,7 @@ def _demo(args) -> int:
                   analysis.tet_quality(points, recovered), analysis.tet_quality(points, tets),
                   analysis.missing_faces(tets, surface), labels=("recovered", "improved"),
                   title=f"{Path(args.sample).name}: LAST RESORT boundary recovery, no new vertex")
+    stages.close()
     q, qi = report["quality_after"], improvement["quality_after"]
     print(f"{Path(args.sample).name}: {len(triangles)} surface triangles, {len(points)} points "
           f"({len(interior)} interior)")
