@@ -149,7 +149,7 @@ struct PendingIndices {
 
 template <class What>
 Index read_vertex_number(Tokens& tokens, long long first, const What& what) {
-  const long long v = tokens.integer(what) - first;
+  const long long v = std::max(tokens.integer(what), std::numeric_limits<long long>::min() + 1) - first;
   // Out-of-range values are reported by PendingIndices::check; clamp to a
   // representable out-of-range marker meanwhile.
   if (v < std::numeric_limits<Index>::min() || v > std::numeric_limits<Index>::max())
