@@ -328,6 +328,15 @@ TEST(BadInputScale, DISABLED_MeshChecksOutsidePredicateRangeAreRightOrRefused) {
       EXPECT_EQ(e.element_kind(), ElementKind::vertex) << e.what();
     }
   }
+  // A file may hold 1e308 (the readers accept every finite double). The tet is
+  // positive: det = 5 exactly (subtract row 0 from rows 1, 2). Found by
+  // fuzz_medit_io: orient_tets_positive flips it.
+  TetMesh m{{{5, 0, 1e308}, {0, 0, 0}, {0, -1, 0}, {0, 0, 1}}, {{0, 1, 2, 3}}, {}};
+  try {
+    EXPECT_EQ(orient_tets_positive(m), 0);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::invalid_argument) << e.what();
+  }
 }
 
 TEST(BadInputScale, QualityIsScaleInvariant) {
@@ -548,7 +557,9 @@ TEST(BadInputIndices, FileReadersNameTheLine) {
   // Medit is 1-based: 0 and 5 are out of range for 4 vertices.
   for (const Case& c : {Case{"1 2 3 4 7", "0 2 3 4 7", "t.mesh:14:"}, Case{"1 2 3 4 7", "1 2 3 5 7", "t.mesh:14:"},
                         Case{"1 2 3 5", "1 2 9 5", "t.mesh:11:"},
-                        Case{"1 2 3 4 7", "1 2 3 99999999999 7", "t.mesh:14:"}}) {
+                        Case{"1 2 3 4 7", "1 2 3 99999999999 7", "t.mesh:14:"},
+                        // LLONG_MIN: once a signed overflow (UB) in medit_io.cpp, found by fuzz_medit_io.
+                        Case{"1 2 3 4 7", "1 2 3 -9223372036854775808 7", "t.mesh:14:"}}) {
     std::string text = kMeditTet;
     text.replace(text.find(c.from), std::strlen(c.from), c.to);
     const Error e = expect_error([&] { read_medit(dir.file("t.mesh", text)); }, ErrorCode::parse_error);
@@ -556,7 +567,7 @@ TEST(BadInputIndices, FileReadersNameTheLine) {
   }
   // TetGen numbered from 1: vertex 5 and 0 are out of range.
   dir.file("g.node", kNodeTet);
-  for (const char* ele : {"1 4 0\n1 1 2 3 5\n", "1 4 0\n1 0 2 3 4\n"}) {
+  for (const char* ele : {"1 4 0\n1 1 2 3 5\n", "1 4 0\n1 0 2 3 4\n", "1 4 0\n1 1 2 3 -9223372036854775808\n"}) {
     const Error e = expect_error([&] { read_tetgen(dir.file("g.ele", ele)); }, ErrorCode::parse_error);
     EXPECT_NE(std::string(e.what()).find("g.ele:2:"), std::string::npos) << e.what();
   }

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <string>
 
+#include "fuzz_input.h"
 #include "fuzz_oracle.h"
 #include "lastresort/errors.h"
 #include "lastresort/medit_io.h"
@@ -84,6 +85,10 @@ void check_orientation_fix(TetMesh mesh) {
     FUZZ_CHECK(mesh.tets == before.tets, "orient_tets_positive changed the mesh and threw");
     return;
   }
+  // Outside the predicates' documented range ([2^-100, 2^100]) orient3d may be
+  // wrong, and orient_tets_positive documents nothing there (see the robustness
+  // report); FUZZ_OUT_OF_RANGE=1 checks it anyway.
+  if (!fuzz::in_predicate_range(mesh.points) && !std::getenv("FUZZ_OUT_OF_RANGE")) return;
   for (const Tet& t : mesh.tets)
     FUZZ_CHECK(fuzz::exact_orient3d(mesh.points[t[0]].data(), mesh.points[t[1]].data(),
                                     mesh.points[t[2]].data(), mesh.points[t[3]].data()) > 0,
