@@ -10,7 +10,8 @@ from . import _core
 from ._arrays import as_indices, as_materials, as_points, as_surface, as_tets
 from .analysis import quality_stats
 
-__all__ = ["delaunay", "CavityFill", "fill_cavity", "RecoveryResult", "recover_boundary"]
+__all__ = ["delaunay", "CavityFill", "fill_cavity", "RecoveryResult", "recover_boundary", "carve",
+           "ImproveResult", "improve_quality"]
 
 
 def delaunay(points, seed: int = 0, return_duplicates: bool = False):
@@ -111,7 +112,8 @@ class RecoveryResult(NamedTuple):
 def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
                      threshold: float = 0.0, measure: str = "volume_ratio",
                      cavity_budget: int = 100000, max_growth: int = 3, total_budget: int = 0,
-                     time_budget: float = 0.0, allow_steiner: bool = False) -> RecoveryResult:
+                     time_budget: float = 0.0, allow_steiner: bool = False,
+                     optimize: bool = False) -> RecoveryResult:
     """Recovers every surface triangle as a face of the tet mesh, adding no vertex.
 
     Parameters
@@ -133,6 +135,9 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         faces recovered so far are kept.
     allow_steiner : bool
         Opt-in: a cavity proven infeasible may get one point strictly inside it.
+    optimize : bool
+        Search each cavity for its best fill (worst, then mean quality) rather than
+        the first valid one; slower. ``improve_quality`` afterwards is the usual way.
 
     Returns
     -------
@@ -149,7 +154,7 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
     material_ids = as_materials(materials, len(tets))
     out = _core.recover_boundary(points, tets, surface, material_ids, path, float(threshold),
                                  measure, int(cavity_budget), int(max_growth), int(total_budget),
-                                 float(time_budget), bool(allow_steiner))
+                                 float(time_budget), bool(allow_steiner), bool(optimize))
     new_points = out.pop("points")
     new_tets = out.pop("tets")
     new_materials = out.pop("materials")
@@ -169,6 +174,92 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         "points": new_points,
     }
     return RecoveryResult(new_tets, new_materials, report)
+
+
+def carve(points, tets, surface) -> np.ndarray:
+    """The paper's preliminary carve: the tets whose centroid is inside the surface.
+
+    The inclusion test is exact: a point exactly inside each tet stands for its
+    centroid (which doubles cannot represent) and exact rays count signed
+    crossings of the surface (nested shells and interfaces given once work).
+    The result is the input of the "carved" recovery path.
+
+    Returns
+    -------
+    (k, 4) int32 array: the kept tets, in input order.
+    """
+    points = as_points(points)
+    tets = as_tets(tets, len(points))
+    surface = as_surface(surface, len(points))
+    return _core.carve_by_centroid(points, tets, surface)
+
+
+class ImproveResult(NamedTuple):
+    """``improve_quality``'s result; unpacks as ``tets, materials, report``."""
+
+    tets: np.ndarray
+    materials: np.ndarray
+    report: dict
+
+
+def improve_quality(points, tets, surface=None, materials=None, threshold: float = 0.3,
+                    measure: str = "volume_ratio", cavity_budget: int = 2000, max_passes: int = 3,
+                    total_budget: int = 0, time_budget: float = 0.0, grow: int = 0) -> ImproveResult:
+    """Raises the worst elements by LAST RESORT cavity refills, adding or moving no vertex.
+
+    Elements with quality <= ``threshold`` are processed worst first: the tets
+    sharing a vertex with the element (grown by ``grow`` layers) are carved out
+    and refilled by the search that maximizes the worst quality; a refill is
+    kept only when the cavity's worst element strictly improves (and its mean
+    does not drop). Surface triangles and material interfaces are kept as faces.
+
+    Parameters
+    ----------
+    points : (n, 3) float array
+    tets : (m, 4) int array
+    surface : (f, 3) int array, optional
+        Θ: its triangles stay faces; the validator checks the result against it.
+    materials : (m,) int array, optional
+        Cavities never cross a material interface.
+    threshold : float
+        The paper's η_e.
+    measure : str
+        See ``tet_quality``.
+    cavity_budget, max_passes, total_budget, time_budget, grow
+        Search nodes per cavity, passes over the targets, nodes for the run (0:
+        unlimited), seconds (0: unlimited), cavity growth in layers.
+
+    Returns
+    -------
+    ImproveResult
+        ``tets``, ``materials`` and ``report``: ``improved_elements``,
+        ``unimproved`` (list of ``{tet, quality, reason}``), ``quality_before``,
+        ``quality_after``, ``slivers_before``, ``slivers_after``, ``valid``,
+        ``cavities``, ``nodes``.
+    """
+    points = as_points(points)
+    tets = as_tets(tets, len(points))
+    surface = as_surface(np.empty((0, 3), np.int32) if surface is None else surface, len(points))
+    material_ids = as_materials(materials, len(tets))
+    out = _core.improve_quality(points, tets, surface, material_ids, float(threshold), measure,
+                                int(cavity_budget), int(max_passes), int(total_budget),
+                                float(time_budget), int(grow))
+    before = quality_stats(points, tets, measure, threshold)
+    after = quality_stats(points, out["tets"], measure, threshold)
+    report = {
+        "improved_elements": out["improved_elements"],
+        "unimproved": [{"tet": list(u["tet"]), "quality": u["quality"], "reason": u["reason"]}
+                       for u in out["unimproved"]],
+        "quality_before": _summary(before),
+        "quality_after": _summary(after),
+        "slivers_before": before["slivers"],
+        "slivers_after": after["slivers"],
+        "valid": out["valid"],
+        "cavities": out["cavities"],
+        "nodes": out["nodes"],
+    }
+    new_materials = out["materials"] if len(out["materials"]) else np.zeros(len(out["tets"]), np.int32)
+    return ImproveResult(out["tets"], new_materials, report)
 
 
 def _summary(stats: dict) -> dict:
