@@ -56,3 +56,29 @@ def test_missing_and_corrupt_files_are_errors(samples, tmp_path, capsys):
     bad.write_text("MeshVersionFormatted 1\nDimension 3\nVertices\n4\n0 0 0 1\n")
     assert main(["check", str(samples / "schonhardt.ply"), str(bad)]) == 3
     assert "cannot read the tet mesh" in capsys.readouterr().err
+
+
+def test_demo_writes_mesh_report_and_picture(samples, tmp_path):
+    out = tmp_path / "demo"
+    assert main(["demo", "--sample", str(samples / "folded_sphere_small.ply"), "--out", str(out)]) == 0
+    names = {p.name for p in out.iterdir()}
+    assert {"delaunay.mesh", "recovered.mesh", "recovered.vtu", "report.json", "recovery.png"} <= names
+    report = json.loads((out / "report.json").read_text())
+    assert report["missing_faces_after"] == 0 and report["improvement"]["valid"]
+    assert report["improvement"]["quality_after"]["min"] > report["quality_after"]["min"]
+    assert (out / "recovery.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_improve_command(samples, tmp_path):
+    surface_path = samples / "folded_sphere_small.ply"
+    raw, fixed, better, report_path = (tmp_path / n for n in ("raw.mesh", "fixed.mesh", "better.mesh", "i.json"))
+    main(["tetrahedralize", str(surface_path), "-o", str(raw)])
+    assert main(["recover", str(surface_path), str(raw), "-o", str(fixed)]) == 0
+    assert main(["improve", str(fixed), "--surface", str(surface_path), "-o", str(better),
+                 "--report", str(report_path)]) == 0
+    report = json.loads(report_path.read_text())
+    for key in ("quality_before", "quality_after", "valid", "seconds", "improved_elements",
+                "slivers_before", "slivers_after"):
+        assert key in report
+    assert report["quality_after"]["min"] > report["quality_before"]["min"]
+    assert report["slivers_after"] <= report["slivers_before"]
