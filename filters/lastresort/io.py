@@ -45,9 +45,9 @@ def write_surface(path, points, triangles, face_quality=None) -> None:
     """Writes a triangle surface with pymeshlab, atomically."""
     import pymeshlab
 
+    extra = {} if face_quality is None else {"f_scalar_array": np.asarray(face_quality, np.float64)}
     mesh = pymeshlab.Mesh(vertex_matrix=np.asarray(points, np.float64),
-                          face_matrix=np.asarray(triangles, np.int32),
-                          f_scalar_array=None if face_quality is None else np.asarray(face_quality, np.float64))
+                          face_matrix=np.asarray(triangles, np.int32), **extra)
     ms = pymeshlab.MeshSet()
     ms.add_mesh(mesh)
     with atomic_output(path) as tmp:

@@ -110,3 +110,67 @@ def test_cli_reports_open_surface(pymeshlab_samples, tmp_path, capsys):
     err = capsys.readouterr().err
     assert "border" in err.lower() or "open" in err.lower()
     assert not (tmp_path / "out.mesh").exists()
+
+
+def _cube_with(surface_edit=None, tets_edit=None):
+    points, tets, surface = cube_mesh()
+    if surface_edit:
+        surface = surface_edit(surface.copy())
+    if tets_edit:
+        tets = tets_edit(tets.copy())
+    return points, tets, surface
+
+
+@pytest.mark.parametrize("edit,code,kind", [
+    (lambda s: np.concatenate([s, s[:1]]), "duplicate_triangle", "face"),
+    (lambda s: np.concatenate([s, [[0, 0, 1]]]), "degenerate_triangle", "face"),
+    (lambda s: s[1:], "open_surface", "edge"),
+    (lambda s: np.concatenate([s[:1, ::-1], s[1:]]), "inconsistent_orientation", "edge"),
+])
+def test_recover_refuses_broken_surfaces_naming_elements(edit, code, kind):
+    points, tets, surface = _cube_with(surface_edit=edit)
+    with pytest.raises(lastresort.SurfaceError) as info:
+        lastresort.recover_boundary(points, tets, surface)
+    assert info.value.code == code and info.value.element_kind == kind and info.value.elements
+
+
+def test_recover_refuses_non_conforming_and_inverted_tets():
+    points, tets, surface = cube_mesh()
+    inverted = tets.copy()
+    inverted[2, [0, 1]] = inverted[2, [1, 0]]
+    with pytest.raises(lastresort.MeshError) as info:
+        lastresort.recover_boundary(points, inverted, surface)
+    assert info.value.elements
+    tripled = np.concatenate([tets, tets[:1]])  # one face now in three tets
+    with pytest.raises(lastresort.MeshError):
+        lastresort.recover_boundary(points, tripled, surface)
+
+
+def test_delaunay_of_degenerate_lattices_and_cospherical_points_is_valid():
+    grid = np.array([[x, y, z] for x in range(4) for y in range(4) for z in range(4)], float) / 3.0
+    sphere = np.array([p for p in np.ndindex(11, 11, 11) if sum((np.array(p) - 5) ** 2) == 25], float)
+    for points in (grid, sphere, grid * 1e25, grid * 1e-25):
+        tets = lastresort.delaunay(points)
+        assert lastresort.validate(points, tets).valid
+        assert set(np.unique(tets)) == set(range(len(points)))
+
+
+def test_surface_vertex_missing_from_tets_is_named():
+    points, tets, surface = cube_mesh()
+    points = np.concatenate([points, [[0.5, 0.5, 2.0]]])
+    surface = np.concatenate([surface, [[4, 5, 8]]])
+    with pytest.raises(lastresort.LastResortError) as info:
+        lastresort.recover_boundary(points, tets, surface)
+    assert info.value.elements
+
+
+def test_cli_exit_status_for_a_broken_surface(tmp_path, samples):
+    from lastresort.io import write_surface
+
+    points, tets, surface = cube_mesh()
+    bad = tmp_path / "open.ply"
+    write_surface(bad, points, surface[1:])
+    raw = tmp_path / "raw.mesh"
+    assert main(["tetrahedralize", str(bad), "-o", str(raw)]) == 0
+    assert main(["recover", str(bad), str(raw), "-o", str(tmp_path / "out.mesh")]) == 3
+    assert not (tmp_path / "out.mesh").exists()
