@@ -82,3 +82,20 @@ def test_generate_boundary_surface_layer(surface_and_tets):
     lrm.generate_tetrahedral_boundary_surface(ms, tetmesh)
     assert ms.current_mesh().face_number() == len(faces)
     assert ms.current_mesh().has_face_scalar()
+
+
+def test_quality_improvement_filter(surface_and_tets):
+    ms, tetmesh = surface_and_tets
+    surface = ms.current_mesh().face_matrix()
+    recovered, _ = lrm.meshing_tetrahedral_boundary_recovery(ms, tetmesh)
+    ms.set_current_mesh(0)
+    improved, report = lrm.meshing_tetrahedral_quality_improvement(ms, recovered, threshold=0.3)
+    assert report["valid"] and report["quality_after"]["min"] > report["quality_before"]["min"]
+    assert lastresort.validate(improved.points, improved.tets, surface, improved.materials).valid
+    # MeshLab suffixes a repeated layer name with "(1)": the recovery added the first pair.
+    labels = [ms.mesh(i).label() for i in range(ms.mesh_number())]
+    expected = [lrm.LAYER_BOUNDARY_BEFORE, lrm.LAYER_BOUNDARY_AFTER, lrm.LAYER_LOW_QUALITY]
+    assert all(label.startswith(name) for label, name in zip(labels[-3:], expected))
+    poor = np.flatnonzero(lastresort.tet_quality(improved.points, improved.tets) <= 0.3)
+    assert ms.mesh(ms.mesh_number() - 1).face_number() == 4 * len(poor)
+    assert ms.current_mesh_id() == 0
