@@ -86,6 +86,12 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
 
   CavityBuilder builder(mesh);
   std::map<Tet, UnimprovedReason> last_reason;  // by vertices: slots are reused
+  // Searches that were not accepted, by their exact input: a later pass meeting
+  // the same cavity (same tets in the same slots, so the same shell, constraints
+  // and threshold) and the same node budget would get the same answer. A time
+  // budget makes answers depend on the clock, so then nothing is remembered.
+  std::map<std::vector<Index>, CavityStatus> rejected_status;
+  const bool remember = options.time_budget_seconds <= 0;
   for (int pass = 0; pass < std::max(1, options.max_passes) && !spent(); ++pass) {
     // Targets, worst first (ties by slot, so the order is deterministic).
     std::vector<std::pair<double, Index>> targets;
@@ -136,6 +142,21 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
         }
         if (options.time_budget_seconds > 0)
           co.time_budget_seconds = std::max(1e-6, options.time_budget_seconds - elapsed());
+        std::vector<Index> key;
+        if (remember) {
+          key.reserve(2 + 5 * cavity.tets.size());
+          key.push_back(static_cast<Index>(co.node_budget >> 31));
+          key.push_back(static_cast<Index>(co.node_budget & 0x7fffffff));
+          for (Index c : cavity.tets) {
+            key.push_back(c);
+            key.insert(key.end(), mesh.tets[c].begin(), mesh.tets[c].end());
+          }
+          auto seen = rejected_status.find(key);
+          if (seen != rejected_status.end()) {
+            status = seen->second;
+            continue;
+          }
+        }
         CavityResult r;
         try {
           r = fill_cavity(mesh.view(), cavity.shell, constraints, cavity.free_points, co);
@@ -158,6 +179,7 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
             accepted = true;
           }
         }
+        if (!accepted && remember) rejected_status.emplace(std::move(key), r.status);
       }
       if (accepted) {
         ++result.improved_elements;
