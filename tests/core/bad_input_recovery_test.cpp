@@ -209,6 +209,41 @@ TEST(BadInputCavity, BudgetEndsTheSearch) {
   EXPECT_LE(r.nodes, 2);
 }
 
+// Found by tests/fuzz/fuzz_cavity: a triangular bipyramid (apexes 2, 9 over
+// 0, 1, 8) with four free points and the interior triangle (0,2,9) as a
+// constraint. The 17 tets below fill it (exactly valid, every free point used),
+// yet fill_cavity answers `infeasible` after 0 nodes (also with free points
+// {5, 11, 12}; any other subset of them, or no constraint, is filled).
+// DISABLED until the cavity search is fixed (see the robustness report).
+TEST(BadInputCavity, DISABLED_NoInfeasibleClaimWhenAFillExists) {
+  const std::vector<Point> p = {{0x1.560822ad08eeap+20, 0x1.8p+1, 0x1.0000000000008p+0},
+                                {-0x1.ffffffffffffcp+1, -0x1.8p+1, 0x1p+0},
+                                {-0x1p+0, -0x1.8p+1, 0x1p+1},
+                                {-0x1.ffffffffffffcp+1, -0x1.8p+1, 0x1p+0},
+                                {-0x1.c077c6ac52597p-20, 0, 0},
+                                {0, 0, 0},
+                                {0, 0, 0},
+                                {0, 0, 0},
+                                {0x1.0000000000008p+1, 0x1.0000000000008p+1, 0x1.0000000000008p+1},
+                                {-0x1.fffffffffffep-1, 0x1.0000000000008p+1, -0x1p+2},
+                                {-0x1.c077c6ac52597p-20, 0, 0},
+                                {0x1p+0, 0, -0x1p-8},
+                                {0x1.5ep-1, 0x1.5ep-1, 0x1.5ep-1}};
+  const std::vector<Tet> fill = {{1, 2, 9, 4},  {2, 11, 8, 0}, {5, 9, 4, 12},  {1, 4, 9, 12}, {11, 9, 8, 0},
+                                 {11, 9, 12, 8}, {2, 9, 4, 5},  {5, 9, 12, 11}, {2, 5, 4, 12}, {1, 12, 9, 8},
+                                 {1, 2, 4, 12}, {2, 5, 12, 11}, {2, 9, 5, 11}, {2, 11, 12, 8}, {1, 2, 12, 8},
+                                 {2, 9, 11, 0}, {1, 9, 2, 0}};
+  std::vector<Tri> shell;
+  for (const BoundaryFace& f : boundary_faces(fill)) shell.push_back(f.vertices);
+  ASSERT_EQ(shell.size(), 6u);
+  const std::vector<Tri> constraint = {{0, 2, 9}};
+  std::vector<Tri> theta = shell;
+  theta.push_back(constraint[0]);
+  ASSERT_TRUE(validate(view(p), fill, theta).valid());
+  const CavityResult r = fill_cavity(view(p), shell, constraint, {4, 5, 11, 12});
+  EXPECT_NE(r.status, CavityStatus::infeasible) << r.nodes << " nodes";
+}
+
 // ============================================================ recover_boundary
 
 struct Case {

@@ -75,6 +75,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options.fail_first = !(search & 1);
   options.transposition_table = !(search & 2);
 
+  if (std::getenv("FUZZ_PRINT")) {
+    for (const Tri& c : constraints) std::fprintf(stderr, "  constraint {%d, %d, %d}\n", c[0], c[1], c[2]);
+    for (Index v : free_points) std::fprintf(stderr, "  free %d\n", v);
+  }
   if (std::getenv("FUZZ_PRINT"))
     std::fprintf(stderr, "  threshold %g measure %s budget %lld optimize %d fail_first %d tt %d, %zu free, %zu constraints\n",
                  options.threshold, to_string(options.measure), static_cast<long long>(options.node_budget),
