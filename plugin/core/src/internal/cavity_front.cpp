@@ -19,6 +19,15 @@ bool same_vertex_set(const Index* a, const Index* b) {
   return has(a[0]) && has(a[1]) && has(a[2]);
 }
 
+// The box grown to contain p.
+Box with_point(Box box, const double* p) {
+  for (int k = 0; k < 3; ++k) {
+    box.lo[k] = std::min(box.lo[k], p[k]);
+    box.hi[k] = std::max(box.hi[k], p[k]);
+  }
+  return box;
+}
+
 }  // namespace
 
 std::uint64_t oriented_key(Index a, Index b, Index c) {
@@ -81,8 +90,9 @@ bool Front::has_candidate_above(const FrontFace& f, double bound) const {
   return false;
 }
 
-Front::Block Front::tet_conflicts_with_face(const Tet& tet, const FrontFace& h) {
-  if (geometry_.face_blocks_tet(h.v.data(), h.side, tet.data())) return Block::by_face;
+Front::Block Front::tet_conflicts_with_face(TetProbe& probe, const FrontFace& h) {
+  if (geometry_.face_blocks_tet(h.v.data(), h.side, h.box, probe)) return Block::by_face;
+  const Tet& tet = probe.tet;
   // The three faces of the tet other than its base (outward orientation).
   for (int i = 0; i < 3; ++i) {
     const auto& lf = kTetFaces[i];
@@ -108,21 +118,15 @@ void Front::build_candidates(int slot, double bound) {
     if (f.side[apex] <= 0) continue;  // also skips the face's own vertices
     const double q = geometry_.usable_quality(a, b, c, apex);
     if (q <= bound) continue;
-    const Tet tet{a, b, c, apex};
-    Box tbox = f.box;
-    const double* p = geometry_.point(apex);
-    for (int k = 0; k < 3; ++k) {
-      tbox.lo[k] = std::min(tbox.lo[k], p[k]);
-      tbox.hi[k] = std::max(tbox.hi[k], p[k]);
-    }
+    TetProbe probe{Tet{a, b, c, apex}, with_point(f.box, geometry_.point(apex))};
     // The face that blocked the previous apex often blocks this one too: try
     // it first (the verdict is the same, only found sooner).
     Block block = Block::none;
     int blocker = 0;
     auto test = [&](int s) {
       const FrontFace& h = faces_[s];
-      if (!h.active || s == slot || h.box.disjoint(tbox)) return false;
-      block = tet_conflicts_with_face(tet, h);
+      if (!h.active || s == slot || h.box.disjoint(probe.box)) return false;
+      block = tet_conflicts_with_face(probe, h);
       blocker = h.created_level;
       return block != Block::none;
     };
@@ -171,9 +175,11 @@ void Front::place(int face, Index apex, double quality) {
   placed_.push_back({tet, quality});
 }
 
-bool Front::conflicts_with_new_faces(const Tet& tet, const Level& level) {
+bool Front::conflicts_with_new_faces(TetProbe& probe, const Level& level) {
   for (int s = level.first_new_face; s < face_count_; ++s)
-    if (tet_conflicts_with_face(tet, faces_[s]) != Block::none) return true;
+    if (!faces_[s].box.disjoint(probe.box) &&
+        tet_conflicts_with_face(probe, faces_[s]) != Block::none)
+      return true;
   return false;
 }
 
@@ -189,9 +195,10 @@ bool Front::refresh(double bound, int* failed) {
     for (std::size_t i = 0; i < f.candidates.size(); ++i) {
       Candidate& c = f.candidates[i];
       if (!c.alive) continue;
-      const Tet tet{f.v[0], f.v[1], f.v[2], c.apex};
-      if (geometry_.box_of(tet.data(), 4).disjoint(placed_box)) continue;
-      if (conflicts_with_new_faces(tet, level)) {
+      TetProbe probe{Tet{f.v[0], f.v[1], f.v[2], c.apex},
+                     with_point(f.box, geometry_.point(c.apex))};
+      if (probe.box.disjoint(placed_box)) continue;
+      if (conflicts_with_new_faces(probe, level)) {
         c.alive = false;
         c.killed_level = placement;
         kills_.emplace_back(s, static_cast<int>(i));

@@ -86,9 +86,9 @@ class Front {
   void build_candidates(int slot, double bound);
   bool has_candidate_above(const FrontFace& f, double bound) const;
   // The tet on `tet` (base face first) may not be placed next to the new faces.
-  bool conflicts_with_new_faces(const Tet& tet, const Level& level);
+  bool conflicts_with_new_faces(TetProbe& probe, const Level& level);
   enum class Block { none, by_face, by_front };
-  Block tet_conflicts_with_face(const Tet& tet, const FrontFace& h);
+  Block tet_conflicts_with_face(TetProbe& probe, const FrontFace& h);
 
   const CavityProblem& problem_;
   CavityGeometry& geometry_;

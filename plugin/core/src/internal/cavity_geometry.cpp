@@ -35,7 +35,7 @@ std::uint64_t tet_key(const Tet& sorted_ids) {
 
 CavityGeometry::CavityGeometry(const CavityProblem& problem, QualityMeasure measure,
                                double threshold)
-    : problem_(problem), measure_(measure), threshold_(threshold), orient_(problem.xyz.data()) {}
+    : problem_(problem), measure_(measure), threshold_(threshold), orient_(problem.xyz.data(), problem.size()) {}
 
 Box CavityGeometry::box_of(const Index* v, int count) const {
   Box b;
@@ -53,19 +53,24 @@ Box CavityGeometry::box_of(const Index* v, int count) const {
 
 bool CavityGeometry::empty_of_other_points(const Tet& t) {
   const Box b = box_of(t.data(), 4);
-  const double* q[4] = {point(t[0]), point(t[1]), point(t[2]), point(t[3])};
+  OrientCache::Plane planes[4];
+  bool planes_ready = false;
   for (Index i = 0; i < problem_.size(); ++i) {
     if (i == t[0] || i == t[1] || i == t[2] || i == t[3]) continue;
     const double* p = point(i);
     if (p[0] < b.lo[0] || p[0] > b.hi[0] || p[1] < b.lo[1] || p[1] > b.hi[1] || p[2] < b.lo[2] ||
         p[2] > b.hi[2])
       continue;
+    if (!planes_ready) {
+      for (int f = 0; f < 4; ++f) {
+        const auto& lf = kTetFaces[f];
+        planes[f] = orient_.plane(t[lf[0]], t[lf[1]], t[lf[2]]);
+      }
+      planes_ready = true;
+    }
     // In the closed positive tet: on the inner closed side of every outward face.
     bool inside = true;
-    for (int f = 0; f < 4 && inside; ++f) {
-      const auto& lf = kTetFaces[f];
-      inside = orient3d(q[lf[0]], q[lf[1]], q[lf[2]], p) <= 0;
-    }
+    for (int f = 0; f < 4 && inside; ++f) inside = orient_.side(planes[f], i) <= 0;
     if (inside) return false;
   }
   return true;
@@ -107,15 +112,49 @@ static std::uint64_t sorted_key(const Index* v, int count) {
   return key;
 }
 
-bool CavityGeometry::library_meets(const Index* tri, const Index* tet) {
-  const PairKey key{sorted_key(tri, 3), sorted_key(tet, 4)};
-  const auto it = meets_memo_.find(key);
-  if (it != meets_memo_.end()) return it->second;
-  const bool meets = lastresort::triangle_meets_open_tet(point(tri[0]), point(tri[1]), point(tri[2]),
-                                                         point(tet[0]), point(tet[1]),
-                                                         point(tet[2]), point(tet[3]));
-  if (meets_memo_.size() < kMemoCapacity) meets_memo_.emplace(key, meets);
-  return meets;
+// triangle_meets_open_tet (intersections.h) decided on vertex ids, so a shared
+// vertex gives its exact 0 without arithmetic and every orientation is
+// memoized. Preconditions (checked by face_blocks_tet): the tet is positively
+// oriented and has vertices strictly on both sides of the triangle's plane,
+// so the triangle is not degenerate. `h[i]` is orient3d(tri, tet[i]).
+void CavityGeometry::fetch_planes(TetProbe& probe) {
+  if (probe.planes_ready) return;
+  for (int f = 0; f < 4; ++f) {
+    const auto& lf = kTetFaces[f];
+    probe.planes[f] = orient_.plane(probe.tet[lf[0]], probe.tet[lf[1]], probe.tet[lf[2]]);
+  }
+  probe.planes_ready = true;
+}
+
+bool CavityGeometry::meets_open_tet(const Index* tri, const int* h, TetProbe& probe) {
+  // Separated by the plane of a tet face: the triangle on its closed outer side.
+  fetch_planes(probe);
+  for (const OrientCache::Plane& pl : probe.planes)
+    if (orient_.side(pl, tri[0]) >= 0 && orient_.side(pl, tri[1]) >= 0 &&
+        orient_.side(pl, tri[2]) >= 0)
+      return false;
+  const Index* tet = probe.tet.data();
+  // The plane cuts the open tet in a convex cross-section; it meets the open
+  // triangle unless some edge line u→w of the triangle has the whole section
+  // on the side away from the opposite vertex x.
+  int off = 0;  // a tet vertex off the plane: orient(u, w, ·, off) sides within the plane
+  while (h[off] == 0) ++off;
+  for (int e = 0; e < 3; ++e) {
+    const Index u = tri[e], w = tri[(e + 1) % 3];
+    // (u, w, x) is a rotation of tri: orient(u, w, x, off) has the sign h[off],
+    // so a point y of the plane is on x's side of uw iff orient(u, w, y, off) * h[off] > 0.
+    bool inner = false;
+    for (int i = 0; i < 4 && !inner; ++i)
+      if (h[i] == 0) inner = orient_(u, w, tet[i], tet[off]) * h[off] > 0;
+    for (int i = 0; i < 4 && !inner; ++i)
+      for (int j = i + 1; j < 4 && !inner; ++j) {
+        if (h[i] * h[j] >= 0) continue;  // edge does not cross the plane strictly
+        // Where edge ij crosses the plane, relative to uw: h[j] is the crossing direction.
+        inner = orient_(u, w, tet[i], tet[j]) * h[j] > 0;
+      }
+    if (!inner) return false;
+  }
+  return true;
 }
 
 bool CavityGeometry::library_overlap(const Index* t, const Index* u) {
@@ -154,13 +193,15 @@ const std::int8_t* CavityGeometry::sides(Index a, Index b, Index c) {
 }
 
 bool CavityGeometry::face_blocks_tet(const Index* tri, const std::int8_t* tri_sides,
-                                     const Index* tet) {
+                                     const Box& tri_box, TetProbe& probe) {
+  const Index* tet = probe.tet.data();
   auto in_tet = [&](Index v) { return v == tet[0] || v == tet[1] || v == tet[2] || v == tet[3]; };
   if (in_tet(tri[0]) && in_tet(tri[1]) && in_tet(tri[2]))
     return false;  // a face of the tet; the caller decides about its sides
+  int h[4];
   int positive = 0, negative = 0, off_plane = -1;
   for (int i = 0; i < 4; ++i) {
-    const int o = tri_sides[tet[i]];
+    const int o = h[i] = tri_sides[tet[i]];
     positive += o > 0, negative += o < 0;
     if (o != 0) off_plane = off_plane == -1 ? i : 4;
   }
@@ -171,17 +212,10 @@ bool CavityGeometry::face_blocks_tet(const Index* tri, const std::int8_t* tri_si
     if (off_plane < 0 || off_plane >= 3) return false;
     const auto& lf = kTetFaces[off_plane];
     const Index face[3] = {tet[lf[0]], tet[lf[1]], tet[lf[2]]};
-    return !box_of(face, 3).disjoint(box_of(tri, 3)) && library_overlap(face, tri);
+    return !box_of(face, 3).disjoint(tri_box) && library_overlap(face, tri);
   }
-  if (box_of(tri, 3).disjoint(box_of(tet, 4))) return false;
-  // Separated by the plane of a tet face: the triangle on its closed outer side.
-  for (const auto& lf : kTetFaces) {
-    const Index a = tet[lf[0]], b = tet[lf[1]], c = tet[lf[2]];
-    if (orient_(a, b, c, tri[0]) >= 0 && orient_(a, b, c, tri[1]) >= 0 &&
-        orient_(a, b, c, tri[2]) >= 0)
-      return false;
-  }
-  return library_meets(tri, tet);
+  if (tri_box.disjoint(probe.box)) return false;
+  return meets_open_tet(tri, h, probe);
 }
 
 }  // namespace lastresort::internal

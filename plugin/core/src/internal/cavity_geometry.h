@@ -25,6 +25,16 @@ struct Box {
   }
 };
 
+// A positively oriented tet being tested against many faces: its box, and the
+// planes of its outward faces, fetched from the orientation memo on first use.
+struct TetProbe {
+  TetProbe(const Tet& t, const Box& b) : tet(t), box(b) {}
+  Tet tet;  // base face first, apex last
+  Box box;
+  bool planes_ready = false;
+  OrientCache::Plane planes[4] = {};  // of kTetFaces, outward
+};
+
 inline constexpr double kUnusable = -std::numeric_limits<double>::infinity();
 
 class CavityGeometry {
@@ -49,7 +59,8 @@ class CavityGeometry {
   // tet's three other faces overlaps the coplanar triangle without having the
   // same vertices. Exact; memoized where the library is called.
   // `tri_sides` is sides(tri): the test starts with the plane of the triangle.
-  bool face_blocks_tet(const Index* tri, const std::int8_t* tri_sides, const Index* tet);
+  bool face_blocks_tet(const Index* tri, const std::int8_t* tri_sides, const Box& tri_box,
+                       TetProbe& probe);
 
   // orient3d(a, b, c, p) for every cavity point p, computed once per oriented
   // triangle; the pointer stays valid for the lifetime of this object.
@@ -78,10 +89,11 @@ class CavityGeometry {
   struct PairHash {
     std::size_t operator()(const PairKey& k) const { return k.a * 0x9e3779b97f4a7c15ULL ^ k.b; }
   };
-  // Library answers by (sorted triangle, sorted tet) and (triangle, triangle) ids.
-  std::unordered_map<PairKey, bool, PairHash> meets_memo_, overlap_memo_;
+  // Library answers by (triangle, triangle) ids.
+  std::unordered_map<PairKey, bool, PairHash> overlap_memo_;
   std::unordered_map<std::uint64_t, std::vector<std::int8_t>> sides_;  // by oriented key
-  bool library_meets(const Index* tri, const Index* tet);
+  bool meets_open_tet(const Index* tri, const int* h, TetProbe& probe);
+  void fetch_planes(TetProbe& probe);
   bool library_overlap(const Index* t, const Index* u);
 };
 

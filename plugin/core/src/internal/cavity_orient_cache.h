@@ -1,9 +1,11 @@
-// orient3d over cavity vertex ids, memoized: each 4-set of vertices is
+// orient3d over cavity vertex ids, memoized: each (plane, point) pair is
 // evaluated once per cavity, and a repeated vertex gives 0 without arithmetic
 // (a filtered predicate pays its exact fallback for every exact zero).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -64,33 +66,87 @@ class FlatKeyMap {
   std::size_t size_ = 0;
 };
 
+// Signs are stored per plane: for the sorted triangle (a, b, c), a lazily
+// filled row of orient3d(a, b, c, d) over every cavity point d. A query costs
+// one table look-up of its plane (often the previous plane again) and one
+// byte; callers testing many points against one plane fetch it once.
 class OrientCache {
  public:
-  explicit OrientCache(const double* xyz) : xyz_(xyz) {}
+  OrientCache(const double* xyz, Index point_count) : xyz_(xyz), n_(point_count) {}
+
+  // An oriented plane through three distinct cavity points.
+  struct Plane {
+    std::int8_t* row;  // signs by point for the sorted vertex order; nullptr past the memo cap
+    int parity;        // +1 when (a, b, c) is an even permutation of the sorted order
+    Index a, b, c;     // sorted
+  };
+
+  Plane plane(Index a, Index b, Index c) {
+    int parity = 1;
+    if (a > b) std::swap(a, b), parity = -parity;
+    if (b > c) std::swap(b, c), parity = -parity;
+    if (a > b) std::swap(a, b), parity = -parity;
+    return {plane_row(a, b, c), parity, a, b, c};
+  }
+
+  // Sign of orient3d(plane, p_d); 0 for the plane's own vertices.
+  int side(const Plane& pl, Index d) {
+    if (pl.row == nullptr)
+      return d == pl.a || d == pl.b || d == pl.c
+                 ? 0
+                 : pl.parity * orient3d(p(pl.a), p(pl.b), p(pl.c), p(d));
+    std::int8_t& s = pl.row[d];
+    if (s == kUnknown) s = static_cast<std::int8_t>(orient3d(p(pl.a), p(pl.b), p(pl.c), p(d)));
+    return pl.parity * s;
+  }
 
   // Sign of orient3d(p_a, p_b, p_c, p_d).
   int operator()(Index a, Index b, Index c, Index d) {
     if (a == b || a == c || a == d || b == c || b == d || c == d) return 0;
-    // Sort ascending, tracking the permutation parity.
-    int parity = 1;
-    if (a > b) std::swap(a, b), parity = -parity;
-    if (c > d) std::swap(c, d), parity = -parity;
-    if (a > c) std::swap(a, c), parity = -parity;
-    if (b > d) std::swap(b, d), parity = -parity;
-    if (b > c) std::swap(b, c), parity = -parity;
-    const std::uint64_t key = static_cast<std::uint64_t>(a) << 48 |
-                              static_cast<std::uint64_t>(b) << 32 |
-                              static_cast<std::uint64_t>(c) << 16 | static_cast<std::uint64_t>(d);
-    if (const std::int8_t* s = signs_.find(key)) return parity * *s;
-    const std::int8_t s = static_cast<std::int8_t>(orient3d(p(a), p(b), p(c), p(d)));
-    signs_.insert(key, s);
-    return parity * s;
+    return side(plane(a, b, c), d);
   }
 
  private:
+  static constexpr std::int8_t kUnknown = 2;
+  // Beyond this many stored signs, new planes are evaluated without memo.
+  static constexpr std::size_t kMaxSigns = std::size_t{1} << 26;
+  static constexpr std::size_t kBlockSize = std::size_t{1} << 16;
+
+  // The row of the sorted triangle a < b < c; stable while this object lives.
+  std::int8_t* plane_row(Index a, Index b, Index c) {
+    // a < b < c, so the key is never 0 (the empty-slot marker).
+    const std::uint64_t key = static_cast<std::uint64_t>(a) << 42 |
+                              static_cast<std::uint64_t>(b) << 21 | static_cast<std::uint64_t>(c);
+    if (key == last_key_) return last_row_;
+    std::int8_t* row;
+    if (std::int8_t* const* found = rows_.find(key)) {
+      row = *found;
+    } else {
+      const std::size_t n = static_cast<std::size_t>(n_);
+      if (stored_ + n > kMaxSigns) return nullptr;
+      if (blocks_.empty() || used_ + n > block_size_) {
+        block_size_ = std::max(kBlockSize, n);
+        blocks_.emplace_back(new std::int8_t[block_size_]);
+        used_ = 0;
+      }
+      row = blocks_.back().get() + used_;
+      used_ += n, stored_ += n;
+      std::fill(row, row + n, kUnknown);
+      row[a] = row[b] = row[c] = 0;  // exact zeros, known without arithmetic
+      rows_.insert(key, row);
+    }
+    last_key_ = key, last_row_ = row;
+    return row;
+  }
+
   const double* p(Index i) const { return xyz_ + 3 * static_cast<std::size_t>(i); }
   const double* xyz_;
-  FlatKeyMap<std::int8_t> signs_;
+  Index n_;
+  FlatKeyMap<std::int8_t*> rows_;
+  std::vector<std::unique_ptr<std::int8_t[]>> blocks_;
+  std::size_t block_size_ = 0, used_ = 0, stored_ = 0;
+  std::uint64_t last_key_ = 0;
+  std::int8_t* last_row_ = nullptr;
 };
 
 }  // namespace lastresort::internal
