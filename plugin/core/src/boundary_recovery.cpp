@@ -270,7 +270,10 @@ RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
   result.steiner_points = static_cast<Index>(mesh.points.size()) - first_steiner;
 
   // Whatever is missing from the output, with why.
-  std::vector<Index> still_missing = missing_faces(result.tets, surface);
+  // The validator's face table also gives the missing triangles (the same ones
+  // missing_faces would find: every output tet has distinct in-range vertices).
+  ValidationReport check = validate(view(result.points), result.tets, surface, result.materials);
+  const std::vector<Index>& still_missing = check.missing_surface_faces;
   result.missing_faces_after = static_cast<Index>(still_missing.size());
   result.recovered_faces = result.missing_faces_before - result.missing_faces_after;
   for (Index f : still_missing) {
@@ -287,7 +290,7 @@ RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
     }
     result.unrecovered.push_back(std::move(u));
   }
-  result.valid = validate(view(result.points), result.tets, surface, result.materials).valid();
+  result.valid = check.valid();
   return result;
 }
 

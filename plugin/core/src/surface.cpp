@@ -56,8 +56,12 @@ std::vector<Index> find_duplicates(const std::vector<Tri>& surface, std::vector<
   std::vector<Key> keys;
   for (std::size_t f = 0; f < surface.size(); ++f)
     if (usable[f]) keys.push_back({sorted_face(surface[f]), static_cast<Index>(f)});
+  // Element-wise comparisons (std::array's == goes through memcmp).
   std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
-    return x.sorted != y.sorted ? x.sorted < y.sorted : x.index < y.index;
+    if (x.sorted[0] != y.sorted[0]) return x.sorted[0] < y.sorted[0];
+    if (x.sorted[1] != y.sorted[1]) return x.sorted[1] < y.sorted[1];
+    if (x.sorted[2] != y.sorted[2]) return x.sorted[2] < y.sorted[2];
+    return x.index < y.index;
   });
   std::vector<Index> duplicates;
   for (std::size_t k = 1; k < keys.size(); ++k)

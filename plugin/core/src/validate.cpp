@@ -48,8 +48,12 @@ std::vector<SurfaceKey> sorted_surface(PointsView points, const std::vector<Tri>
                                 std::to_string(bad.front().front());
     throw Error(ErrorCode::invalid_argument, message, ElementKind::face, std::move(bad));
   }
+  // Element-wise comparisons (std::array's == goes through memcmp).
   std::sort(keys.begin(), keys.end(), [](const SurfaceKey& x, const SurfaceKey& y) {
-    return x.key != y.key ? x.key < y.key : x.index < y.index;
+    if (x.key[0] != y.key[0]) return x.key[0] < y.key[0];
+    if (x.key[1] != y.key[1]) return x.key[1] < y.key[1];
+    if (x.key[2] != y.key[2]) return x.key[2] < y.key[2];
+    return x.index < y.index;
   });
   return keys;
 }

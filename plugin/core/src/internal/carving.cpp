@@ -42,6 +42,10 @@ WorkMesh::WorkMesh(PointsView input_points, const std::vector<Tet>& input_tets,
       vertex_tets(static_cast<std::size_t>(input_points.count)) {
   for (Index i = 0; i < input_points.count; ++i)
     points[i] = {input_points[i][0], input_points[i][1], input_points[i][2]};
+  std::vector<Index> star_sizes(vertex_tets.size(), 0);
+  for (const Tet& t : tets)
+    for (Index v : t) ++star_sizes[v];
+  for (std::size_t v = 0; v < vertex_tets.size(); ++v) vertex_tets[v].reserve(star_sizes[v]);
   for (Index t = 0; t < static_cast<Index>(tets.size()); ++t)
     for (Index v : tets[t]) vertex_tets[v].push_back(t);
   live_ = static_cast<Index>(tets.size());

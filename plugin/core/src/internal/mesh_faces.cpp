@@ -9,14 +9,6 @@
 
 namespace lastresort::internal {
 
-bool sort_triple(Index& a, Index& b, Index& c) {
-  bool odd = false;
-  if (a > b) { std::swap(a, b); odd = !odd; }
-  if (b > c) { std::swap(b, c); odd = !odd; }
-  if (a > b) { std::swap(a, b); odd = !odd; }
-  return odd;
-}
-
 namespace {
 
 // Exclusive prefix sum of per-vertex counts, in place, into offsets of size n+1.

@@ -33,7 +33,14 @@ inline std::uint64_t pack_pair(Index b, Index c) {
 }
 
 // Sorts three indices ascending; returns true when that took an odd number of swaps.
-bool sort_triple(Index& a, Index& b, Index& c);
+// Inline: it runs once per face of every table.
+inline bool sort_triple(Index& a, Index& b, Index& c) {
+  bool odd = false;
+  if (a > b) { std::swap(a, b); odd = !odd; }
+  if (b > c) { std::swap(b, c); odd = !odd; }
+  if (a > b) { std::swap(a, b); odd = !odd; }
+  return odd;
+}
 
 // Vertex ids of a table. When the tets use few vertices out of a large index
 // range (a local patch of a big mesh), the table works on compact local ids,

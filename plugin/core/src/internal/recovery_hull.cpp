@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 #include "lastresort/predicates.h"
@@ -30,16 +31,21 @@ BoundaryTopology boundary_topology(const WorkMesh& mesh) {
       b.refs.push_back({t, i});
     }
   }
+  // Sorted edges packed into one integer, so the sort compares integers.
   struct EdgeUse {
-    Edge e;
+    std::uint64_t e;  // sorted edge, a << 32 | b
     Index face;
     int k;
   };
   std::vector<EdgeUse> uses;
   uses.reserve(b.faces.size() * 3);
   for (Index f = 0; f < static_cast<Index>(b.faces.size()); ++f)
-    for (int k = 0; k < 3; ++k)
-      uses.push_back({sorted_edge(b.faces[f][k], b.faces[f][(k + 1) % 3]), f, k});
+    for (int k = 0; k < 3; ++k) {
+      const Edge e = sorted_edge(b.faces[f][k], b.faces[f][(k + 1) % 3]);
+      uses.push_back({(static_cast<std::uint64_t>(static_cast<std::uint32_t>(e[0])) << 32) |
+                          static_cast<std::uint32_t>(e[1]),
+                      f, k});
+    }
   std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
     return x.e != y.e ? x.e < y.e : x.face < y.face;
   });
