@@ -114,11 +114,12 @@ void Front::build_candidates(int slot, double bound) {
   FrontFace& f = faces_[slot];
   const Index a = f.v[0], b = f.v[1], c = f.v[2];
   int last_blocker = -1;
+  f.reach = f.box;
   for (Index apex = 0; apex < problem_.size(); ++apex) {
     if (f.side[apex] <= 0) continue;  // also skips the face's own vertices
     const double q = geometry_.usable_quality(a, b, c, apex);
     if (q <= bound) continue;
-    TetProbe probe{Tet{a, b, c, apex}, with_point(f.box, geometry_.point(apex))};
+    TetProbe probe{Tet{a, b, c, apex}, with_point(f.box, geometry_.point(apex)), f.side};
     // The face that blocked the previous apex often blocks this one too: try
     // it first (the verdict is the same, only found sooner).
     Block block = Block::none;
@@ -139,6 +140,7 @@ void Front::build_candidates(int slot, double bound) {
     }
     if (block == Block::none) {
       f.candidates.push_back({apex, true, 0, q});
+      f.reach = with_point(f.reach, geometry_.point(apex));
     } else if (block == Block::by_front) {
       f.blocked_by_all = true;
     } else if (blocker > 0) {
@@ -189,14 +191,13 @@ bool Front::refresh(double bound, int* failed) {
   const Box placed_box = geometry_.box_of(placed_.back().tet.data(), 4);
   for (int s = 0; s < level.first_new_face; ++s) {
     FrontFace& f = faces_[s];
-    // No face-level box filter: a candidate tet reaches out to its apex.
-    if (!f.active) continue;
+    if (!f.active || f.reach.disjoint(placed_box)) continue;
     bool killed = false;
     for (std::size_t i = 0; i < f.candidates.size(); ++i) {
       Candidate& c = f.candidates[i];
       if (!c.alive) continue;
       TetProbe probe{Tet{f.v[0], f.v[1], f.v[2], c.apex},
-                     with_point(f.box, geometry_.point(c.apex))};
+                     with_point(f.box, geometry_.point(c.apex)), f.side};
       if (probe.box.disjoint(placed_box)) continue;
       if (conflicts_with_new_faces(probe, level)) {
         c.alive = false;

@@ -24,6 +24,7 @@ struct FrontFace {
   std::array<Index, 3> v;  // unfilled region on the positive side
   std::uint64_t key;       // oriented key (rotation with the smallest id first)
   Box box;
+  Box reach;  // contains every candidate tet: placements outside it kill none
   const std::int8_t* side;  // orient3d of (v, p) for every cavity point p
   bool active;
   bool two_sided;     // an initial constraint side whose reverse is also a front face

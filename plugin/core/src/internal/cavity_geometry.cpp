@@ -119,7 +119,7 @@ static std::uint64_t sorted_key(const Index* v, int count) {
 // so the triangle is not degenerate. `h[i]` is orient3d(tri, tet[i]).
 void CavityGeometry::fetch_planes(TetProbe& probe) {
   if (probe.planes_ready) return;
-  for (int f = 0; f < 4; ++f) {
+  for (int f = 0; f < 3; ++f) {
     const auto& lf = kTetFaces[f];
     probe.planes[f] = orient_.plane(probe.tet[lf[0]], probe.tet[lf[1]], probe.tet[lf[2]]);
   }
@@ -127,7 +127,10 @@ void CavityGeometry::fetch_planes(TetProbe& probe) {
 }
 
 bool CavityGeometry::meets_open_tet(const Index* tri, const int* h, TetProbe& probe) {
-  // Separated by the plane of a tet face: the triangle on its closed outer side.
+  // Separated by the plane of a tet face: the triangle on its closed outer
+  // side. The base first: its signs are at hand (the tet is on its positive side).
+  const std::int8_t* base = probe.base_side;
+  if (base[tri[0]] <= 0 && base[tri[1]] <= 0 && base[tri[2]] <= 0) return false;
   fetch_planes(probe);
   for (const OrientCache::Plane& pl : probe.planes)
     if (orient_.side(pl, tri[0]) >= 0 && orient_.side(pl, tri[1]) >= 0 &&

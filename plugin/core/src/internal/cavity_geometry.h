@@ -28,11 +28,12 @@ struct Box {
 // A positively oriented tet being tested against many faces: its box, and the
 // planes of its outward faces, fetched from the orientation memo on first use.
 struct TetProbe {
-  TetProbe(const Tet& t, const Box& b) : tet(t), box(b) {}
+  TetProbe(const Tet& t, const Box& b, const std::int8_t* base) : tet(t), box(b), base_side(base) {}
   Tet tet;  // base face first, apex last
   Box box;
+  const std::int8_t* base_side;  // orient3d(tet[0], tet[1], tet[2], p) for every point p
   bool planes_ready = false;
-  OrientCache::Plane planes[4] = {};  // of kTetFaces, outward
+  OrientCache::Plane planes[3] = {};  // of kTetFaces[0..2], outward (the base is base_side)
 };
 
 inline constexpr double kUnusable = -std::numeric_limits<double>::infinity();
