@@ -1,6 +1,9 @@
 #include "internal/recovery_contacts.h"
 
+#include <algorithm>
+
 #include "internal/predicates_inline.h"
+#include "lastresort/predicates.h"
 
 namespace lastresort::internal {
 
@@ -56,6 +59,41 @@ bool triangle_meets_open_tet_ids(const WorkMesh& mesh, const Tri& tri, const Tet
   return triangle_meets_open_tet(mesh.point(tri[0]), mesh.point(tri[1]), mesh.point(tri[2]),
                                  mesh.point(tet[0]), mesh.point(tet[1]), mesh.point(tet[2]),
                                  mesh.point(tet[3]));
+}
+
+void PlaneSides::reset(const WorkMesh& mesh, const Tri& tri) {
+  mesh_ = &mesh;
+  tri_ = tri;
+  const double *a = mesh.point(tri[0]), *b = mesh.point(tri[1]), *c = mesh.point(tri[2]);
+  flat_ = orient2d_projected(a, b, c, 0) == 0 && orient2d_projected(a, b, c, 1) == 0 &&
+          orient2d_projected(a, b, c, 2) == 0;
+  if (stamp_.size() < mesh.points.size()) {
+    stamp_.resize(mesh.points.size(), 0);
+    side_.resize(mesh.points.size(), 0);
+  }
+  if (++current_ == 0) {  // wrapped: forget every mark
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    current_ = 1;
+  }
+}
+
+int PlaneSides::side(Index v) {
+  if (stamp_[v] != current_) {
+    stamp_[v] = current_;
+    side_[v] = static_cast<signed char>(orient_ids(*mesh_, tri_[0], tri_[1], tri_[2], v));
+  }
+  return side_[v];
+}
+
+bool PlaneSides::cuts_open_tet(const Tet& tet) {
+  if (flat_) return true;
+  bool above = false, below = false;
+  for (Index v : tet) {
+    const int s = side(v);
+    above = above || s > 0;
+    below = below || s < 0;
+  }
+  return above && below;
 }
 
 }  // namespace lastresort::internal

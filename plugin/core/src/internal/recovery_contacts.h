@@ -7,6 +7,9 @@
 // before the general test is called. Every answer equals the general test's.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "internal/carving.h"
 #include "lastresort/intersections.h"
 
@@ -29,5 +32,25 @@ Contact triangle_contact(const WorkMesh& mesh, const Tri& t, const Tri& s);
 // triangle_meets_open_tet(tri, tet) on mesh vertices, rejecting first by the
 // tet's face planes (a face with the whole triangle on its closed outer side).
 bool triangle_meets_open_tet_ids(const WorkMesh& mesh, const Tri& tri, const Tet& tet);
+
+// The sides of mesh vertices relative to the plane of one triangle, each
+// computed once (the seed search asks about the same vertices many times).
+class PlaneSides {
+ public:
+  // A collinear triangle has no plane: then cuts_open_tet answers true.
+  void reset(const WorkMesh& mesh, const Tri& tri);
+  // False only when no point of the open tet is on the plane: then no open
+  // tet point is on the triangle either (triangle_meets_open_tet is false).
+  bool cuts_open_tet(const Tet& tet);
+
+ private:
+  int side(Index v);
+  const WorkMesh* mesh_ = nullptr;
+  Tri tri_{};
+  bool flat_ = false;
+  std::vector<std::uint32_t> stamp_;
+  std::vector<signed char> side_;
+  std::uint32_t current_ = 0;
+};
 
 }  // namespace lastresort::internal

@@ -220,6 +220,8 @@ FaceOutcome FaceRecoverer::recover(Index f) {
   // under crossings by `enclose`), then one layer more, then the paper's cavity
   // (the vertex stars), then `max_growth` layers.
   const Box tri_box = box_of(mesh_, tri);
+  PlaneSides& sides = plane_sides_;
+  sides.reset(mesh_, tri);
   for (Index v : tri)
     for (Index t : mesh_.vertex_tets[v]) {
       const Tet& tt = mesh_.tets[t];
@@ -229,7 +231,7 @@ FaceOutcome FaceRecoverer::recover(Index f) {
         tet_box.lo[k] = std::min(tet_box.lo[k], mesh_.point(tt[3])[k]);
         tet_box.hi[k] = std::max(tet_box.hi[k], mesh_.point(tt[3])[k]);
       }
-      if (!boxes_meet(tri_box, tet_box)) continue;
+      if (!boxes_meet(tri_box, tet_box) || !sides.cuts_open_tet(tt)) continue;
       if (triangle_meets_open_tet_ids(mesh_, tri, tt)) builder_.add(t);
     }
   for (Index v : tri)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "internal/carving.h"
+#include "internal/recovery_contacts.h"
 #include "lastresort/boundary_recovery.h"
 #include "lastresort/cavity_search.h"
 
@@ -60,6 +61,7 @@ class FaceRecoverer {
   RecoveryOptions options_;
   RecoveryBudget& budget_;
   CavityBuilder builder_;
+  PlaneSides plane_sides_;  // scratch of the seed search
   // Θ triangles incident to each point (CSR), for the extra missing faces a cavity may take.
   std::vector<Index> vt_offsets_, vt_faces_;
   Index steiner_ = 0;
