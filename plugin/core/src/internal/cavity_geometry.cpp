@@ -90,16 +90,18 @@ double CavityGeometry::usable_quality(Index a, Index b, Index c, Index d) {
   Tet s{a, b, c, d};
   const int parity = sort_with_parity(s);
   const std::uint64_t key = tet_key(s);
-  auto it = tets_.find(key);
-  if (it == tets_.end()) it = tets_.emplace(key, compute(s)).first;
-  return it->second.sorted_sign * parity > 0 ? it->second.quality : kUnusable;
+  // Sorted distinct ids: the key is never 0 (the empty-slot marker).
+  const TetInfo* found = tets_.find(key);
+  const TetInfo info = found ? *found : compute(s);
+  if (!found) tets_.insert(key, info);
+  return info.sorted_sign * parity > 0 ? info.quality : kUnusable;
 }
 
 Tet CavityGeometry::canonical_order(Index a, Index b, Index c, Index d) const {
   Tet s{a, b, c, d};
   sort_with_parity(s);
-  const auto it = tets_.find(tet_key(s));
-  if (it != tets_.end() && it->second.sorted_sign < 0) std::swap(s[0], s[1]);
+  const TetInfo* info = tets_.find(tet_key(s));
+  if (info != nullptr && info->sorted_sign < 0) std::swap(s[0], s[1]);
   return s;
 }
 

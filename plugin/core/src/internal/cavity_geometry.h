@@ -81,7 +81,7 @@ class CavityGeometry {
   const CavityProblem& problem_;
   QualityMeasure measure_;
   double threshold_;
-  std::unordered_map<std::uint64_t, TetInfo> tets_;
+  FlatKeyMap<TetInfo> tets_{8};  // by sorted ids; grows (small cavities stay cheap)
   OrientCache orient_;
   struct PairKey {
     std::uint64_t a, b;

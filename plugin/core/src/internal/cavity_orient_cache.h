@@ -142,7 +142,7 @@ class OrientCache {
   const double* p(Index i) const { return xyz_ + 3 * static_cast<std::size_t>(i); }
   const double* xyz_;
   Index n_;
-  FlatKeyMap<std::int8_t*> rows_;
+  FlatKeyMap<std::int8_t*> rows_{8};
   std::vector<std::unique_ptr<std::int8_t[]>> blocks_;
   std::size_t block_size_ = 0, used_ = 0, stored_ = 0;
   std::uint64_t last_key_ = 0;
