@@ -101,6 +101,39 @@ std::array<double, 6> dihedral_angles(const TetGeometry& g) {
   return angles;
 }
 
+// The smallest and largest of dihedral_angles(g), with two atan2 instead of
+// six: the angle atan2(y, x) with y > 0 falls as x / y grows, so the extreme
+// edges are picked by comparing x·y' with x'·y, and only their angles are
+// evaluated (by the same formula). Normals that are zero or non-finite take
+// the plain path.
+std::array<double, 2> dihedral_extremes(const TetGeometry& g) {
+  Vec3 n[4];
+  for (int k = 0; k < 4; ++k) {
+    const auto& f = kTetFaces[k];
+    n[k] = internal::cross(g.p[f[1]] - g.p[f[0]], g.p[f[2]] - g.p[f[0]]);
+  }
+  double x[6], y[6];
+  int e = 0;
+  bool plain = false;
+  for (int k = 0; k < 4; ++k)
+    for (int l = k + 1; l < 4; ++l, ++e) {
+      y[e] = internal::norm(internal::cross(n[k], n[l]));
+      x[e] = -internal::dot(n[k], n[l]);
+      plain = plain || !(y[e] > 0) || !std::isfinite(y[e]) || !std::isfinite(x[e]);
+    }
+  if (plain) {
+    const auto angles = dihedral_angles(g);
+    const auto [lo, hi] = std::minmax_element(angles.begin(), angles.end());
+    return {*lo, *hi};
+  }
+  int smallest = 0, largest = 0;
+  for (int i = 1; i < 6; ++i) {
+    if (x[i] * y[smallest] > x[smallest] * y[i]) smallest = i;
+    if (x[i] * y[largest] < x[largest] * y[i]) largest = i;
+  }
+  return {std::atan2(y[smallest], x[smallest]), std::atan2(y[largest], x[largest])};
+}
+
 double min_dihedral(const TetGeometry& g) {
   const auto angles = dihedral_angles(g);
   return g.sign * *std::min_element(angles.begin(), angles.end()) / kRegularDihedral;
@@ -201,12 +234,11 @@ QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
     s.max = std::max(s.max, q);
     sum += q;
     if (q <= threshold) ++s.below_threshold;
-    const auto angles = dihedral_angles(g);
-    const auto [lo, hi] = std::minmax_element(angles.begin(), angles.end());
-    min_angle = std::min(min_angle, *lo);
-    max_angle = std::max(max_angle, *hi);
+    const auto [lo, hi] = dihedral_extremes(g);
+    min_angle = std::min(min_angle, lo);
+    max_angle = std::max(max_angle, hi);
     const double vr = measure == QualityMeasure::volume_ratio ? q : quality_of(g, QualityMeasure::volume_ratio);
-    if (vr < kSliverVolumeRatio || *lo < kSliverDihedral) ++s.slivers;
+    if (vr < kSliverVolumeRatio || lo < kSliverDihedral) ++s.slivers;
     // NaN (non-finite input) lands in the first bin rather than indexing out of range.
     const double scaled = std::floor(q * bins);
     const int bin = scaled >= bins ? bins - 1 : (scaled >= 0 ? static_cast<int>(scaled) : 0);
