@@ -35,7 +35,11 @@ std::uint64_t tet_key(const Tet& sorted_ids) {
 
 CavityGeometry::CavityGeometry(const CavityProblem& problem, QualityMeasure measure,
                                double threshold)
-    : problem_(problem), measure_(measure), threshold_(threshold), orient_(problem.xyz.data(), problem.size()) {}
+    : problem_(problem),
+      measure_(measure),
+      threshold_(threshold),
+      orient_(problem.xyz.data(), problem.size()),
+      side_rows_(problem.size()) {}
 
 Box CavityGeometry::box_of(const Index* v, int count) const {
   Box b;
@@ -182,19 +186,15 @@ const std::int8_t* CavityGeometry::sides(Index a, Index b, Index c) {
   }
   const std::uint64_t key = static_cast<std::uint64_t>(a) << 42 |
                             static_cast<std::uint64_t>(b) << 21 | static_cast<std::uint64_t>(c);
-  auto it = sides_.find(key);
-  if (it == sides_.end()) {
-    // One filtered orient3d per point; the triangle's own vertices are 0
-    // without arithmetic (an exact zero would cost the exact fallback).
-    std::vector<std::int8_t> s(static_cast<std::size_t>(problem_.size()));
-    const double *pa = point(a), *pb = point(b), *pc = point(c);
-    for (Index p = 0; p < problem_.size(); ++p)
-      s[p] = p == a || p == b || p == c
-                 ? 0
-                 : static_cast<std::int8_t>(orient3d(pa, pb, pc, point(p)));
-    it = sides_.emplace(key, std::move(s)).first;
-  }
-  return it->second.data();
+  if (std::int8_t* const* row = sides_.find(key)) return *row;
+  // Through the orientation memo: these signs serve the meet tests too, and
+  // the triangle's own vertices are 0 without arithmetic.
+  std::int8_t* row = side_rows_.allocate();
+  const OrientCache::Plane plane = orient_.plane(a, b, c);
+  for (Index p = 0; p < problem_.size(); ++p)
+    row[p] = static_cast<std::int8_t>(orient_.side(plane, p));
+  sides_.insert(key, row);
+  return row;
 }
 
 bool CavityGeometry::face_blocks_tet(const Index* tri, const std::int8_t* tri_sides,

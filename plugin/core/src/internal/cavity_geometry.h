@@ -92,7 +92,8 @@ class CavityGeometry {
   };
   // Library answers by (triangle, triangle) ids.
   std::unordered_map<PairKey, bool, PairHash> overlap_memo_;
-  std::unordered_map<std::uint64_t, std::vector<std::int8_t>> sides_;  // by oriented key
+  FlatKeyMap<std::int8_t*> sides_{8};  // by oriented key, rows in side_rows_
+  RowPool side_rows_;
   bool meets_open_tet(const Index* tri, const int* h, TetProbe& probe);
   void fetch_planes(TetProbe& probe);
   bool library_overlap(const Index* t, const Index* u);

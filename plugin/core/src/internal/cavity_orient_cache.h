@@ -66,6 +66,31 @@ class FlatKeyMap {
   std::size_t size_ = 0;
 };
 
+// Rows of one byte per cavity point, carved from large blocks: stable
+// addresses and one allocation per block instead of one per row.
+class RowPool {
+ public:
+  explicit RowPool(Index row_length) : n_(static_cast<std::size_t>(row_length)) {}
+  std::int8_t* allocate() {
+    if (blocks_.empty() || used_ + n_ > block_size_) {
+      block_size_ = std::max(kBlockSize, n_);
+      blocks_.emplace_back(new std::int8_t[block_size_]);
+      used_ = 0;
+    }
+    std::int8_t* row = blocks_.back().get() + used_;
+    used_ += n_, stored_ += n_;
+    return row;
+  }
+  std::size_t stored() const { return stored_; }
+  std::size_t row_length() const { return n_; }
+
+ private:
+  static constexpr std::size_t kBlockSize = std::size_t{1} << 16;
+  std::size_t n_;
+  std::vector<std::unique_ptr<std::int8_t[]>> blocks_;
+  std::size_t block_size_ = 0, used_ = 0, stored_ = 0;
+};
+
 // Signs are stored per plane: for the sorted triangle (a, b, c), a lazily
 // filled row of orient3d(a, b, c, d) over every cavity point d. A query costs
 // one table look-up of its plane (often the previous plane again) and one
@@ -110,7 +135,6 @@ class OrientCache {
   static constexpr std::int8_t kUnknown = 2;
   // Beyond this many stored signs, new planes are evaluated without memo.
   static constexpr std::size_t kMaxSigns = std::size_t{1} << 26;
-  static constexpr std::size_t kBlockSize = std::size_t{1} << 16;
 
   // The row of the sorted triangle a < b < c; stable while this object lives.
   std::int8_t* plane_row(Index a, Index b, Index c) {
@@ -122,15 +146,9 @@ class OrientCache {
     if (std::int8_t* const* found = rows_.find(key)) {
       row = *found;
     } else {
-      const std::size_t n = static_cast<std::size_t>(n_);
-      if (stored_ + n > kMaxSigns) return nullptr;
-      if (blocks_.empty() || used_ + n > block_size_) {
-        block_size_ = std::max(kBlockSize, n);
-        blocks_.emplace_back(new std::int8_t[block_size_]);
-        used_ = 0;
-      }
-      row = blocks_.back().get() + used_;
-      used_ += n, stored_ += n;
+      const std::size_t n = pool_.row_length();
+      if (pool_.stored() + n > kMaxSigns) return nullptr;
+      row = pool_.allocate();
       std::fill(row, row + n, kUnknown);
       row[a] = row[b] = row[c] = 0;  // exact zeros, known without arithmetic
       rows_.insert(key, row);
@@ -143,8 +161,7 @@ class OrientCache {
   const double* xyz_;
   Index n_;
   FlatKeyMap<std::int8_t*> rows_{8};
-  std::vector<std::unique_ptr<std::int8_t[]>> blocks_;
-  std::size_t block_size_ = 0, used_ = 0, stored_ = 0;
+  RowPool pool_{n_};
   std::uint64_t last_key_ = 0;
   std::int8_t* last_row_ = nullptr;
 };
