@@ -5,15 +5,6 @@
 
 namespace lastresort::internal {
 
-Box Box::of_points(const double* a, const double* b, const double* c) {
-  Box box;
-  for (int k = 0; k < 3; ++k) {
-    box.lo[k] = std::min({a[k], b[k], c[k]});
-    box.hi[k] = std::max({a[k], b[k], c[k]});
-  }
-  return box;
-}
-
 void Box::expand(const Box& other) {
   for (int k = 0; k < 3; ++k) {
     lo[k] = std::min(lo[k], other.lo[k]);

@@ -20,6 +20,17 @@ struct Box {
   void expand(const Box& other);
 };
 
+// Inline: the self-intersection search builds two boxes per neighbour pair.
+inline Box Box::of_points(const double* a, const double* b, const double* c) {
+  Box box;
+  for (int k = 0; k < 3; ++k) {
+    const double lo_ab = a[k] < b[k] ? a[k] : b[k], hi_ab = a[k] < b[k] ? b[k] : a[k];
+    box.lo[k] = c[k] < lo_ab ? c[k] : lo_ab;
+    box.hi[k] = c[k] > hi_ab ? c[k] : hi_ab;
+  }
+  return box;
+}
+
 inline bool boxes_overlap(const Box& a, const Box& b) {
   return a.lo[0] <= b.hi[0] && b.lo[0] <= a.hi[0] && a.lo[1] <= b.hi[1] && b.lo[1] <= a.hi[1] &&
          a.lo[2] <= b.hi[2] && b.lo[2] <= a.hi[2];
