@@ -93,6 +93,8 @@ bool Front::has_candidate_above(const FrontFace& f, double bound) const {
 Front::Block Front::tet_conflicts_with_face(TetProbe& probe, const FrontFace& h) {
   if (geometry_.face_blocks_tet(h.v.data(), h.side, h.box, probe)) return Block::by_face;
   const Tet& tet = probe.tet;
+  auto in_tet = [&](Index v) { return v == tet[0] || v == tet[1] || v == tet[2] || v == tet[3]; };
+  if (!in_tet(h.v[0]) || !in_tet(h.v[1]) || !in_tet(h.v[2])) return Block::none;
   // The three faces of the tet other than its base (outward orientation).
   for (int i = 0; i < 3; ++i) {
     const auto& lf = kTetFaces[i];

@@ -197,30 +197,15 @@ const std::int8_t* CavityGeometry::sides(Index a, Index b, Index c) {
   return row;
 }
 
-bool CavityGeometry::face_blocks_tet(const Index* tri, const std::int8_t* tri_sides,
-                                     const Box& tri_box, TetProbe& probe) {
+bool CavityGeometry::coplanar_face_overlaps(const Index* tri, const Box& tri_box,
+                                            const TetProbe& probe, int off_plane) {
   const Index* tet = probe.tet.data();
   auto in_tet = [&](Index v) { return v == tet[0] || v == tet[1] || v == tet[2] || v == tet[3]; };
   if (in_tet(tri[0]) && in_tet(tri[1]) && in_tet(tri[2]))
     return false;  // a face of the tet; the caller decides about its sides
-  int h[4];
-  int positive = 0, negative = 0, off_plane = -1;
-  for (int i = 0; i < 4; ++i) {
-    const int o = h[i] = tri_sides[tet[i]];
-    positive += o > 0, negative += o < 0;
-    if (o != 0) off_plane = off_plane == -1 ? i : 4;
-  }
-  if (positive == 0 || negative == 0) {
-    // The tet is on one closed side of the triangle's plane, so it cannot meet
-    // the open tet; but a new face of the tet (not the base, opposite local
-    // vertex 3) lying in that plane may overlap the triangle.
-    if (off_plane < 0 || off_plane >= 3) return false;
-    const auto& lf = kTetFaces[off_plane];
-    const Index face[3] = {tet[lf[0]], tet[lf[1]], tet[lf[2]]};
-    return !box_of(face, 3).disjoint(tri_box) && library_overlap(face, tri);
-  }
-  if (tri_box.disjoint(probe.box)) return false;
-  return meets_open_tet(tri, h, probe);
+  const auto& lf = kTetFaces[off_plane];
+  const Index face[3] = {tet[lf[0]], tet[lf[1]], tet[lf[2]]};
+  return !box_of(face, 3).disjoint(tri_box) && library_overlap(face, tri);
 }
 
 }  // namespace lastresort::internal

@@ -60,8 +60,27 @@ class CavityGeometry {
   // tet's three other faces overlaps the coplanar triangle without having the
   // same vertices. Exact; memoized where the library is called.
   // `tri_sides` is sides(tri): the test starts with the plane of the triangle.
+  // Inline: most calls end in the first sign test.
   bool face_blocks_tet(const Index* tri, const std::int8_t* tri_sides, const Box& tri_box,
-                       TetProbe& probe);
+                       TetProbe& probe) {
+    const Index* tet = probe.tet.data();
+    int h[4];
+    int positive = 0, negative = 0, off_plane = -1;
+    for (int i = 0; i < 4; ++i) {
+      const int o = h[i] = tri_sides[tet[i]];
+      positive += o > 0, negative += o < 0;
+      if (o != 0) off_plane = off_plane == -1 ? i : 4;
+    }
+    if (positive == 0 || negative == 0) {
+      // The tet is on one closed side of the triangle's plane, so it cannot
+      // meet the open tet; but a new face of the tet (not the base, opposite
+      // local vertex 3) lying in that plane may overlap the triangle.
+      if (off_plane < 0 || off_plane >= 3) return false;
+      return coplanar_face_overlaps(tri, tri_box, probe, off_plane);
+    }
+    if (tri_box.disjoint(probe.box)) return false;
+    return meets_open_tet(tri, h, probe);
+  }
 
   // orient3d(a, b, c, p) for every cavity point p, computed once per oriented
   // triangle; the pointer stays valid for the lifetime of this object.
@@ -96,6 +115,10 @@ class CavityGeometry {
   RowPool side_rows_;
   bool meets_open_tet(const Index* tri, const int* h, TetProbe& probe);
   void fetch_planes(TetProbe& probe);
+  // The tet face opposite local vertex off_plane (< 3) lies in tri's plane:
+  // whether it overlaps tri without being tri.
+  bool coplanar_face_overlaps(const Index* tri, const Box& tri_box, const TetProbe& probe,
+                              int off_plane);
   bool library_overlap(const Index* t, const Index* u);
 };
 
