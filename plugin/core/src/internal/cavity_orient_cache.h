@@ -138,6 +138,13 @@ class OrientCache {
 
   // The row of the sorted triangle a < b < c; stable while this object lives.
   std::int8_t* plane_row(Index a, Index b, Index c) {
+    if (!dense_.empty()) {
+      // Combinatorial index of the sorted triple: no hashing on small cavities.
+      const std::size_t ua = a, ub = b, uc = c;
+      std::int8_t*& row = dense_[uc * (uc - 1) * (uc - 2) / 6 + ub * (ub - 1) / 2 + ua];
+      if (row == nullptr) row = new_row(a, b, c);
+      return row;
+    }
     // a < b < c, so the key is never 0 (the empty-slot marker).
     const std::uint64_t key = static_cast<std::uint64_t>(a) << 42 |
                               static_cast<std::uint64_t>(b) << 21 | static_cast<std::uint64_t>(c);
@@ -146,22 +153,38 @@ class OrientCache {
     if (std::int8_t* const* found = rows_.find(key)) {
       row = *found;
     } else {
-      const std::size_t n = pool_.row_length();
-      if (pool_.stored() + n > kMaxSigns) return nullptr;
-      row = pool_.allocate();
-      std::fill(row, row + n, kUnknown);
-      row[a] = row[b] = row[c] = 0;  // exact zeros, known without arithmetic
+      row = new_row(a, b, c);
+      if (row == nullptr) return nullptr;
       rows_.insert(key, row);
     }
     last_key_ = key, last_row_ = row;
     return row;
   }
 
+  std::int8_t* new_row(Index a, Index b, Index c) {
+    const std::size_t n = pool_.row_length();
+    if (pool_.stored() + n > kMaxSigns) return nullptr;
+    std::int8_t* row = pool_.allocate();
+    std::fill(row, row + n, kUnknown);
+    row[a] = row[b] = row[c] = 0;  // exact zeros, known without arithmetic
+    return row;
+  }
+
+  static std::vector<std::int8_t*> dense_table(Index n) {
+    const std::size_t un = n > 0 ? static_cast<std::size_t>(n) : 0;
+    const std::size_t triples = un * (un - 1) * (un - 2) / 6;
+    return un >= 3 && triples <= kMaxDenseTriples ? std::vector<std::int8_t*>(triples, nullptr)
+                                                   : std::vector<std::int8_t*>();
+  }
+  // Cavities up to 74 points index their planes directly (C(74, 3) < 2^16).
+  static constexpr std::size_t kMaxDenseTriples = std::size_t{1} << 16;
+
   const double* p(Index i) const { return xyz_ + 3 * static_cast<std::size_t>(i); }
   const double* xyz_;
   Index n_;
   FlatKeyMap<std::int8_t*> rows_{8};
   RowPool pool_{n_};
+  std::vector<std::int8_t*> dense_ = dense_table(n_);  // by sorted triple, when small
   std::uint64_t last_key_ = 0;
   std::int8_t* last_row_ = nullptr;
 };
