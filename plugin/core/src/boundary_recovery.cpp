@@ -135,11 +135,14 @@ RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
 
   RecoveryResult result;
   result.path_used = options.path;
+  // One boundary topology serves the convexity test and the ghost pyramids.
+  internal::BoundaryTopology boundary;
+  if (options.path != RecoveryPath::carved) boundary = internal::boundary_topology(mesh);
   if (options.path == RecoveryPath::automatic)
     result.path_used =
-        internal::boundary_is_convex(mesh) ? RecoveryPath::hull : RecoveryPath::carved;
+        internal::boundary_is_convex(mesh, boundary) ? RecoveryPath::hull : RecoveryPath::carved;
   const Index first_ghost = static_cast<Index>(mesh.points.size());
-  if (result.path_used == RecoveryPath::hull) internal::add_hull_pyramids(mesh);
+  if (result.path_used == RecoveryPath::hull) internal::add_hull_pyramids(mesh, boundary);
   const Index first_steiner = static_cast<Index>(mesh.points.size());
 
   // Self-intersecting triangles are left out; each remembers its partners.

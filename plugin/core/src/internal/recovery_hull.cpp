@@ -10,16 +10,6 @@
 
 namespace lastresort::internal {
 
-namespace {
-
-struct BoundaryTopology {
-  std::vector<Tri> faces;            // outward
-  std::vector<FaceRef> refs;         // the tet face of each
-  // For each face and each of its edges k (f[k], f[k+1]), the face across, or -1.
-  std::vector<std::array<Index, 3>> across;
-  bool closed_two_manifold = true;
-};
-
 BoundaryTopology boundary_topology(const WorkMesh& mesh) {
   BoundaryTopology b;
   for (Index t = 0; t < static_cast<Index>(mesh.tets.size()); ++t) {
@@ -64,6 +54,8 @@ BoundaryTopology boundary_topology(const WorkMesh& mesh) {
   return b;
 }
 
+namespace {
+
 Index find_root(std::vector<Index>& parent, Index x) {
   while (parent[x] != x) x = parent[x] = parent[parent[x]];
   return x;
@@ -78,8 +70,7 @@ Index far_vertex(const Tri& f, const Tri& g) {
 
 }  // namespace
 
-bool boundary_is_convex(const WorkMesh& mesh) {
-  BoundaryTopology b = boundary_topology(mesh);
+bool boundary_is_convex(const WorkMesh& mesh, const BoundaryTopology& b) {
   if (b.faces.empty() || !b.closed_two_manifold) return false;
   std::vector<Index> parent(b.faces.size());
   std::iota(parent.begin(), parent.end(), 0);
@@ -100,8 +91,7 @@ bool boundary_is_convex(const WorkMesh& mesh) {
   return true;
 }
 
-Index add_hull_pyramids(WorkMesh& mesh) {
-  BoundaryTopology b = boundary_topology(mesh);
+Index add_hull_pyramids(WorkMesh& mesh, const BoundaryTopology& b) {
   const Index n = static_cast<Index>(b.faces.size());
   std::vector<Index> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
