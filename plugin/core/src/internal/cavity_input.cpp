@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "lastresort/errors.h"
 
@@ -49,14 +50,19 @@ Tri sorted(Tri t) {
 
 // Same vertex set twice, within one list or across shell and constraints.
 void check_duplicates(const std::vector<Tri>& shell, const std::vector<Tri>& constraints) {
-  std::map<Tri, Index> seen;  // sorted triangle → index in shell ++ constraints
-  std::vector<std::vector<Index>> bad;
+  // Sorted (vertex set, index) pairs, not a map: no allocation per triangle.
+  std::vector<std::pair<Tri, Index>> keyed;
   const Index ns = static_cast<Index>(shell.size());
-  for (Index f = 0; f < ns + static_cast<Index>(constraints.size()); ++f) {
-    const Tri& t = f < ns ? shell[f] : constraints[f - ns];
-    auto [it, fresh] = seen.emplace(sorted(t), f);
-    if (!fresh) bad.push_back({it->second, f});
+  keyed.reserve(shell.size() + constraints.size());
+  for (Index f = 0; f < ns + static_cast<Index>(constraints.size()); ++f)
+    keyed.emplace_back(sorted(f < ns ? shell[f] : constraints[f - ns]), f);
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::vector<Index>> bad;  // (first occurrence, later one), by the later one
+  for (std::size_t i = 1, first = 0; i < keyed.size(); ++i) {
+    if (keyed[i].first != keyed[first].first) first = i;
+    else bad.push_back({keyed[first].second, keyed[i].second});
   }
+  std::sort(bad.begin(), bad.end(), [](const auto& x, const auto& y) { return x[1] < y[1]; });
   if (!bad.empty())
     throw Error(ErrorCode::invalid_argument,
                 "fill_cavity: " + std::to_string(bad.size()) +
@@ -69,13 +75,20 @@ void check_duplicates(const std::vector<Tri>& shell, const std::vector<Tri>& con
 // Closed and edge-manifold with consistent orientation: every directed edge
 // occurs exactly once and its reverse exactly once.
 void check_closed_manifold(const std::vector<Tri>& shell) {
-  std::map<Edge, int> directed;
+  std::vector<Edge> directed;  // sorted, not a map: no allocation per edge
+  directed.reserve(3 * shell.size());
   for (const Tri& t : shell)
-    for (int i = 0; i < 3; ++i) ++directed[{t[i], t[(i + 1) % 3]}];
+    for (int i = 0; i < 3; ++i) directed.push_back({t[i], t[(i + 1) % 3]});
+  std::sort(directed.begin(), directed.end());
   std::vector<std::vector<Index>> border, overused;
-  for (const auto& [e, count] : directed) {
-    if (count > 1) overused.push_back({e[0], e[1]});
-    if (!directed.count({e[1], e[0]})) border.push_back({e[0], e[1]});
+  for (std::size_t i = 0; i < directed.size();) {
+    const Edge e = directed[i];
+    std::size_t j = i + 1;
+    while (j < directed.size() && directed[j] == e) ++j;
+    if (j - i > 1) overused.push_back({e[0], e[1]});
+    if (!std::binary_search(directed.begin(), directed.end(), Edge{e[1], e[0]}))
+      border.push_back({e[0], e[1]});
+    i = j;
   }
   if (!border.empty())
     throw Error(ErrorCode::invalid_argument,
