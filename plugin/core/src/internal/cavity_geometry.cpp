@@ -39,7 +39,10 @@ CavityGeometry::CavityGeometry(const CavityProblem& problem, QualityMeasure meas
       measure_(measure),
       threshold_(threshold),
       orient_(problem.xyz.data(), problem.size()),
-      side_rows_(problem.size()) {}
+      side_rows_(problem.size()) {
+  for (Index i = 0; i < problem.size(); ++i) by_x_.push_back({point(i)[0], i});
+  std::sort(by_x_.begin(), by_x_.end());
+}
 
 Box CavityGeometry::box_of(const Index* v, int count) const {
   Box b;
@@ -59,12 +62,14 @@ bool CavityGeometry::empty_of_other_points(const Tet& t) {
   const Box b = box_of(t.data(), 4);
   OrientCache::Plane planes[4];
   bool planes_ready = false;
-  for (Index i = 0; i < problem_.size(); ++i) {
+  // Only the points whose x lies in the box's x range.
+  const auto first = std::lower_bound(by_x_.begin(), by_x_.end(),
+                                      std::pair<double, Index>{b.lo[0], Index{-1}});
+  for (auto it = first; it != by_x_.end() && it->first <= b.hi[0]; ++it) {
+    const Index i = it->second;
     if (i == t[0] || i == t[1] || i == t[2] || i == t[3]) continue;
     const double* p = point(i);
-    if (p[0] < b.lo[0] || p[0] > b.hi[0] || p[1] < b.lo[1] || p[1] > b.hi[1] || p[2] < b.lo[2] ||
-        p[2] > b.hi[2])
-      continue;
+    if (p[1] < b.lo[1] || p[1] > b.hi[1] || p[2] < b.lo[2] || p[2] > b.hi[2]) continue;
     if (!planes_ready) {
       for (int f = 0; f < 4; ++f) {
         const auto& lf = kTetFaces[f];

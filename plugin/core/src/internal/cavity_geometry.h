@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "internal/cavity_input.h"
@@ -111,6 +112,7 @@ class CavityGeometry {
   };
   // Library answers by (triangle, triangle) ids.
   std::unordered_map<PairKey, bool, PairHash> overlap_memo_;
+  std::vector<std::pair<double, Index>> by_x_;  // (x, id) of every point, ascending
   FlatKeyMap<std::int8_t*> sides_{8};  // by oriented key, rows in side_rows_
   RowPool side_rows_;
   bool meets_open_tet(const Index* tri, const int* h, TetProbe& probe);
