@@ -35,7 +35,14 @@ std::uint64_t tet_key(const Tet& sorted_ids) {
 
 CavityGeometry::CavityGeometry(const CavityProblem& problem, QualityMeasure measure,
                                double threshold)
-    : problem_(problem), measure_(measure), threshold_(threshold), orient_(problem.xyz.data(), problem.size()) {}
+    : problem_(problem),
+      measure_(measure),
+      threshold_(threshold),
+      orient_(problem.xyz.data(), problem.size()),
+      side_rows_(problem.size()) {
+  for (Index i = 0; i < problem.size(); ++i) by_x_.push_back({point(i)[0], i});
+  std::sort(by_x_.begin(), by_x_.end());
+}
 
 Box CavityGeometry::box_of(const Index* v, int count) const {
   Box b;
@@ -55,12 +62,14 @@ bool CavityGeometry::empty_of_other_points(const Tet& t) {
   const Box b = box_of(t.data(), 4);
   OrientCache::Plane planes[4];
   bool planes_ready = false;
-  for (Index i = 0; i < problem_.size(); ++i) {
+  // Only the points whose x lies in the box's x range.
+  const auto first = std::lower_bound(by_x_.begin(), by_x_.end(),
+                                      std::pair<double, Index>{b.lo[0], Index{-1}});
+  for (auto it = first; it != by_x_.end() && it->first <= b.hi[0]; ++it) {
+    const Index i = it->second;
     if (i == t[0] || i == t[1] || i == t[2] || i == t[3]) continue;
     const double* p = point(i);
-    if (p[0] < b.lo[0] || p[0] > b.hi[0] || p[1] < b.lo[1] || p[1] > b.hi[1] || p[2] < b.lo[2] ||
-        p[2] > b.hi[2])
-      continue;
+    if (p[1] < b.lo[1] || p[1] > b.hi[1] || p[2] < b.lo[2] || p[2] > b.hi[2]) continue;
     if (!planes_ready) {
       for (int f = 0; f < 4; ++f) {
         const auto& lf = kTetFaces[f];
@@ -90,16 +99,18 @@ double CavityGeometry::usable_quality(Index a, Index b, Index c, Index d) {
   Tet s{a, b, c, d};
   const int parity = sort_with_parity(s);
   const std::uint64_t key = tet_key(s);
-  auto it = tets_.find(key);
-  if (it == tets_.end()) it = tets_.emplace(key, compute(s)).first;
-  return it->second.sorted_sign * parity > 0 ? it->second.quality : kUnusable;
+  // Sorted distinct ids: the key is never 0 (the empty-slot marker).
+  const TetInfo* found = tets_.find(key);
+  const TetInfo info = found ? *found : compute(s);
+  if (!found) tets_.insert(key, info);
+  return info.sorted_sign * parity > 0 ? info.quality : kUnusable;
 }
 
 Tet CavityGeometry::canonical_order(Index a, Index b, Index c, Index d) const {
   Tet s{a, b, c, d};
   sort_with_parity(s);
-  const auto it = tets_.find(tet_key(s));
-  if (it != tets_.end() && it->second.sorted_sign < 0) std::swap(s[0], s[1]);
+  const TetInfo* info = tets_.find(tet_key(s));
+  if (info != nullptr && info->sorted_sign < 0) std::swap(s[0], s[1]);
   return s;
 }
 
@@ -119,7 +130,7 @@ static std::uint64_t sorted_key(const Index* v, int count) {
 // so the triangle is not degenerate. `h[i]` is orient3d(tri, tet[i]).
 void CavityGeometry::fetch_planes(TetProbe& probe) {
   if (probe.planes_ready) return;
-  for (int f = 0; f < 4; ++f) {
+  for (int f = 0; f < 3; ++f) {
     const auto& lf = kTetFaces[f];
     probe.planes[f] = orient_.plane(probe.tet[lf[0]], probe.tet[lf[1]], probe.tet[lf[2]]);
   }
@@ -127,7 +138,10 @@ void CavityGeometry::fetch_planes(TetProbe& probe) {
 }
 
 bool CavityGeometry::meets_open_tet(const Index* tri, const int* h, TetProbe& probe) {
-  // Separated by the plane of a tet face: the triangle on its closed outer side.
+  // Separated by the plane of a tet face: the triangle on its closed outer
+  // side. The base first: its signs are at hand (the tet is on its positive side).
+  const std::int8_t* base = probe.base_side;
+  if (base[tri[0]] <= 0 && base[tri[1]] <= 0 && base[tri[2]] <= 0) return false;
   fetch_planes(probe);
   for (const OrientCache::Plane& pl : probe.planes)
     if (orient_.side(pl, tri[0]) >= 0 && orient_.side(pl, tri[1]) >= 0 &&
@@ -177,45 +191,26 @@ const std::int8_t* CavityGeometry::sides(Index a, Index b, Index c) {
   }
   const std::uint64_t key = static_cast<std::uint64_t>(a) << 42 |
                             static_cast<std::uint64_t>(b) << 21 | static_cast<std::uint64_t>(c);
-  auto it = sides_.find(key);
-  if (it == sides_.end()) {
-    // One filtered orient3d per point; the triangle's own vertices are 0
-    // without arithmetic (an exact zero would cost the exact fallback).
-    std::vector<std::int8_t> s(static_cast<std::size_t>(problem_.size()));
-    const double *pa = point(a), *pb = point(b), *pc = point(c);
-    for (Index p = 0; p < problem_.size(); ++p)
-      s[p] = p == a || p == b || p == c
-                 ? 0
-                 : static_cast<std::int8_t>(orient3d(pa, pb, pc, point(p)));
-    it = sides_.emplace(key, std::move(s)).first;
-  }
-  return it->second.data();
+  if (std::int8_t* const* row = sides_.find(key)) return *row;
+  // Through the orientation memo: these signs serve the meet tests too, and
+  // the triangle's own vertices are 0 without arithmetic.
+  std::int8_t* row = side_rows_.allocate();
+  const OrientCache::Plane plane = orient_.plane(a, b, c);
+  for (Index p = 0; p < problem_.size(); ++p)
+    row[p] = static_cast<std::int8_t>(orient_.side(plane, p));
+  sides_.insert(key, row);
+  return row;
 }
 
-bool CavityGeometry::face_blocks_tet(const Index* tri, const std::int8_t* tri_sides,
-                                     const Box& tri_box, TetProbe& probe) {
+bool CavityGeometry::coplanar_face_overlaps(const Index* tri, const Box& tri_box,
+                                            const TetProbe& probe, int off_plane) {
   const Index* tet = probe.tet.data();
   auto in_tet = [&](Index v) { return v == tet[0] || v == tet[1] || v == tet[2] || v == tet[3]; };
   if (in_tet(tri[0]) && in_tet(tri[1]) && in_tet(tri[2]))
     return false;  // a face of the tet; the caller decides about its sides
-  int h[4];
-  int positive = 0, negative = 0, off_plane = -1;
-  for (int i = 0; i < 4; ++i) {
-    const int o = h[i] = tri_sides[tet[i]];
-    positive += o > 0, negative += o < 0;
-    if (o != 0) off_plane = off_plane == -1 ? i : 4;
-  }
-  if (positive == 0 || negative == 0) {
-    // The tet is on one closed side of the triangle's plane, so it cannot meet
-    // the open tet; but a new face of the tet (not the base, opposite local
-    // vertex 3) lying in that plane may overlap the triangle.
-    if (off_plane < 0 || off_plane >= 3) return false;
-    const auto& lf = kTetFaces[off_plane];
-    const Index face[3] = {tet[lf[0]], tet[lf[1]], tet[lf[2]]};
-    return !box_of(face, 3).disjoint(tri_box) && library_overlap(face, tri);
-  }
-  if (tri_box.disjoint(probe.box)) return false;
-  return meets_open_tet(tri, h, probe);
+  const auto& lf = kTetFaces[off_plane];
+  const Index face[3] = {tet[lf[0]], tet[lf[1]], tet[lf[2]]};
+  return !box_of(face, 3).disjoint(tri_box) && library_overlap(face, tri);
 }
 
 }  // namespace lastresort::internal

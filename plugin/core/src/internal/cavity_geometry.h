@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "internal/cavity_input.h"
@@ -28,11 +29,12 @@ struct Box {
 // A positively oriented tet being tested against many faces: its box, and the
 // planes of its outward faces, fetched from the orientation memo on first use.
 struct TetProbe {
-  TetProbe(const Tet& t, const Box& b) : tet(t), box(b) {}
+  TetProbe(const Tet& t, const Box& b, const std::int8_t* base) : tet(t), box(b), base_side(base) {}
   Tet tet;  // base face first, apex last
   Box box;
+  const std::int8_t* base_side;  // orient3d(tet[0], tet[1], tet[2], p) for every point p
   bool planes_ready = false;
-  OrientCache::Plane planes[4] = {};  // of kTetFaces, outward
+  OrientCache::Plane planes[3] = {};  // of kTetFaces[0..2], outward (the base is base_side)
 };
 
 inline constexpr double kUnusable = -std::numeric_limits<double>::infinity();
@@ -59,8 +61,27 @@ class CavityGeometry {
   // tet's three other faces overlaps the coplanar triangle without having the
   // same vertices. Exact; memoized where the library is called.
   // `tri_sides` is sides(tri): the test starts with the plane of the triangle.
+  // Inline: most calls end in the first sign test.
   bool face_blocks_tet(const Index* tri, const std::int8_t* tri_sides, const Box& tri_box,
-                       TetProbe& probe);
+                       TetProbe& probe) {
+    const Index* tet = probe.tet.data();
+    int h[4];
+    int positive = 0, negative = 0, off_plane = -1;
+    for (int i = 0; i < 4; ++i) {
+      const int o = h[i] = tri_sides[tet[i]];
+      positive += o > 0, negative += o < 0;
+      if (o != 0) off_plane = off_plane == -1 ? i : 4;
+    }
+    if (positive == 0 || negative == 0) {
+      // The tet is on one closed side of the triangle's plane, so it cannot
+      // meet the open tet; but a new face of the tet (not the base, opposite
+      // local vertex 3) lying in that plane may overlap the triangle.
+      if (off_plane < 0 || off_plane >= 3) return false;
+      return coplanar_face_overlaps(tri, tri_box, probe, off_plane);
+    }
+    if (tri_box.disjoint(probe.box)) return false;
+    return meets_open_tet(tri, h, probe);
+  }
 
   // orient3d(a, b, c, p) for every cavity point p, computed once per oriented
   // triangle; the pointer stays valid for the lifetime of this object.
@@ -80,7 +101,7 @@ class CavityGeometry {
   const CavityProblem& problem_;
   QualityMeasure measure_;
   double threshold_;
-  std::unordered_map<std::uint64_t, TetInfo> tets_;
+  FlatKeyMap<TetInfo> tets_{8};  // by sorted ids; grows (small cavities stay cheap)
   OrientCache orient_;
   struct PairKey {
     std::uint64_t a, b;
@@ -91,9 +112,15 @@ class CavityGeometry {
   };
   // Library answers by (triangle, triangle) ids.
   std::unordered_map<PairKey, bool, PairHash> overlap_memo_;
-  std::unordered_map<std::uint64_t, std::vector<std::int8_t>> sides_;  // by oriented key
+  std::vector<std::pair<double, Index>> by_x_;  // (x, id) of every point, ascending
+  FlatKeyMap<std::int8_t*> sides_{8};  // by oriented key, rows in side_rows_
+  RowPool side_rows_;
   bool meets_open_tet(const Index* tri, const int* h, TetProbe& probe);
   void fetch_planes(TetProbe& probe);
+  // The tet face opposite local vertex off_plane (< 3) lies in tri's plane:
+  // whether it overlaps tri without being tri.
+  bool coplanar_face_overlaps(const Index* tri, const Box& tri_box, const TetProbe& probe,
+                              int off_plane);
   bool library_overlap(const Index* t, const Index* u);
 };
 
