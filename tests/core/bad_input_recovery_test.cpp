@@ -214,6 +214,10 @@ TEST(BadInputCavity, BudgetEndsTheSearch) {
 // constraint. The 17 tets below fill it (exactly valid, every free point used),
 // yet fill_cavity answers `infeasible` after 0 nodes (also with free points
 // {5, 11, 12}; any other subset of them, or no constraint, is filled).
+// Likely cause: choose_face (cavity_search.cpp) prunes a state when an unused
+// free point is a candidate apex of no active face; at the root no front face
+// has free point 5 as a valid apex (every such tet holds point 4, 1.7e-6
+// away), yet 5 becomes reachable through faces created later.
 // DISABLED until the cavity search is fixed (see the robustness report).
 TEST(BadInputCavity, DISABLED_NoInfeasibleClaimWhenAFillExists) {
   const std::vector<Point> p = {{0x1.560822ad08eeap+20, 0x1.8p+1, 0x1.0000000000008p+0},
