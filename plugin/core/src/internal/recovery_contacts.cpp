@@ -56,6 +56,24 @@ bool triangle_meets_open_tet_ids(const WorkMesh& mesh, const Tri& tri, const Tet
     }
     if (all_outside) return false;
   }
+  // A triangle vertex x off the tet, seen from a shared vertex v strictly inside
+  // the three face planes through v: points of the segment vx near v are inside
+  // the open tet (strictly inside those planes, and near v, which is strictly
+  // inside the fourth), so the triangle meets it.
+  for (int iv = 0; iv < 4; ++iv) {
+    if (tet[iv] != tri[0] && tet[iv] != tri[1] && tet[iv] != tri[2]) continue;
+    for (Index x : tri) {
+      if (x == tet[0] || x == tet[1] || x == tet[2] || x == tet[3]) continue;
+      bool inside = true;
+      for (int i = 0; i < 4 && inside; ++i) {
+        if (i == iv) continue;
+        Tet w = tet;
+        w[i] = x;
+        inside = orientation * orient_ids(mesh, w[0], w[1], w[2], w[3]) > 0;
+      }
+      if (inside) return true;
+    }
+  }
   return triangle_meets_open_tet(mesh.point(tri[0]), mesh.point(tri[1]), mesh.point(tri[2]),
                                  mesh.point(tet[0]), mesh.point(tet[1]), mesh.point(tet[2]),
                                  mesh.point(tet[3]));
