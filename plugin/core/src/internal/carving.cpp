@@ -205,10 +205,12 @@ Cavity CavityBuilder::extract() const {
   edges.reserve(c.shell.size() * 3);
   for (const Tri& f : c.shell)
     for (int k = 0; k < 3; ++k) edges.push_back(sorted_edge(f[k], f[(k + 1) % 3]));
-  std::sort(edges.begin(), edges.end());
+  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
+    return x[0] != y[0] ? x[0] < y[0] : x[1] < y[1];
+  });
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    while (j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1]) ++j;
     if (j - i > 2) c.nonmanifold_edges.push_back(edges[i]);
     i = j;
   }
@@ -244,8 +246,13 @@ bool replace_cavity(WorkMesh& mesh, const Cavity& cavity, const std::vector<Tet>
     // The shell face as seen from outside: opposite orientation to the fill's face.
     slots.push_back({sorted_face(f), rotate_min_first({f[0], f[2], f[1]}), -1 - s, -1});
   }
+  // Element-wise comparisons (std::array's == goes through memcmp).
+  auto same = [](const Tri& x, const Tri& y) { return x[0] == y[0] && x[1] == y[1] && x[2] == y[2]; };
   std::sort(slots.begin(), slots.end(), [](const Slot& x, const Slot& y) {
-    return x.key != y.key ? x.key < y.key : x.owner < y.owner;
+    if (x.key[0] != y.key[0]) return x.key[0] < y.key[0];
+    if (x.key[1] != y.key[1]) return x.key[1] < y.key[1];
+    if (x.key[2] != y.key[2]) return x.key[2] < y.key[2];
+    return x.owner < y.owner;
   });
   // Every face key must appear exactly twice with opposite orientations, one of
   // the two being a shell face or both being fill faces.
@@ -255,8 +262,8 @@ bool replace_cavity(WorkMesh& mesh, const Cavity& cavity, const std::vector<Tet>
   for (std::size_t i = 0; i < slots.size(); i += 2) {
     const Slot& x = slots[i];
     const Slot& y = slots[i + 1];
-    if (x.key != y.key || (i + 2 < slots.size() && slots[i + 2].key == x.key)) return false;
-    if (x.oriented == y.oriented) return false;
+    if (!same(x.key, y.key) || (i + 2 < slots.size() && same(slots[i + 2].key, x.key))) return false;
+    if (same(x.oriented, y.oriented)) return false;
     if (x.owner < 0 && y.owner < 0) return false;
     // slots are sorted by owner, so a shell slot (negative) comes first.
     if (x.owner < 0)
