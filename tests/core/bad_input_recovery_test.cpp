@@ -212,10 +212,10 @@ TEST(BadInputCavity, BudgetEndsTheSearch) {
 // Found by tests/fuzz/fuzz_cavity: a triangular bipyramid (apexes 2, 9 over
 // 0, 1, 8) with four free points and the interior triangle (0,2,9) as a
 // constraint. The 17 tets below fill it (exactly valid, every free point used),
-// yet fill_cavity answers `infeasible` after 0 nodes (also with free points
-// {5, 11, 12}; any other subset of them, or no constraint, is filled).
-// DISABLED until the cavity search is fixed (see the robustness report).
-TEST(BadInputCavity, DISABLED_NoInfeasibleClaimWhenAFillExists) {
+// yet fill_cavity answered `infeasible` after 0 nodes (also with free points
+// {5, 11, 12}): an unsound pruning rule demanded that every unused free point
+// be an apex candidate of some current front face.
+TEST(BadInputCavity, NoInfeasibleClaimWhenAFillExists) {
   const std::vector<Point> p = {{0x1.560822ad08eeap+20, 0x1.8p+1, 0x1.0000000000008p+0},
                                 {-0x1.ffffffffffffcp+1, -0x1.8p+1, 0x1p+0},
                                 {-0x1p+0, -0x1.8p+1, 0x1p+1},
@@ -241,7 +241,9 @@ TEST(BadInputCavity, DISABLED_NoInfeasibleClaimWhenAFillExists) {
   theta.push_back(constraint[0]);
   ASSERT_TRUE(validate(view(p), fill, theta).valid());
   const CavityResult r = fill_cavity(view(p), shell, constraint, {4, 5, 11, 12});
-  EXPECT_NE(r.status, CavityStatus::infeasible) << r.nodes << " nodes";
+  ASSERT_TRUE(r.status == CavityStatus::optimal || r.status == CavityStatus::feasible)
+      << to_string(r.status) << " after " << r.nodes << " nodes";
+  EXPECT_TRUE(validate(view(p), r.tets, theta).valid());
 }
 
 // ============================================================ recover_boundary

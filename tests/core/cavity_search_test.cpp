@@ -37,6 +37,30 @@ TEST(CavitySearch, CubeIsFilledOptimally) {
   EXPECT_LE(r.tets.size(), 6u);
 }
 
+TEST(CavitySearch, FreePointShieldedFromEveryShellFaceIsStillReached) {
+  // Centre point 4 of a tet, with a free point 5+i between it and the centre
+  // of shell face i: every tet on a shell face with apex 4 contains a shielding
+  // point, so 4 is no apex of any first-layer tet. Yet a fill exists (the
+  // points are in convex position inside the hull: Delaunay fills it); only
+  // faces made later reach 4. Regression: the search used to answer
+  // `infeasible` after 0 nodes here.
+  Cavity c;
+  c.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.25, 0.25, 0.25}};
+  c.shell = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  for (const Tri& f : c.shell) {
+    Point p;
+    for (int k = 0; k < 3; ++k) {
+      const double face_centre = (c.points[f[0]][k] + c.points[f[1]][k] + c.points[f[2]][k]) / 3;
+      p[k] = 0.5 * (0.25 + face_centre);
+    }
+    c.points.push_back(p);
+  }
+  c.free_points = {4, 5, 6, 7, 8};
+  const CavityResult r = fill(c);
+  EXPECT_EQ(r.status, CavityStatus::optimal) << r.nodes << " nodes";
+  expect_valid_fill(c, r);
+}
+
 TEST(CavitySearch, CubeWithCentreUsesTheFreePoint) {
   Cavity c = cavity_test::unit_cube();
   c.free_points = {8};

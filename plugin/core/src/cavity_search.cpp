@@ -76,7 +76,6 @@ class Search {
         geometry_(problem, options.measure, options.threshold),
         front_(problem, geometry_),
         dead_states_(kDeadStateCapacity),
-        apex_stamp_(problem.size(), 0),
         bound_(options.threshold),
         start_time_(std::chrono::steady_clock::now()) {}
 
@@ -114,9 +113,10 @@ class Search {
   }
 
   // The face to expand, or -1 when the node is void: some face has no valid
-  // candidate, or some free point cannot be reached by any candidate.
-  int choose_face(int depth, LevelSet& conflict) {
-    ++stamp_;
+  // candidate. (A free point that no current front face can take as an apex
+  // proves nothing: a face made by later tets may reach it, e.g. once a
+  // nearer free point shielding it is used. Pruning on that was unsound.)
+  int choose_face(LevelSet& conflict) {
     int best = -1, best_count = 0;
     double best_top = 0;  // the chosen face's best candidate quality
     std::uint64_t best_key = 0;
@@ -129,7 +129,6 @@ class Search {
         if (c.quality <= bound_) break;
         if (!c.alive) continue;
         if (count++ == 0) top = c.quality;
-        apex_stamp_[c.apex] = stamp_;
       }
       if (count == 0) {
         add_reasons(f, conflict);
@@ -144,11 +143,6 @@ class Search {
               : best < 0;
       if (better) best = s, best_count = count, best_top = top, best_key = f.key;
     }
-    for (Index v : problem_.free_points)
-      if (front_.uses(v) == 0 && apex_stamp_[v] != stamp_) {
-        conflict.add_all_up_to(depth);
-        return -1;
-      }
     return best;
   }
 
@@ -194,11 +188,18 @@ class Search {
     conflict_set(depth + 1);  // sized now: references below are not moved by a resize
     conflict_set(depth).clear();
     if (front_.active_count() == 0) {
+      // Empty tets covering the cavity use every interior point; checked
+      // anyway, as the contract promises it.
+      for (Index v : problem_.free_points)
+        if (front_.uses(v) == 0) {
+          conflict_set(depth).add_all_up_to(depth);
+          return Outcome::exhausted;
+        }
       record_fill();
       conflict_set(depth).add_all_up_to(depth);
       return options_.optimize && !proven_ ? Outcome::exhausted : Outcome::stopped;
     }
-    const int slot = choose_face(depth, conflict_set(depth));
+    const int slot = choose_face(conflict_set(depth));
     if (slot < 0) return Outcome::exhausted;
     {
       const FrontFace& f = front_.face(slot);
@@ -268,9 +269,7 @@ class Search {
   internal::CavityGeometry geometry_;
   internal::Front front_;
   internal::DeadStates dead_states_;
-  std::vector<std::uint32_t> apex_stamp_;
   std::vector<LevelSet> conflicts_;  // by depth
-  std::uint32_t stamp_ = 0;
   double bound_;
   double root_upper_bound_ = std::numeric_limits<double>::infinity();
   bool proven_ = false;  // the incumbent reached the root upper bound
