@@ -213,8 +213,10 @@ TEST(BadInputCavity, BudgetEndsTheSearch) {
 // 0, 1, 8) with four free points and the interior triangle (0,2,9) as a
 // constraint. The 17 tets below fill it (exactly valid, every free point used),
 // yet fill_cavity answered `infeasible` after 0 nodes (also with free points
-// {5, 11, 12}): an unsound pruning rule demanded that every unused free point
-// be an apex candidate of some current front face.
+// {5, 11, 12}): choose_face pruned a state when an unused free point was a
+// candidate apex of no active face. At the root no front face has free point 5
+// as a valid apex (every such tet holds point 4, 1.7e-6 away), yet 5 becomes
+// reachable through faces created later: the rule was unsound and is gone.
 TEST(BadInputCavity, NoInfeasibleClaimWhenAFillExists) {
   const std::vector<Point> p = {{0x1.560822ad08eeap+20, 0x1.8p+1, 0x1.0000000000008p+0},
                                 {-0x1.ffffffffffffcp+1, -0x1.8p+1, 0x1p+0},
