@@ -161,13 +161,29 @@ RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
       static_cast<Index>(std::count(present.begin(), present.end(), 0));
 
   // Algorithm 2's queue: a face that fails waits at the back; stop when a whole
-  // pass recovers nothing or a run budget ends.
+  // pass at the full per-cavity budget recovers nothing or a run budget ends.
   internal::RecoveryBudget budget;
   budget.total_nodes = options.total_node_budget;
   budget.seconds = options.time_budget_seconds;
   internal::FaceRecoverer recoverer(mesh, surface, faces, present, excluded, options, budget);
   recoverer.enable_open_cavities(result.path_used == RecoveryPath::carved);
   std::vector<internal::FaceOutcome> outcome(F, internal::FaceOutcome::budget);
+  // Cheap searches first: most cavities fill within a few hundred nodes, and a
+  // hard one must not spend the whole per-cavity budget before its cavity can
+  // grow (on a 20k-triangle surface that was 90% of the run). A pass that
+  // recovers nothing raises the budget tenfold, up to cavity_node_budget.
+  const std::int64_t full_budget = options.cavity_node_budget;
+  constexpr std::int64_t kFirstPassNodes = 2000;
+  std::int64_t pass_budget =
+      full_budget > 0 ? std::min(kFirstPassNodes, full_budget) : kFirstPassNodes;
+  auto raise_budget = [&]() {
+    if (pass_budget <= 0 || pass_budget == full_budget) return false;  // already the full budget
+    const std::int64_t next = pass_budget * 10;
+    pass_budget = full_budget > 0 ? std::min(next, full_budget) : (next > 200 * kFirstPassNodes ? 0 : next);
+    recoverer.set_cavity_node_budget(pass_budget);
+    return true;
+  };
+  recoverer.set_cavity_node_budget(pass_budget);
   std::vector<Index> queue;
   for (Index f = 0; f < F; ++f)
     if (!present[f] && !excluded[f]) queue.push_back(f);
@@ -190,7 +206,7 @@ RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
       else
         waiting.push_back(f);
     }
-    if (!progress) break;
+    if (!progress && !raise_budget()) break;
     // The next pass takes every face still missing (in index order), including
     // any that a later cavity might have taken away again.
     queue.clear();

@@ -25,9 +25,11 @@ struct RecoveryOptions {
   // Cavity fills use only tets with quality above this (volume ratio by default).
   double threshold = 0.0;
   QualityMeasure measure = QualityMeasure::volume_ratio;
-  // Per-cavity search budget (nodes). After a failed fill the cavity grows
-  // (see max_growth); when the largest fails, the face waits at the back of the
-  // queue, and passes repeat until one recovers nothing.
+  // Per-cavity search budget (nodes; <= 0: unlimited). After a failed fill the
+  // cavity grows (see max_growth); when the largest fails, the face waits at the
+  // back of the queue. The first pass gives each search at most 2,000 nodes; a
+  // pass that recovers nothing raises that tenfold up to this budget, and the
+  // run stops when a pass at this budget recovers nothing.
   std::int64_t cavity_node_budget = 100000;
   // Growth: the first cavity is the tets the missing triangle passes through
   // (closed under the shell faces it crosses), the next adds one layer of face

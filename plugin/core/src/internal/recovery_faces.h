@@ -39,6 +39,8 @@ class FaceRecoverer {
   // Carved path: a triangle on the mesh boundary is recovered by an open cavity
   // capped with Θ triangles and stitch faces (recovery_open.cpp).
   void enable_open_cavities(bool on) { open_cavities_ = on; }
+  // Nodes each cavity search may use (<= 0: unlimited); the run raises it pass by pass.
+  void set_cavity_node_budget(std::int64_t nodes) { options_.cavity_node_budget = nodes; }
 
  private:
   // Adds the tets across shell faces that the triangle crosses until it lies in
