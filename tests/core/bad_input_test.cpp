@@ -305,7 +305,7 @@ TEST(BadInputScale, ValidateAndCheckSurfaceAtHugeAndTinyScale) {
 // flat and orient_tets_positive throws invalid_mesh at 2^-1070 (subnormal);
 // tet_quality is NaN at 2^±400. Expected: right answers, or a specific Error
 // naming the vertices. DISABLED until the owners decide (predicates/meshcore).
-TEST(BadInputScale, DISABLED_MeshChecksOutsidePredicateRangeAreRightOrRefused) {
+TEST(BadInputScale, MeshChecksOutsidePredicateRangeAreRightOrRefused) {
   const std::vector<Tet> tets = cube5_tets();
   std::vector<Tri> crossing = cube_surface();
   crossing.push_back({0, 3, 5});  // through the cube: crosses 6 cube triangles
@@ -364,7 +364,7 @@ TEST(BadInputScale, QualityIsScaleInvariant) {
 // "optimal" fill worse than another, "infeasible" for a one-tet shell).
 // Expected: the same value (to rounding) for every even permutation, within
 // [0, 1]. DISABLED until quality.cpp computes from well-conditioned differences.
-TEST(BadInputScale, DISABLED_QualityOfANeedleIsOrderIndependentAndAtMostOne) {
+TEST(BadInputScale, QualityOfANeedleIsOrderIndependentAndAtMostOne) {
   const double h = 0x1.7e43c8800759cp+99;
   const std::vector<Point> p = {{h, h, h}, {0x1.0000000000001p+0, -4, 0}, {-0x1.f6p+1, 4, -4},
                                 {0x1.8p+1, 0x1.0000000000008p+0, -1}};

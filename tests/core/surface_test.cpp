@@ -1,5 +1,6 @@
 #include "lastresort/surface.h"
 
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -139,7 +140,7 @@ TEST(Surface, DegenerateTriangles) {
   EXPECT_EQ(r.degenerate_triangles, (std::vector<Index>{12, 13, 14}));
   // A triangle that is only nearly flat is not degenerate.
   Mesh thin;
-  thin.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{0.5, 1e-300, 0}}};
+  thin.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{0.5, std::ldexp(1.0, -190), 0}}};
   thin.surface = {{0, 1, 2}};
   EXPECT_TRUE(check(thin).degenerate_triangles.empty());
 }

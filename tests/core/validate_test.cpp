@@ -76,8 +76,19 @@ TEST(Validate, FlatTet) {
   EXPECT_TRUE(r.extra_boundary_faces.empty());
   EXPECT_TRUE(r.missing_surface_faces.empty());
   // A tet with a repeated vertex is flat too, and a tiny but positive one is fine.
-  std::vector<Point> p = {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1e-300}}};
+  std::vector<Point> p = {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, std::ldexp(1.0, -190)}}};
   EXPECT_TRUE(validate(view(p), {{0, 1, 2, 3}}, {}).valid());
+  // Magnitudes spanning more than 2^200 cannot all be in the predicates' exact
+  // range at once: refused, naming the extreme points, rather than guessed.
+  std::vector<Point> wide = p;
+  wide[3][2] = 1e-300;
+  try {
+    validate(view(wide), {{0, 1, 2, 3}}, {});
+    ADD_FAILURE() << "a 2^1000 span was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::invalid_argument);
+    EXPECT_EQ(e.elements(), (std::vector<std::vector<Index>>{{3}, {1}}));
+  }
   EXPECT_EQ(validate(view(p), {{0, 1, 2, 3}, {0, 1, 1, 2}}, {}).non_positive_tets, (std::vector<Index>{1}));
 }
 

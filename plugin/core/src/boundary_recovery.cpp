@@ -1,9 +1,12 @@
 // Boundary recovery (Algorithm 2 of the seed paper) over LAST RESORT cavities.
 #include "lastresort/boundary_recovery.h"
 
+#include <cmath>
+
 #include <algorithm>
 #include <map>
 
+#include "internal/exact_range.h"
 #include "internal/carving.h"
 #include "internal/recovery_faces.h"
 #include "internal/recovery_hull.h"
@@ -121,10 +124,14 @@ void check_vertices_used(const WorkMesh& mesh, const std::vector<Tri>& surface) 
 
 }  // namespace
 
-RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
+RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>& tets,
                                 const std::vector<Tri>& surface,
                                 const std::vector<Index>& materials,
                                 const RecoveryOptions& options) {
+  // Decisions are made on coordinates in the predicates' exact range; the output
+  // carries the caller's own coordinates (Steiner points scaled back exactly).
+  const internal::ExactRangePoints in_range(caller_points, "recover_boundary");
+  const PointsView points = in_range.view();
   check_tets(points, tets, materials);
   const auto intersecting = check_theta(points, surface);
   const Index F = static_cast<Index>(surface.size());
@@ -275,9 +282,12 @@ RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
   result.points.reserve(static_cast<std::size_t>(points.count) + mesh.points.size() -
                         first_steiner);
   for (Index i = 0; i < points.count; ++i)
-    result.points.push_back({points[i][0], points[i][1], points[i][2]});
-  for (Index i = first_steiner; i < static_cast<Index>(mesh.points.size()); ++i)
-    result.points.push_back(mesh.points[i]);
+    result.points.push_back({caller_points[i][0], caller_points[i][1], caller_points[i][2]});
+  for (Index i = first_steiner; i < static_cast<Index>(mesh.points.size()); ++i) {
+    const Point& s = mesh.points[i];
+    const int e = -in_range.exponent();
+    result.points.push_back({std::ldexp(s[0], e), std::ldexp(s[1], e), std::ldexp(s[2], e)});
+  }
   auto remap = [&](Index v) { return v >= first_steiner ? points.count + (v - first_steiner) : v; };
   for (std::size_t k = 0; k < live.size(); ++k) {
     Index r = regions.of_slot[slots[k]];

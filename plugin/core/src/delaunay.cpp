@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "internal/exact_range.h"
 #include "internal/delaunay_predicates.h"
 #include "internal/delaunay_triangulation.h"
 #include "internal/spatial_sort.h"
@@ -27,36 +28,6 @@ void check_finite(PointsView points) {
                         " point(s) with NaN or infinite coordinates, first: " +
                         std::to_string(bad.front().front());
   throw Error(ErrorCode::non_finite, message, ElementKind::vertex, std::move(bad));
-}
-
-// The exact predicates are exact for coordinates 0 or of magnitude in
-// [2^-100, 2^100] (predicates.h). Scaling every coordinate by the same power of
-// two is exact and keeps every predicate sign (orient3d scales by s^3, the
-// lifted insphere determinant by s^5), so inputs whose nonzero magnitudes span
-// at most 2^200 are brought into that range; wider spans are rejected, naming
-// the smallest and the largest point.
-int exactness_scale_exponent(PointsView points) {
-  double largest = 0, smallest = HUGE_VAL;
-  Index largest_at = 0, smallest_at = 0;
-  for (Index i = 0; i < points.count; ++i)
-    for (int k = 0; k < 3; ++k) {
-      const double a = std::fabs(points[i][k]);
-      if (a == 0) continue;
-      if (a > largest) largest = a, largest_at = i;
-      if (a < smallest) smallest = a, smallest_at = i;
-    }
-  const double lo = std::ldexp(1.0, -100), hi = std::ldexp(1.0, 100);
-  if (largest == 0 || (smallest >= lo && largest <= hi)) return 0;
-  int e = 0;
-  std::frexp(largest, &e);  // largest = m 2^e, m in [0.5, 1)
-  const int shift = 100 - e;  // largest * 2^shift < 2^100
-  if (std::ldexp(smallest, shift) < lo)
-    throw Error(ErrorCode::invalid_argument,
-                "delaunay: nonzero coordinate magnitudes span more than 2^200 (from point " +
-                    std::to_string(smallest_at) + " to point " + std::to_string(largest_at) +
-                    "), beyond the range of the exact predicates",
-                ElementKind::vertex, {{smallest_at}, {largest_at}});
-  return shift;
 }
 
 bool same_point(const double* a, const double* b) {
@@ -137,12 +108,8 @@ DelaunayResult delaunay(PointsView points, const DelaunayOptions& options) {
     throw Error(ErrorCode::invalid_argument,
                 "delaunay: at least 4 points are needed, got " + std::to_string(points.count));
   check_finite(points);
-  std::vector<double> scaled;
-  if (const int shift = exactness_scale_exponent(points); shift != 0) {
-    scaled.resize(3 * static_cast<std::size_t>(points.count));
-    for (std::size_t i = 0; i < scaled.size(); ++i) scaled[i] = std::ldexp(points.data[i], shift);
-    points = PointsView{scaled.data(), points.count};
-  }
+  const internal::ExactRangePoints in_range(points, "delaunay");
+  points = in_range.view();
 
   DelaunayResult result;
   const std::vector<std::uint64_t> keys = internal::hilbert_keys(points);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <map>
 
+#include "internal/exact_range.h"
 #include "internal/carving.h"
 #include "lastresort/cavity_search.h"
 #include "lastresort/errors.h"
@@ -61,6 +62,8 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
                               const std::vector<Index>& materials,
                               const ImproveOptions& options) {
   check_input(points, tets, surface, materials);
+  const internal::ExactRangePoints in_range(points, "improve_quality");
+  points = in_range.view();
   ImproveResult result;
   WorkMesh mesh(points, tets, materials);  // labels: materials, or -1 everywhere
   const internal::FaceIndex faces = internal::index_faces(surface);

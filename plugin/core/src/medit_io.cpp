@@ -16,6 +16,7 @@
 
 #include "lastresort/errors.h"
 #include "lastresort/predicates.h"
+#include "internal/exact_range.h"
 
 namespace lastresort {
 namespace {
@@ -588,6 +589,8 @@ void write_tet_mesh_file(const std::string& path, const TetMeshFile& data) {
 
 Index orient_tets_positive(TetMesh& mesh) {
   const auto n = static_cast<Index>(mesh.points.size());
+  const internal::ExactRangePoints in_range(view(mesh.points), "orient_tets_positive");
+  const PointsView points = in_range.view();
   std::vector<std::vector<Index>> bad;
   std::vector<Index> negative;
   for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
@@ -596,8 +599,7 @@ Index orient_tets_positive(TetMesh& mesh) {
       bad.push_back({static_cast<Index>(t)});
       continue;
     }
-    const int s = orient3d(mesh.points[k[0]].data(), mesh.points[k[1]].data(), mesh.points[k[2]].data(),
-                           mesh.points[k[3]].data());
+    const int s = orient3d(points[k[0]], points[k[1]], points[k[2]], points[k[3]]);
     if (s == 0) bad.push_back({static_cast<Index>(t)});
     if (s < 0) negative.push_back(static_cast<Index>(t));
   }

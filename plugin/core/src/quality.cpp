@@ -8,6 +8,7 @@
 
 #include "lastresort/errors.h"
 #include "lastresort/predicates.h"
+#include "internal/exact_range.h"
 #include "internal/vec3.h"
 
 namespace lastresort {
@@ -29,10 +30,16 @@ struct TetGeometry {
 
 TetGeometry load(const double* a, const double* b, const double* c, const double* d) {
   TetGeometry g;
-  g.p[0] = Vec3::of(a);
-  g.p[1] = Vec3::of(b);
-  g.p[2] = Vec3::of(c);
-  g.p[3] = Vec3::of(d);
+  // Every measure is a symmetric function of the vertices (up to the exact sign
+  // below), so compute it in one canonical order: lexicographic by coordinates.
+  // The same tet then gets the same value for every vertex order, and the base
+  // vertex is an extreme one, which keeps the differences well conditioned for
+  // needles (a far apex taken as base makes the edge vectors nearly parallel).
+  const double* v[4] = {a, b, c, d};
+  std::sort(v, v + 4, [](const double* x, const double* y) {
+    return std::lexicographical_compare(x, x + 3, y, y + 3);
+  });
+  for (int i = 0; i < 4; ++i) g.p[i] = Vec3::of(v[i]);
   g.volume6 = std::fabs(
       internal::dot(g.p[1] - g.p[0], internal::cross(g.p[2] - g.p[0], g.p[3] - g.p[0])));
   // The sign is exact so that "q > 0" agrees with the validator's orientation
@@ -136,7 +143,9 @@ std::array<double, 2> dihedral_extremes(const TetGeometry& g) {
 
 double min_dihedral(const TetGeometry& g) {
   const auto angles = dihedral_angles(g);
-  return g.sign * *std::min_element(angles.begin(), angles.end()) / kRegularDihedral;
+  // No tetrahedron's smallest dihedral angle exceeds the regular one's; a larger
+  // value can only come from rounding in a nearly flat tet.
+  return g.sign * std::min(1.0, *std::min_element(angles.begin(), angles.end()) / kRegularDihedral);
 }
 
 double quality_of(const TetGeometry& g, QualityMeasure measure) {
@@ -194,6 +203,8 @@ double tet_quality(const double* a, const double* b, const double* c, const doub
 std::vector<double> tet_qualities(PointsView points, const std::vector<Tet>& tets,
                                   QualityMeasure measure) {
   check_tet_indices(points, tets);
+  const internal::ExactRangePoints in_range(points, "tet_qualities");
+  points = in_range.view();
   std::vector<double> q(tets.size());
   for (std::size_t t = 0; t < tets.size(); ++t) q[t] = quality_of(load(points, tets[t]), measure);
   return q;
@@ -213,6 +224,8 @@ QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
     throw Error(ErrorCode::invalid_argument,
                 "quality_stats needs at least one histogram bin, got " + std::to_string(bins));
   check_tet_indices(points, tets);
+  const internal::ExactRangePoints in_range(points, "quality_stats");
+  points = in_range.view();
   QualityStats s;
   s.measure = measure;
   s.count = static_cast<Index>(tets.size());

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "internal/exact_range.h"
 #include "internal/bvh.h"
 #include "lastresort/errors.h"
 #include "lastresort/intersections.h"
@@ -206,6 +207,8 @@ SurfaceReport check_surface(PointsView points, const std::vector<Tri>& surface,
                             const SurfaceCheckOptions& options) {
   if (points.count < 0 || (points.count > 0 && points.data == nullptr))
     throw Error(ErrorCode::invalid_argument, "check_surface: invalid point array");
+  const internal::ExactRangePoints exact(points, "check_surface");
+  points = exact.view();
   SurfaceReport report;
   const std::size_t n = surface.size();
   std::vector<char> in_range(n, 0);

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "internal/exact_range.h"
 #include "internal/mesh_faces.h"
 #include "lastresort/errors.h"
 #include "lastresort/predicates.h"
@@ -106,6 +107,8 @@ ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
                           const std::vector<Tri>& surface, const std::vector<Index>& materials) {
   if (points.count < 0 || (points.count > 0 && points.data == nullptr))
     throw Error(ErrorCode::invalid_argument, "validate: invalid point array");
+  const internal::ExactRangePoints in_range(points, "validate");
+  points = in_range.view();
   if (!materials.empty() && materials.size() != tets.size())
     throw Error(ErrorCode::invalid_argument,
                 "validate: " + std::to_string(materials.size()) + " materials for " +
