@@ -80,15 +80,17 @@ void check_orientation_fix(TetMesh mesh) {
   try {
     orient_tets_positive(mesh);
   } catch (const Error& e) {
-    FUZZ_CHECK(e.code() == ErrorCode::invalid_mesh, "orient_tets_positive threw %s", to_string(e.code()));
+    // invalid_mesh: flat or out-of-range tets; invalid_argument: coordinate
+    // magnitudes spanning more than 2^200, beyond the exact predicates (vertices named).
+    FUZZ_CHECK(e.code() == ErrorCode::invalid_mesh ||
+                   (e.code() == ErrorCode::invalid_argument && e.element_kind() == ElementKind::vertex),
+               "orient_tets_positive threw %s", to_string(e.code()));
     FUZZ_CHECK(!e.elements().empty(), "orient_tets_positive names no tet");
     FUZZ_CHECK(mesh.tets == before.tets, "orient_tets_positive changed the mesh and threw");
     return;
   }
-  // Outside the predicates' documented range ([2^-100, 2^100]) orient3d may be
-  // wrong, and orient_tets_positive documents nothing there (see the robustness
-  // report); FUZZ_OUT_OF_RANGE=1 checks it anyway.
-  if (!fuzz::in_predicate_range(mesh.points) && !std::getenv("FUZZ_OUT_OF_RANGE")) return;
+  // Out-of-range coordinates are scaled by a power of two into the predicates'
+  // exact range, so every tet must now be positive whatever the magnitudes.
   for (const Tet& t : mesh.tets)
     FUZZ_CHECK(fuzz::exact_orient3d(mesh.points[t[0]].data(), mesh.points[t[1]].data(),
                                     mesh.points[t[2]].data(), mesh.points[t[3]].data()) > 0,
