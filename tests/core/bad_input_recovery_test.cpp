@@ -390,10 +390,8 @@ TEST(BadInputRecovery, InvertedOrNonConformingInputMeshIsRefusedOrRepaired) {
   // A lone inverted tet misorients no shared face.
   const std::vector<Point> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   try {
-    const RecoveryResult r = recover_boundary(view(p), {{0, 2, 1, 3}}, tet_shell(0, 1, 2, 3));
-    EXPECT_EQ(r.valid, validate(view(r.points), r.tets, tet_shell(0, 1, 2, 3), r.materials).valid());
-    for (const Tet& t : r.tets)
-      EXPECT_GT(orient3d(p[t[0]].data(), p[t[1]].data(), p[t[2]].data(), p[t[3]].data()), 0);
+    recover_boundary(view(p), {{0, 2, 1, 3}}, tet_shell(0, 1, 2, 3));
+    ADD_FAILURE() << "a lone inverted tet was accepted";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::invalid_mesh) << e.what();
     EXPECT_EQ(e.elements(), (Elements{{0}}));

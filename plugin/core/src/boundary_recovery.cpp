@@ -1,5 +1,6 @@
 // Boundary recovery (Algorithm 2 of the seed paper) over LAST RESORT cavities.
 #include "lastresort/boundary_recovery.h"
+#include "lastresort/predicates.h"
 
 #include <cmath>
 
@@ -79,6 +80,24 @@ void check_tets(PointsView points, const std::vector<Tet>& tets,
   if (!materials.empty() && materials.size() != tets.size())
     throw Error(ErrorCode::invalid_argument,
                 "recover_boundary: materials must have one entry per tet");
+  // Inverted or flat input tets would be carried along silently (a lone one has
+  // no neighbour for face_adjacency to catch): name them. Non-finite points are
+  // left to the surface check, which names the vertices.
+  auto finite = [&](Index v) {
+    return std::isfinite(points[v][0]) && std::isfinite(points[v][1]) && std::isfinite(points[v][2]);
+  };
+  for (Index t = 0; t < static_cast<Index>(tets.size()); ++t) {
+    const Tet& k = tets[t];
+    if (finite(k[0]) && finite(k[1]) && finite(k[2]) && finite(k[3]) &&
+        orient3d(points[k[0]], points[k[1]], points[k[2]], points[k[3]]) <= 0)
+      bad.push_back(t);
+  }
+  if (!bad.empty())
+    throw Error(ErrorCode::invalid_mesh,
+                "recover_boundary: " + std::to_string(bad.size()) +
+                    " input tet(s) are not positively oriented (inverted or flat), first: tet " +
+                    std::to_string(bad.front()),
+                ElementKind::tet, as_elements(bad));
 }
 
 // Topological checks of Θ (throws); returns the self-intersecting pairs.
