@@ -3,6 +3,8 @@
 // offending elements, or the correct output where the input must work.
 #include <gtest/gtest.h>
 
+#include "expect_error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -23,16 +25,7 @@ namespace {
 using namespace lastresort;
 using Elements = std::vector<std::vector<Index>>;
 
-Error expect_error(const std::function<void()>& f, ErrorCode code) {
-  try {
-    f();
-  } catch (const Error& e) {
-    EXPECT_EQ(to_string(e.code()), std::string(to_string(code))) << e.what();
-    return e;
-  }
-  ADD_FAILURE() << "no Error thrown, expected " << to_string(code);
-  return Error(ErrorCode::internal, "not thrown");
-}
+using lastresort::testing::expect_error;
 
 std::vector<Point> cube_points(double scale = 1.0) {
   std::vector<Point> p = meshcore_fixtures::cube_points();

@@ -6,6 +6,8 @@
 // surfaces, inconsistent orientation, self-intersecting/touching surfaces,
 // inverted/flat tets, non-conforming meshes, corrupt files, degenerate lattices.
 #include <gtest/gtest.h>
+
+#include "expect_error.h"
 #include <unistd.h>
 
 #include <algorithm>
@@ -38,17 +40,7 @@ using Elements = std::vector<std::vector<Index>>;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
-// Runs f, which must throw Error with `code`; returns the error for more checks.
-Error expect_error(const std::function<void()>& f, ErrorCode code) {
-  try {
-    f();
-  } catch (const Error& e) {
-    EXPECT_EQ(to_string(e.code()), std::string(to_string(code))) << e.what();
-    return e;
-  }
-  ADD_FAILURE() << "no Error thrown, expected " << to_string(code);
-  return Error(ErrorCode::internal, "not thrown");
-}
+using lastresort::testing::expect_error;
 
 // ------------------------------------------------------------------ fixtures
 
