@@ -15,3 +15,7 @@ install(FILES ${PROJECT_SOURCE_DIR}/sample_meshes/folded_sphere.ply
               ${PROJECT_SOURCE_DIR}/sample_meshes/twin_boxes.ply
               ${PROJECT_SOURCE_DIR}/sample_meshes/schonhardt.ply
         DESTINATION lastresort/samples)
+# Type stubs generated from the built module, so they never drift from the bindings.
+nanobind_add_stub(_core_stub MODULE _core OUTPUT _core.pyi
+                  PYTHON_PATH $<TARGET_FILE_DIR:_core> DEPENDS _core)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/_core.pyi DESTINATION lastresort)
