@@ -67,8 +67,9 @@ def main() -> None:
     run("delaunay.py", "--sizes", "10000", "100000", *([] if args.quick else ["1000000"]),
         "--json", str(out / "delaunay.json"))
     run("recovery.py", "--sizes", *sizes[:3], "--json", str(out / "recovery.json"))
-    run("cavity.py", "--per-kind", "60" if args.quick else "150", "--json", str(out / "cavity.json"))
-    run("quality.py", "--sizes", *sizes[:2], "--json", str(out / "quality.json"))
+    run("cavity.py", "--per-kind", "30" if args.quick else "150", "--json", str(out / "cavity.json"))
+    # Improvement is the slow stage today: one folded size (1,280 or 5,120 triangles).
+    run("quality.py", "--sizes", "3" if args.quick else "4", "--json", str(out / "quality.json"))
     run("scaling.py", "--sizes", *sizes, "--json", str(out / "scaling.json"))
     plot(out)
 

@@ -141,9 +141,7 @@ def meshing_tetrahedral_boundary_recovery(ms: pymeshlab.MeshSet, tetmesh, thresh
         path=path, threshold=threshold, measure=measure)
     result = TetMesh(report.pop("points"), tets, materials)
     if improve:
-        from .meshing import improve_quality
-
-        tets, materials, improve_report = improve_quality(result.points, result.tets, surface,
+        tets, materials, improve_report = meshing.improve_quality(result.points, result.tets, surface,
                                                           result.materials, threshold=improve_threshold,
                                                           measure=measure)
         result = TetMesh(result.points, tets, materials)
@@ -166,12 +164,10 @@ def meshing_tetrahedral_quality_improvement(ms: pymeshlab.MeshSet, tetmesh, thre
     (TetMesh, dict)
         The improved mesh and the report of ``lastresort.improve_quality``.
     """
-    from .meshing import improve_quality
-
     surface_id = ms.current_mesh_id()
     mesh, surface, _ = _surface_on_tets(ms, tetmesh, vertex_map)
     _add_boundary_layer(ms, mesh, LAYER_BOUNDARY_BEFORE, measure)
-    tets, materials, report = improve_quality(mesh.points, mesh.tets, surface, mesh.materials,
+    tets, materials, report = meshing.improve_quality(mesh.points, mesh.tets, surface, mesh.materials,
                                               threshold=threshold, measure=measure)
     result = TetMesh(mesh.points, tets, materials)
     _add_boundary_layer(ms, result, LAYER_BOUNDARY_AFTER, measure)
