@@ -16,7 +16,7 @@ import numpy as np
 from . import analysis, meshing
 from .errors import InternalError, LastResortError
 from .interior import auto_interior_points
-from .io import match_vertices, read_surface, read_tetmesh, write_tetmesh
+from .io import match_vertices, read_surface, read_tetmesh, unique_rows, write_tetmesh
 from .report import quality_summary, write_json
 from .tetmesh import TetMesh
 
@@ -143,13 +143,6 @@ def _read_points_file(path: str) -> np.ndarray:
     return np.asarray(meshio.read(str(path)).points, dtype=np.float64)
 
 
-def _unique_rows(points: np.ndarray) -> np.ndarray:
-    """Rows in first-occurrence order with exact duplicates removed."""
-    keys = np.ascontiguousarray(points + 0.0).view(np.dtype((np.void, 24))).ravel()
-    _, first = np.unique(keys, return_index=True)
-    return points[np.sort(first)]
-
-
 class _Stages:
     """A tqdm bar over the stages of a long command, shown only on a terminal."""
 
@@ -172,13 +165,13 @@ class _Stages:
 
 def _tetrahedralize(args) -> int:
     surface_points, triangles = read_surface(args.surface)
-    points = _unique_rows(surface_points)
     interior = np.empty((0, 3))
     if args.interior_points == "auto":
         interior = auto_interior_points(surface_points, triangles, seed=args.seed)
     elif args.interior_points:
         interior = _read_points_file(args.interior_points)
-    points = _unique_rows(np.concatenate([points, interior]))
+    # Surface vertices first (duplicate positions merged), then the interior points.
+    points = unique_rows(np.concatenate([surface_points, interior]))
     tets = meshing.delaunay(points, seed=args.seed)
     if args.carve:
         tets = meshing.carve(points, tets, match_vertices(surface_points, points)[triangles])
@@ -276,7 +269,7 @@ def _demo(args) -> int:
     stages = _Stages(["read", "tetrahedralize", "recover", "improve", "write"])
     surface_points, triangles = read_surface(args.sample)
     interior = auto_interior_points(surface_points, triangles)
-    points = _unique_rows(np.concatenate([_unique_rows(surface_points), interior]))
+    points = unique_rows(np.concatenate([surface_points, interior]))
     surface = match_vertices(surface_points, points)[triangles]
     stages.next()
     raw = meshing.delaunay(points)

@@ -11,7 +11,7 @@ from .errors import InputError, MeshFileError, UnmatchedVertexError
 from .tetmesh import TetMesh
 
 __all__ = ["read_surface", "write_surface", "read_tetmesh", "write_tetmesh", "match_vertices",
-           "atomic_output"]
+           "unique_rows", "atomic_output"]
 
 _TETGEN_SUFFIXES = (".node", ".ele")
 
@@ -159,6 +159,13 @@ def match_vertices(surface_points, tet_points) -> np.ndarray:
             f"(first: vertex {unmatched[0]} at {surface_points[unmatched[0]].tolist()})",
             code="unmatched_vertex", element_kind="vertex", elements=[(int(v),) for v in unmatched])
     return order[position].astype(np.int32)
+
+
+def unique_rows(points) -> np.ndarray:
+    """Rows in first-occurrence order with exact duplicates (+0.0 == -0.0) removed."""
+    points = np.asarray(points, dtype=np.float64)
+    _, first = np.unique(_row_keys(points + 0.0), return_index=True)
+    return points[np.sort(first)]
 
 
 def _row_keys(points: np.ndarray) -> np.ndarray:

@@ -31,8 +31,6 @@ nb::dict stats_dict(const QualityStats& s) {
 
 }  // namespace
 
-nb::dict quality_stats_dict(const QualityStats& s) { return stats_dict(s); }
-
 void bind_mesh(nb::module_& m) {
   m.def("missing_faces", [](const TetsArray& tets, const TrisArray& surface) {
     return to_numpy(missing_faces(rows<4>(tets), rows<3>(surface)));

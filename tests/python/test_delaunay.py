@@ -4,7 +4,7 @@ import pytest
 from scipy.spatial import Delaunay
 
 import lastresort
-from conftest import face_set, print_seed
+from conftest import print_seed
 
 
 def canonical(tets):
