@@ -1,8 +1,10 @@
 """The ``lastresort`` command line: a thin layer over the Python API.
 
 Exit status: 0 success; 1 the result is incomplete (``check``: faces or edges
-missing; ``recover``: faces left unrecovered); 2 bad usage; 3 bad input (file,
-surface or mesh, with the offending elements named); 4 internal error.
+missing, the surface has problems or the tet mesh is not conforming; ``recover``:
+faces left unrecovered; ``improve``: the result does not validate);
+2 bad usage; 3 bad input (file, surface or mesh, with the offending elements
+named); 4 internal error.
 """
 from __future__ import annotations
 
@@ -49,7 +51,11 @@ def _error(message: str, exc: LastResortError | None = None) -> None:
     if exc is not None and exc.elements:
         shown = ", ".join(str(list(e)) for e in exc.elements[:20])
         more = f" (+{len(exc.elements) - 20} more)" if len(exc.elements) > 20 else ""
-        print(f"lastresort: offending {exc.element_kind}s: {shown}{more}", file=sys.stderr)
+        kind = _PLURAL.get(exc.element_kind, f"{exc.element_kind}s")
+        print(f"lastresort: offending {kind}: {shown}{more}", file=sys.stderr)
+
+
+_PLURAL = {"vertex": "vertices"}
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -75,8 +81,9 @@ def _parser() -> argparse.ArgumentParser:
     p.set_defaults(run=_tetrahedralize)
 
     p = sub.add_parser("check", help="what a tet mesh lacks of a surface",
-                       description="Missing surface faces and edges, surface problems and quality. "
-                       "Exit status 0 only when nothing is missing.")
+                       description="Missing surface faces and edges, surface problems, "
+                       "non-conforming tets (inverted, flat, overshared faces, overlaps) and "
+                       "quality. Exit status 0 only when nothing is missing and no problem found.")
     p.add_argument("surface")
     p.add_argument("tetmesh")
     p.add_argument("--report", metavar="R.json", help="write the JSON report here")
@@ -193,6 +200,7 @@ def _check(args) -> int:
     missing = analysis.missing_faces(mesh.tets, surface)
     missing_e = analysis.missing_edges(mesh.tets, surface)
     problems = analysis.check_surface(mesh.points, surface)
+    mesh_problems = _mesh_problems(mesh)
     stats = analysis.quality_stats(mesh.points, mesh.tets, args.measure, args.threshold)
     report = {
         "surface": str(args.surface),
@@ -205,6 +213,7 @@ def _check(args) -> int:
         "missing_face_indices": missing.tolist(),
         "missing_edge_vertices": missing_e.tolist(),
         "surface_problems": {k: v for k, v in problems.as_dict().items() if v},
+        "mesh_problems": mesh_problems,
         "quality": quality_summary(stats),
     }
     if args.report:
@@ -212,9 +221,32 @@ def _check(args) -> int:
     print(f"{len(surface)} surface triangles: {len(missing)} missing faces, {len(missing_e)} "
           f"missing edges; {len(mesh.tets)} tets, {args.measure} min {stats['min']:.4f} mean "
           f"{stats['mean']:.4f}, {stats['below_threshold']} <= {args.threshold}")
-    for kind, items in report["surface_problems"].items():
-        print(f"surface problem: {len(items)} {kind.replace('_', ' ')}")
-    return EXIT_OK if len(missing) == 0 and len(missing_e) == 0 else EXIT_INCOMPLETE
+    for what, found in (("surface", report["surface_problems"]), ("mesh", mesh_problems)):
+        for kind, items in found.items():
+            more = f" (+{len(items) - 10} more)" if len(items) > 10 else ""
+            print(f"{what} problem: {len(items)} {kind.replace('_', ' ')}: "
+                  f"{', '.join(str(i) for i in items[:10])}{more}")
+    complete = (len(missing) == 0 and len(missing_e) == 0 and not report["surface_problems"]
+                and not mesh_problems)
+    return EXIT_OK if complete else EXIT_INCOMPLETE
+
+
+def _mesh_problems(mesh: TetMesh) -> dict:
+    """What makes the tet mesh non-conforming, naming the elements: inverted or flat tets and
+    faces in three tets or shared with one orientation (the exact validator, without a surface),
+    then overlapping tets. A locally conforming mesh of positive tets covers each point as many
+    times as its boundary winds around it, so it overlaps only where its boundary faces meet
+    other than at shared edges and vertices (exact intersection tests)."""
+    report = analysis.validate(mesh.points, mesh.tets).as_dict()
+    found = {k: v for k, v in report.items() if k not in ("valid", "summary") and len(v)}
+    if found:
+        return found
+    faces, owners = analysis.boundary_faces(mesh.tets)
+    pairs = analysis.check_surface(mesh.points, faces, self_intersections=True).intersecting_pairs
+    if len(pairs):
+        found["overlapping_tets"] = np.unique(owners[pairs]).tolist()
+        found["intersecting_boundary_faces"] = faces[pairs].tolist()
+    return found
 
 
 def _recover(args) -> int:
@@ -258,6 +290,10 @@ def _improve(args) -> int:
     print(f"improved {report['improved_elements']} elements: {args.measure} min {b['min']:.4f} -> "
           f"{a['min']:.4f}, mean {b['mean']:.4f} -> {a['mean']:.4f}, slivers "
           f"{report['slivers_before']} -> {report['slivers_after']}, valid={report['valid']} -> {args.output}")
+    if not report["valid"]:
+        # Say why, naming the elements (e.g. an open --surface leaves boundary faces unmatched).
+        verdict = analysis.validate(mesh.points, tets, surface, materials)
+        print(f"lastresort: the result does not validate: {verdict.summary}", file=sys.stderr)
     return EXIT_OK if report["valid"] else EXIT_INCOMPLETE
 
 

@@ -7,7 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import InputError, MeshFileError, UnmatchedVertexError
+from ._arrays import _few
+from .errors import InputError, MeshFileError, SurfaceError, UnmatchedVertexError
 from .tetmesh import TetMesh
 
 __all__ = ["read_surface", "write_surface", "read_tetmesh", "write_tetmesh", "match_vertices",
@@ -35,10 +36,53 @@ def read_surface(path):
     except pymeshlab.PyMeshLabException as exc:
         raise MeshFileError(f"{path}: cannot read the surface ({exc})", code="parse_error") from None
     mesh = ms.current_mesh()
+    # MeshLab silently deletes, on loading, vertices with NaN/inf coordinates (with their
+    # triangles) and triangles with a repeated vertex: the surface would come back open or
+    # renumbered. An independent read of the raw file names them instead.
+    _refuse_what_pymeshlab_drops(path)
     triangles = mesh.face_matrix().astype(np.int32)
     if len(triangles) == 0:
         raise MeshFileError(f"{path}: the surface has no triangles", code="parse_error")
     return np.array(mesh.vertex_matrix(), dtype=np.float64), triangles
+
+
+def _refuse_what_pymeshlab_drops(path: Path) -> None:
+    """Raises naming the non-finite vertices and the triangles with a repeated vertex of a
+    .ply/.obj/.off/.stl file, read raw with meshio (which keeps them). Other formats, and
+    files meshio cannot parse although pymeshlab did, are not checked."""
+    import meshio
+
+    readers = {".ply": meshio.ply.read, ".obj": meshio.obj.read, ".off": meshio.off.read,
+               ".stl": meshio.stl.read}
+    reader = readers.get(path.suffix.lower())
+    if reader is None:
+        return
+    try:
+        raw = reader(str(path))
+    except (Exception, SystemExit):
+        return
+    points = np.asarray(raw.points, dtype=np.float64)
+    triangles = np.concatenate([np.asarray(c.data).reshape(-1, 3) for c in raw.cells
+                                if c.type == "triangle"] or [np.empty((0, 3), int)])
+    bad_points = ~np.isfinite(points).all(axis=1) if points.ndim == 2 else np.zeros(0, bool)
+    if path.suffix.lower() == ".stl":
+        # STL has no vertex list (meshio merges equal corners): name the facets instead.
+        bad = np.flatnonzero(bad_points[triangles].any(axis=1)) if len(triangles) else bad_points[:0]
+        if bad.size:
+            raise InputError(f"{path}: {bad.size} facets have non-finite (NaN/inf) coordinates: "
+                             f"facets {_few(bad)}", code="non_finite", element_kind="face",
+                             elements=[(int(f),) for f in bad])
+    elif bad_points.any():
+        bad = np.flatnonzero(bad_points)
+        raise InputError(f"{path}: {bad.size} vertices have non-finite (NaN/inf) coordinates: "
+                         f"vertices {_few(bad)}", code="non_finite", element_kind="vertex",
+                         elements=[(int(v),) for v in bad])
+    repeated = np.flatnonzero((triangles[:, 0] == triangles[:, 1]) | (triangles[:, 1] == triangles[:, 2])
+                              | (triangles[:, 0] == triangles[:, 2]))
+    if repeated.size:
+        raise SurfaceError(f"{path}: {repeated.size} triangles repeat a vertex (degenerate): "
+                           f"triangles {_few(repeated)}", code="degenerate_triangle",
+                           element_kind="face", elements=[(int(f),) for f in repeated])
 
 
 def write_surface(path, points, triangles, face_quality=None) -> None:
@@ -61,20 +105,47 @@ def read_tetmesh(path) -> TetMesh:
     path = Path(path)
     if path.suffix in _TETGEN_SUFFIXES:
         path = path.with_suffix(".node")
+        for part in (path, path.with_suffix(".ele")):
+            _require_tetgen_header(part)
     if not path.is_file():
         raise MeshFileError(f"{path}: no such file", code="io_error")
-    try:
-        mesh = meshio.read(str(path))
-    # meshio raises many types (ReadError, ValueError, IndexError...) and, for some
-    # unreadable files, calls sys.exit: a library must not end the user's program.
-    except (Exception, SystemExit) as exc:
-        raise MeshFileError(f"{path}: cannot read the tet mesh ({type(exc).__name__}: {exc})",
-                            code="parse_error") from None
+    # The format's own reader, not meshio.read: that one prints the real error to stdout and
+    # then calls sys.exit(1) for files it cannot parse, leaving only "SystemExit: 1".
+    # .msh is Gmsh's (what we write) or else ANSYS's, as meshio.read would try.
+    readers = {".mesh": [meshio.medit.read], ".vtu": [meshio.vtu.read], ".vtk": [meshio.vtk.read],
+               ".msh": [meshio.gmsh.read, meshio.ansys.read], ".node": [meshio.tetgen.read]}
+    first_error = None
+    for reader in readers.get(path.suffix, [meshio.read]):
+        try:
+            mesh = reader(str(path))
+            break
+        # meshio raises many types (ReadError, ValueError, IndexError...) and, for some
+        # unreadable files, calls sys.exit: a library must not end the user's program.
+        except (Exception, SystemExit) as exc:
+            first_error = first_error or exc
+    else:
+        detail = str(first_error) or "truncated or corrupt"  # some ReadErrors carry no message
+        raise MeshFileError(f"{path}: cannot read the tet mesh ({type(first_error).__name__}: "
+                            f"{detail})", code="parse_error")
     try:
         return TetMesh.from_meshio(mesh)
     except InputError as exc:
         raise MeshFileError(f"{path}: {exc}", code="parse_error", element_kind=exc.element_kind,
                             elements=exc.elements) from None
+
+
+def _require_tetgen_header(path: Path) -> None:
+    """meshio's TetGen reader loops forever on a .node/.ele file with no header line (empty,
+    only comments, or truncated inside its leading comments): refuse such files first."""
+    if not path.is_file():
+        raise MeshFileError(f"{path}: no such file", code="io_error")
+    with open(path, "rb") as f:
+        for line in f:
+            line = line.strip()
+            if line and not line.startswith(b"#"):
+                return
+    raise MeshFileError(f"{path}: no header line (empty or truncated TetGen file)",
+                        code="parse_error")
 
 
 def write_tetmesh(path, mesh: TetMesh) -> None:
