@@ -22,6 +22,7 @@
 #include <string>
 
 #include "lastresort/analysis.h"
+#include "lastresort/cavity_search.h"
 #include "lastresort/delaunay.h"
 #include "lastresort/errors.h"
 #include "lastresort/medit_io.h"
@@ -288,15 +289,12 @@ TEST(BadInputScale, ValidateAndCheckSurfaceAtHugeAndTinyScale) {
   }
 }
 
-// validate, check_surface, orient_tets_positive and tet_quality call the
-// predicates on the caller's coordinates as given and document nothing outside
-// the predicates' range [2^-100, 2^100]. Scaling by a power of two changes no
-// exact sign, so the right answers are those of the unit cube. Today (see the
-// robustness report): check_surface reports a clean cube as self-intersecting
-// at 2^700 and misses the 6 crossing pairs at 2^-700; validate calls every tet
-// flat and orient_tets_positive throws invalid_mesh at 2^-1070 (subnormal);
-// tet_quality is NaN at 2^±400. Expected: right answers, or a specific Error
-// naming the vertices. DISABLED until the owners decide (predicates/meshcore).
+// validate, check_surface, orient_tets_positive and tet_quality outside the
+// predicates' range [2^-100, 2^100]. Scaling by a power of two changes no exact
+// sign, so the right answers are those of the unit cube. Before they rescaled
+// their input, check_surface called a clean cube self-intersecting at 2^700,
+// validate called every tet flat at 2^-1070 and tet_quality was NaN at 2^±400.
+// Expected: right answers, or a specific Error naming the vertices.
 TEST(BadInputScale, MeshChecksOutsidePredicateRangeAreRightOrRefused) {
   const std::vector<Tet> tets = cube5_tets();
   std::vector<Tri> crossing = cube_surface();
@@ -983,3 +981,24 @@ TEST(BadInputLattices, LatticeSurfacesAndMeshesCheckClean) {
 }
 
 }  // namespace
+
+// fill_cavity looks only at the cavity's own points: a far point elsewhere in
+// the array (recovery passes the whole mesh) neither refuses nor slows it; a
+// cavity whose own points span more than 2^200 is refused, naming the caller's
+// indices of its smallest and largest point.
+TEST(BadInputScale, FillCavityRangeIsTheCavitysOwn) {
+  std::vector<Point> p = {{std::ldexp(1.0, 150), 0, 0}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  p.push_back({std::ldexp(1.0, -60), std::ldexp(1.0, -60), std::ldexp(1.0, -60)});  // 5
+  const std::vector<Tri> shell = {{1, 3, 2}, {1, 2, 4}, {1, 4, 3}, {2, 3, 4}};
+  const CavityResult r = fill_cavity(view(p), shell, {}, {});
+  ASSERT_EQ(r.status, CavityStatus::optimal);
+  EXPECT_EQ(r.tets.size(), 1u);
+  // The same tet at 2^-120 with a vertex at 2^90: its own span is 2^210.
+  std::vector<Point> q = p;
+  for (Index v : {1, 2, 3}) for (double& x : q[v]) x = std::ldexp(x, -120);
+  q[4] = {0, 0, std::ldexp(1.0, 90)};
+  const Error e = expect_error([&] { fill_cavity(view(q), shell, {}, {}); },
+                               ErrorCode::invalid_argument);
+  EXPECT_EQ(e.element_kind(), ElementKind::vertex);
+  EXPECT_EQ(e.elements(), (Elements{{2}, {4}}));
+}

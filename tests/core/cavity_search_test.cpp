@@ -6,6 +6,8 @@
 #include "cavity_test_shapes.h"
 #include "lastresort/cavity_search.h"
 #include "lastresort/errors.h"
+#include "lastresort/predicates.h"
+#include "lastresort/quality.h"
 
 namespace lastresort {
 namespace {
@@ -26,6 +28,30 @@ TEST(CavitySearch, SingleTetIsItsOwnFill) {
   ASSERT_EQ(r.tets.size(), 1u);
   EXPECT_EQ(r.nodes, 1);
   expect_valid_fill(c, r);
+}
+
+// A tet positive by the exact predicate whose floating-point volume ratio
+// rounds to 0: at threshold 0 the cavity it bounds is still filled (by it), so
+// recovery can always rebuild the tets a cavity was cut from. (Found on the
+// twin-boxes sample, where such a Delaunay sliver made a cavity "infeasible".)
+TEST(CavitySearch, NearFlatTetWhoseQualityRoundsToZeroIsUsable) {
+  Cavity c;
+  c.points = {{0x1.98b3a1d3b7f8fp+6, 0x1.9d2d84e9f53dep+6, 0x1.9503fe3f5d9bdp+6},
+              {0x1.a18863af2037bp+6, 0x1.91e40b513b16ap+6, 0x1.99c9d53bcae00p+6},
+              {0x1.a2d90d22456aep+6, 0x1.ab83a6eb48a1dp+6, 0x1.9d8ea1d654c27p+6},
+              {0x1.9a79ae6d79f58p+6, 0x1.b262e11df5135p+6, 0x1.989a742c5da63p+6}};
+  const auto p = [&](int i) { return c.points[i].data(); };
+  ASSERT_GT(orient3d(p(0), p(1), p(2), p(3)), 0);
+  ASSERT_LE(tet_quality(p(0), p(1), p(2), p(3)), 0.0);
+  c.shell = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  const CavityResult r = fill(c);
+  ASSERT_EQ(r.status, CavityStatus::optimal);
+  ASSERT_EQ(r.tets.size(), 1u);
+  EXPECT_GT(r.min_quality, 0.0);
+  expect_valid_fill(c, r);
+  CavityOptions strict;
+  strict.threshold = 1e-300;  // any positive threshold refuses it
+  EXPECT_EQ(fill(c, strict).status, CavityStatus::infeasible);
 }
 
 TEST(CavitySearch, CubeIsFilledOptimally) {

@@ -65,7 +65,9 @@ inline void expect_valid_fill(const Cavity& c, const CavityResult& r,
     EXPECT_TRUE(faces.count(rotated({t[0], t[2], t[1]}))) << "constraint side missing";
   }
   for (Index v : cavity_vertices) EXPECT_TRUE(used.count(v)) << "cavity vertex " << v << " unused";
-  EXPECT_EQ(r.min_quality, worst);
+  // A near-flat positive tet whose quality rounds to 0 or below counts as the
+  // smallest positive double (cavity_search.h).
+  EXPECT_EQ(r.min_quality, worst > 0 ? worst : std::numeric_limits<double>::denorm_min());
   // The library's exact validator agrees: the shell is the boundary, constraints are faces.
   std::vector<Tri> surface = c.shell;
   surface.insert(surface.end(), c.constraints.begin(), c.constraints.end());

@@ -9,7 +9,6 @@
 #include <chrono>
 #include <limits>
 
-#include "internal/exact_range.h"
 #include "internal/cavity_front.h"
 #include "internal/cavity_geometry.h"
 #include "internal/cavity_input.h"
@@ -286,10 +285,10 @@ class Search {
 CavityResult fill_cavity(PointsView points, const std::vector<Tri>& shell,
                          const std::vector<Tri>& constraints, const std::vector<Index>& free_points,
                          const CavityOptions& options) {
-  // Only tets come out, and quality is scale-free: a scaled copy changes nothing.
-  const internal::ExactRangePoints in_range(points, "fill_cavity");
+  // Only tets come out, and quality is scale-free: the problem's scaled copy of
+  // the cavity's points changes nothing.
   const internal::CavityProblem problem =
-      internal::make_cavity_problem(in_range.view(), shell, constraints, free_points);
+      internal::make_cavity_problem(points, shell, constraints, free_points);
   return Search(problem, options).run();
 }
 

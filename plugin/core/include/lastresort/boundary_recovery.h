@@ -32,9 +32,9 @@ struct RecoveryOptions {
   // run stops when a pass at this budget recovers nothing.
   std::int64_t cavity_node_budget = 100000;
   // Growth: the first cavity is the tets the missing triangle passes through
-  // (closed under the shell faces it crosses), the next adds one layer of face
-  // neighbours, the third adds the paper's cavity (every tet sharing a vertex
-  // with the triangle); then up to `max_growth` more layers.
+  // (closed under the shell faces it crosses), the next two add one layer of
+  // face neighbours each, the fourth adds the paper's cavity (every tet sharing
+  // a vertex with the triangle); then up to `max_growth` more layers.
   int max_growth = 3;
   // Keep searching each cavity for its best fill (worst, then mean quality)
   // instead of taking the first valid one. Off: recovery is much faster.

@@ -48,7 +48,10 @@ const char* to_string(CavityStatus s);
 struct CavityResult {
   CavityStatus status = CavityStatus::budget;
   std::vector<Tet> tets;   // positively oriented; empty unless optimal/feasible
-  double min_quality = 0;  // of `tets`
+  // Of `tets`. A positively oriented tet whose floating-point quality rounds
+  // to 0 or below is usable when the threshold is 0 and counts as the smallest
+  // positive double here.
+  double min_quality = 0;
   double mean_quality = 0;
   std::int64_t nodes = 0;  // tets placed during the search
 };

@@ -48,12 +48,15 @@ class CavityGeometry {
 
   // Quality of the tet (a,b,c,d) when it can be an element of a fill: exactly
   // positively oriented in this vertex order, no other cavity point in the
-  // closed tet, quality above the threshold. kUnusable otherwise.
+  // closed tet, quality above the threshold. kUnusable otherwise. A positive
+  // tet whose computed quality rounds to 0 or below counts as the smallest
+  // positive double.
   double usable_quality(Index a, Index b, Index c, Index d);
 
   // The positively oriented vertex order the quality was computed in (sorted
   // ids, first two swapped when needed), so tet_quality of the output tet
-  // reproduces the reported value bit for bit.
+  // reproduces the reported value bit for bit (but for the near-flat tets
+  // counted as the smallest positive double).
   Tet canonical_order(Index a, Index b, Index c, Index d) const;
 
   // Whether a front face forbids the positively oriented tet (base face

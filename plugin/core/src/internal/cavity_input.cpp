@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "internal/exact_range.h"
 #include "lastresort/errors.h"
 
 namespace lastresort::internal {
@@ -155,6 +156,12 @@ CavityProblem make_cavity_problem(PointsView points, const std::vector<Tri>& she
                 "fill_cavity: point " + std::to_string(non_finite[0][0]) +
                     " has a non-finite coordinate",
                 ElementKind::vertex, non_finite);
+  // Into the predicates' exact range, looking at the cavity's points only: a
+  // scan of the whole mesh per cavity made recovery quadratic in mesh size.
+  const int exponent = exactness_scale_exponent(PointsView{problem.xyz.data(), problem.size()},
+                                                "fill_cavity", g.data());
+  if (exponent != 0)
+    for (double& x : problem.xyz) x = std::ldexp(x, exponent);
 
   auto local = [&](Index v) {
     return static_cast<Index>(std::lower_bound(g.begin(), g.end(), v) - g.begin());

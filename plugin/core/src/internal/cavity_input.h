@@ -12,7 +12,8 @@ namespace lastresort::internal {
 // equals global order and everything derived from it is deterministic.
 struct CavityProblem {
   std::vector<Index> global;  // local id → caller's point index, ascending
-  std::vector<double> xyz;    // 3 coordinates per local id
+  std::vector<double> xyz;    // 3 coordinates per local id, scaled by one power of two
+                              // into the exact range (exact_range.h) when needed
   // The initial front: oriented faces (local ids) with the unfilled region on
   // the positive side of their right-hand normal. Shell triangles reversed,
   // every constraint triangle in both orientations.

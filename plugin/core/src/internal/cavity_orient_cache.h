@@ -73,7 +73,9 @@ class RowPool {
   explicit RowPool(Index row_length) : n_(static_cast<std::size_t>(row_length)) {}
   std::int8_t* allocate() {
     if (blocks_.empty() || used_ + n_ > block_size_) {
-      block_size_ = std::max(kBlockSize, n_);
+      // Blocks double from a few dozen rows: most cavities are tiny, and a
+      // large first block per cavity cost more in page faults than the search.
+      block_size_ = std::max(std::min(kBlockSize, 2 * std::max(block_size_, 32 * n_)), n_);
       blocks_.emplace_back(new std::int8_t[block_size_]);
       used_ = 0;
     }

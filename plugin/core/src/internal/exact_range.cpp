@@ -12,7 +12,7 @@ const double kLow = std::ldexp(1.0, -100);
 const double kHigh = std::ldexp(1.0, 100);
 }  // namespace
 
-int exactness_scale_exponent(PointsView points, const char* who) {
+int exactness_scale_exponent(PointsView points, const char* who, const Index* caller_ids) {
   if (points.data == nullptr) return 0;  // the caller reports a missing array
   double largest = 0, smallest = HUGE_VAL;
   Index largest_at = 0, smallest_at = 0;
@@ -27,6 +27,7 @@ int exactness_scale_exponent(PointsView points, const char* who) {
   int e = 0;
   std::frexp(largest, &e);    // largest = m 2^e, m in [0.5, 1)
   const int shift = 100 - e;  // largest * 2^shift < 2^100
+  if (caller_ids != nullptr) smallest_at = caller_ids[smallest_at], largest_at = caller_ids[largest_at];
   if (std::ldexp(smallest, shift) < kLow)
     throw Error(ErrorCode::invalid_argument,
                 std::string(who) + ": nonzero coordinate magnitudes span more than 2^200 (from point " +

@@ -14,7 +14,10 @@ namespace lastresort::internal {
 // nonzero magnitudes span at most 2^200 are brought into that range. Returns the
 // exponent (0 when already in range); throws Error(invalid_argument) naming the
 // smallest and the largest point when the span is wider. `who` prefixes the message.
-int exactness_scale_exponent(PointsView points, const char* who);
+// `caller_ids`, when given, maps each row of `points` to the caller's point
+// index for the error message (a cavity's own copy of its points).
+int exactness_scale_exponent(PointsView points, const char* who,
+                             const Index* caller_ids = nullptr);
 
 // A view of `points` inside the exact range: the caller's array when it already
 // is, else a copy scaled by 2^exponent(). Non-finite coordinates are left to the

@@ -217,8 +217,10 @@ FaceOutcome FaceRecoverer::recover(Index f) {
   const Tri tri = surface_[f];
   builder_.clear();
   // Smallest cavity first: the tets the triangle passes through (then closed
-  // under crossings by `enclose`), then one layer more, then the paper's cavity
-  // (the vertex stars), then `max_growth` layers.
+  // under crossings by `enclose`), then one and two layers more, then the
+  // paper's cavity (the vertex stars), then `max_growth` layers. The second
+  // layer matters: where one layer is infeasible, the vertex stars are often
+  // three times its size, and the search cost grows much faster than that.
   const Box tri_box = box_of(mesh_, tri);
   PlaneSides& sides = plane_sides_;
   sides.reset(mesh_, tri);
@@ -241,8 +243,8 @@ FaceOutcome FaceRecoverer::recover(Index f) {
   CavityStatus last = CavityStatus::budget;
   Cavity cavity;
   bool have_cavity = false;
-  for (int level = 0; level <= std::max(0, options_.max_growth) + 2; ++level) {
-    if (level == 2) {
+  for (int level = 0; level <= std::max(0, options_.max_growth) + 3; ++level) {
+    if (level == 3) {
       for (Index v : tri) builder_.add_vertex_star(v);
     } else if (level > 0) {
       builder_.grow_layer();
