@@ -204,14 +204,17 @@ class ImproveResult(NamedTuple):
 
 def improve_quality(points, tets, surface=None, materials=None, threshold: float = 0.3,
                     measure: str = "volume_ratio", cavity_budget: int = 2000, max_passes: int = 3,
-                    total_budget: int = 0, time_budget: float = 0.0, grow: int = 0) -> ImproveResult:
+                    total_budget: int = 0, time_budget: float = 0.0, grow: int = 0,
+                    star_threshold: float = 0.05) -> ImproveResult:
     """Raises the worst elements by LAST RESORT cavity refills, adding or moving no vertex.
 
-    Elements with quality <= ``threshold`` are processed worst first: the tets
-    sharing a vertex with the element (grown by ``grow`` layers) are carved out
-    and refilled by the search that maximizes the worst quality; a refill is
-    kept only when the cavity's worst element strictly improves (and its mean
-    does not drop). Surface triangles and material interfaces are kept as faces.
+    Elements with quality <= ``threshold`` are processed worst first: a cavity
+    around the element (its face neighbours, then one more layer, then, for
+    elements at or below ``star_threshold``, the paper's cavity of every tet
+    sharing a vertex with it, grown by ``grow`` layers) is carved out and
+    refilled by the search that maximizes the worst quality; a refill is kept
+    only when the cavity's worst element strictly improves (and its mean does
+    not drop). Surface triangles and material interfaces are kept as faces.
 
     Parameters
     ----------
@@ -228,6 +231,9 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     cavity_budget, max_passes, total_budget, time_budget, grow
         Search nodes per cavity, passes over the targets, nodes for the run (0:
         unlimited), seconds (0: unlimited), cavity growth in layers.
+    star_threshold : float
+        Elements at or below it also get the paper's (larger, slower) cavity;
+        the default 0.05 is the sliver level. ``threshold`` gives it to all.
 
     Returns
     -------
@@ -243,7 +249,7 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     material_ids = as_materials(materials, len(tets))
     out = _core.improve_quality(points, tets, surface, material_ids, float(threshold), measure,
                                 int(cavity_budget), int(max_passes), int(total_budget),
-                                float(time_budget), int(grow))
+                                float(time_budget), int(grow), float(star_threshold))
     before = quality_stats(points, tets, measure, threshold)
     after = quality_stats(points, out["tets"], measure, threshold)
     report = {

@@ -156,3 +156,21 @@ def test_cli_carve_then_recover_carved(samples, tmp_path):
     carved, out = tmp_path / "carved.mesh", tmp_path / "out.mesh"
     assert main(["tetrahedralize", str(surface_path), "-o", str(carved), "--carve"]) == 0
     assert main(["recover", str(surface_path), str(carved), "-o", str(out), "--path", "carved"]) == 0
+
+
+def test_paper_cavity_threshold_decides_which_elements_get_the_vertex_stars(samples):
+    """Face-neighbour cavities alone leave twin boxes' near-flat interface tets;
+    the paper's cavity (the default gives it to slivers) removes every sliver,
+    and giving it to every target is better still."""
+    points, surface = read_surface(samples / "twin_boxes.ply")
+    tets, materials, _ = lastresort.recover_boundary(points, lastresort.delaunay(points), surface)
+    after = {}
+    for star in (-1.0, 0.05, 0.3):
+        result = lastresort.improve_quality(points, tets, surface, materials, threshold=0.3,
+                                            star_threshold=star)
+        assert result.report["valid"]
+        check_recovered(points, surface, result.tets, {**result.report, "missing_faces_after": 0,
+                                                      "unrecovered": [], "steiner_points": 0})
+        after[star] = result.report["quality_after"]
+    assert after[-1.0]["slivers"] > 0 and after[0.05]["slivers"] == 0
+    assert after[-1.0]["min"] < after[0.05]["min"] <= after[0.3]["min"]

@@ -107,16 +107,21 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
       if (!mesh.alive(t) || quality[t] != q0 || quality[t] > options.threshold) continue;
       const Tet target = mesh.tets[t];
       // Level 0: the element and its face neighbours (cheap, like a flip);
-      // level 1: the paper's cavity (every tet sharing a vertex with it), grown
-      // by `grow` layers.
+      // level 1: one more layer of face neighbours; level 2, for the worst
+      // elements only: the paper's cavity (every tet sharing a vertex with it),
+      // grown by `grow` layers. Its searches cost milliseconds each, ten to a
+      // hundred times the smaller ones, and most targets need no more.
       builder.clear();
       builder.restrict_to_label(mesh.labels[t]);
       builder.add(t);
       for (int i = 0; i < 4; ++i) builder.add(mesh.adjacent[t][i]);
       CavityStatus status = CavityStatus::infeasible;
       bool accepted = false;
-      for (int level = 0; level < 2 && !accepted && !spent(); ++level) {
+      const int levels = q0 <= options.star_cavity_threshold ? 3 : 2;
+      for (int level = 0; level < levels && !accepted && !spent(); ++level) {
         if (level == 1) {
+          builder.grow_layer();
+        } else if (level == 2) {
           for (Index v : target) builder.add_vertex_star(v);
           for (int g = 0; g < options.grow; ++g) builder.grow_layer();
         }

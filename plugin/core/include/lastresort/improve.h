@@ -25,9 +25,14 @@ struct ImproveOptions {
   // Whole-run budgets; <= 0 means unlimited.
   std::int64_t total_node_budget = 0;
   double time_budget_seconds = 0.0;
-  // The first cavity is the element and its face neighbours; the second is
-  // every tet sharing a vertex with the element (the paper), grown by this many
-  // layers of face neighbours.
+  // The first cavity is the element and its face neighbours, the second adds
+  // their face neighbours; the third, for elements of quality at or below
+  // star_cavity_threshold, is every tet sharing a vertex with the element (the
+  // paper's cavity), grown by `grow` layers of face neighbours. The default
+  // gives the paper's cavity to slivers (volume ratio below 0.05, as the
+  // reports count them); set it to `threshold` to give it to every target (a
+  // little better, and ten or more times slower).
+  double star_cavity_threshold = 0.05;
   int grow = 0;
 };
 
