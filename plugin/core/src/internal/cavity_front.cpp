@@ -66,8 +66,21 @@ int Front::add_face(const std::array<Index, 3>& v, int level) {
   f.candidates.clear();
   if (!active_.emplace(f.key, slot).second)
     throw Error(ErrorCode::internal, "fill_cavity: a front face was activated twice");
+  active_list_.push_back({f.box, slot});  // the newest slot: the list stays in slot order
   toggle_hash(f.key);
   return slot;
+}
+
+void Front::deactivate(int slot) {
+  const auto it = std::lower_bound(active_list_.begin(), active_list_.end(), slot,
+                                   [](const ActiveFace& a, int s) { return a.slot < s; });
+  active_list_.erase(it);
+}
+
+void Front::reactivate(int slot) {
+  const auto it = std::lower_bound(active_list_.begin(), active_list_.end(), slot,
+                                   [](const ActiveFace& a, int s) { return a.slot < s; });
+  active_list_.insert(it, {faces_[slot].box, slot});
 }
 
 bool Front::start(double bound) {
@@ -117,6 +130,15 @@ void Front::build_candidates(int slot, double bound) {
   const Index a = f.v[0], b = f.v[1], c = f.v[2];
   int last_blocker = -1;
   f.reach = f.box;
+  // Only faces with a vertex strictly ahead of f can block a tet on it (every
+  // such tet is on f's closed positive side, and front faces do not overlap).
+  std::vector<ActiveFace>& ahead = ahead_scratch_;
+  ahead.clear();
+  for (const ActiveFace& h : active_list_) {
+    if (h.slot == slot) continue;
+    const auto& hv = faces_[h.slot].v;
+    if (f.side[hv[0]] > 0 || f.side[hv[1]] > 0 || f.side[hv[2]] > 0) ahead.push_back(h);
+  }
   for (Index apex = 0; apex < problem_.size(); ++apex) {
     if (f.side[apex] <= 0) continue;  // also skips the face's own vertices
     const double q = geometry_.usable_quality(a, b, c, apex);
@@ -128,15 +150,14 @@ void Front::build_candidates(int slot, double bound) {
     int blocker = 0;
     auto test = [&](int s) {
       const FrontFace& h = faces_[s];
-      if (!h.active || s == slot || h.box.disjoint(probe.box)) return false;
       block = tet_conflicts_with_face(probe, h);
       blocker = h.created_level;
       return block != Block::none;
     };
-    if (last_blocker < 0 || !test(last_blocker)) {
-      for (int s = 0; s < face_count_; ++s)
-        if (s != last_blocker && test(s)) {
-          last_blocker = s;
+    if (last_blocker < 0 || faces_[last_blocker].box.disjoint(probe.box) || !test(last_blocker)) {
+      for (const ActiveFace& h : ahead)
+        if (h.slot != last_blocker && !h.box.disjoint(probe.box) && test(h.slot)) {
+          last_blocker = h.slot;
           break;
         }
     }
@@ -167,6 +188,7 @@ void Front::place(int face, Index apex, double quality) {
     if (twin != active_.end()) {
       const int slot = twin->second;
       faces_[slot].active = false;
+      deactivate(slot);
       toggle_hash(twin->first);
       active_.erase(twin);
       level.retired[level.retired_count++] = slot;
@@ -230,11 +252,14 @@ void Front::undo() {
     faces_[kills_[k].first].candidates[kills_[k].second].alive = true;
   kills_.resize(level.first_kill);
   for (int s = face_count_ - 1; s >= level.first_new_face; --s) active_.erase(faces_[s].key);
+  while (!active_list_.empty() && active_list_.back().slot >= level.first_new_face)
+    active_list_.pop_back();
   face_count_ = level.first_new_face;
   for (int r = 0; r < level.retired_count; ++r) {
     FrontFace& f = faces_[level.retired[r]];
     f.active = true;
     active_.emplace(f.key, level.retired[r]);
+    reactivate(level.retired[r]);
   }
   hash_ = level.hash;
   check_ = level.check;

@@ -96,6 +96,16 @@ class Front {
   std::vector<FrontFace> faces_;  // slots [0, face_count_) in use; the rest keep their memory
   int face_count_ = 0;
   std::unordered_map<std::uint64_t, int> active_;  // oriented key → slot; lookups only
+  // The active faces in slot order with their boxes, packed: candidate tests
+  // scan these instead of every slot (most slots of a deep search are retired).
+  struct ActiveFace {
+    Box box;
+    int slot;
+  };
+  std::vector<ActiveFace> active_list_;
+  std::vector<ActiveFace> ahead_scratch_;  // build_candidates' faces ahead of the face
+  void deactivate(int slot);
+  void reactivate(int slot);
   std::vector<Level> levels_;
   std::vector<PlacedTet> placed_;
   std::vector<std::pair<int, int>> kills_;  // (slot, candidate index), undone per level
