@@ -15,6 +15,8 @@ _INT32_MAX = np.iinfo(np.int32).max
 
 def as_points(points, name: str = "points") -> np.ndarray:
     """(n, 3) float64, C-contiguous; NaN/inf rejected naming the points."""
+    if _is_complex(points):  # numpy would drop the imaginary parts with only a warning
+        raise InputError(f"{name} must be real coordinates, got complex numbers")
     try:
         array = np.ascontiguousarray(points, dtype=np.float64)
     except (TypeError, ValueError) as exc:
@@ -35,7 +37,10 @@ def as_indices(array, columns: int | None, name: str, bound: int | None = None,
     Rejects non-integer dtypes, wrong shapes, negative indices and indices >= bound,
     naming the offending rows.
     """
-    raw = np.asarray(array)
+    try:
+        raw = np.asarray(array)
+    except (TypeError, ValueError) as exc:  # ragged nested lists
+        raise InputError(f"{name} must be an integer array: {exc}") from None
     if raw.size == 0:
         raw = raw.reshape((0,) if columns is None else (0, columns))
     if raw.dtype.kind not in "iub":
@@ -74,6 +79,13 @@ def as_materials(materials, n_tets: int) -> np.ndarray:
     if len(array) != n_tets:
         raise InputError(f"materials must have one id per tet ({n_tets}), got {len(array)}")
     return array
+
+
+def _is_complex(values) -> bool:
+    try:
+        return bool(np.iscomplexobj(values))
+    except (TypeError, ValueError):  # ragged input: the conversion will say so
+        return False
 
 
 def _few(indices, limit: int = 10) -> str:
