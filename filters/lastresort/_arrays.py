@@ -55,6 +55,8 @@ def as_indices(array, columns: int | None, name: str, bound: int | None = None,
     upper = _INT32_MAX if bound is None else bound
     if raw.size:
         rows = raw.reshape(len(raw), -1)
+        if rows.dtype.kind == "f":  # float16 cannot hold the bound: compare in float64
+            rows = rows.astype(np.float64)
         bad = np.flatnonzero(((rows < 0) | (rows >= upper)).any(axis=1))
     else:
         bad = np.empty(0, dtype=int)

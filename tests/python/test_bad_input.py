@@ -174,3 +174,126 @@ def test_cli_exit_status_for_a_broken_surface(tmp_path, samples):
     assert main(["tetrahedralize", str(bad), "-o", str(raw)]) == 0
     assert main(["recover", str(bad), str(raw), "-o", str(tmp_path / "out.mesh")]) == 3
     assert not (tmp_path / "out.mesh").exists()
+
+
+# --- more of issue #9's catalogue at the Python API -----------------------------------------
+
+@pytest.mark.parametrize("scale", [1e30, 1e-30, 2.0 ** -300, 2.0 ** 300])
+def test_huge_and_tiny_scales_recover_and_improve_keeping_coordinates(samples, scale):
+    from lastresort.io import read_surface
+
+    points, surface = read_surface(samples / "folded_sphere_small.ply")
+    points = points * scale
+    given = points.copy()
+    tets = lastresort.delaunay(points)
+    new_tets, materials, report = lastresort.recover_boundary(points, tets, surface)
+    assert report["missing_faces_after"] == 0 and report["valid"]
+    assert np.array_equal(report["points"], given) and np.array_equal(points, given)
+    better, materials, improvement = lastresort.improve_quality(points, new_tets, surface, materials)
+    assert improvement["valid"] and lastresort.validate(points, better, surface).valid
+    assert improvement["quality_after"]["min"] >= improvement["quality_before"]["min"]
+
+
+def _wide_span_cube():
+    points, tets, surface = cube_mesh()
+    points[7] = [1e40, 1e40, 1e40]
+    points[1] = [1e-40, 0.0, 0.0]
+    return points, tets, surface
+
+
+@pytest.mark.parametrize("call", [
+    lambda p, t, s: lastresort.delaunay(p),
+    lambda p, t, s: lastresort.tet_quality(p, t),
+    lambda p, t, s: lastresort.quality_stats(p, t),
+    lambda p, t, s: lastresort.validate(p, t, s),
+    lambda p, t, s: lastresort.check_surface(p, s),
+    lambda p, t, s: lastresort.recover_boundary(p, t, s),
+    lambda p, t, s: lastresort.improve_quality(p, t, s),
+    lambda p, t, s: lastresort.fill_cavity(p, s),
+], ids=["delaunay", "tet_quality", "quality_stats", "validate", "check_surface", "recover_boundary",
+        "improve_quality", "fill_cavity"])
+def test_coordinate_span_beyond_2_200_is_refused_naming_the_extremes(call):
+    with pytest.raises(lastresort.InputError, match=r"2\^200") as info:
+        call(*_wide_span_cube())
+    assert info.value.element_kind == "vertex" and info.value.elements == [(1,), (7,)]
+
+
+@pytest.mark.xfail(strict=True, reason="core/binding: carve_by_centroid neither rescales nor checks "
+                   "the coordinate range: the unit cube scaled by 2^-600 comes back with no tet "
+                   "(all 6 centroids are inside), and a span beyond 2^200 is not refused")
+def test_carve_at_tiny_scale_and_wide_span():
+    points, tets, surface = cube_mesh()
+    assert len(lastresort.carve(points * 2.0 ** -600, tets, surface)) == 6
+    with pytest.raises(lastresort.InputError, match=r"2\^200"):
+        lastresort.carve(*_wide_span_cube())
+
+
+def test_duplicate_points_unused_by_the_tets_are_allowed_and_named_when_used():
+    points, tets, surface = cube_mesh()
+    points = np.concatenate([points, points[:1]])  # point 8 repeats point 0
+    new_tets, materials, report = lastresort.recover_boundary(points, tets, surface)
+    assert report["valid"] and 8 not in new_tets
+    on_copy = np.where(surface == 0, 8, surface)  # the surface on the copy, which no tet uses
+    with pytest.raises(lastresort.UnmatchedVertexError) as info:
+        lastresort.recover_boundary(points, tets, on_copy)
+    assert info.value.elements == [(8,)]
+
+
+def test_zero_area_triangle_with_distinct_vertices_is_named():
+    points, tets, surface = cube_mesh()
+    a, b, c = surface[0]
+    m = len(points)
+    points = np.concatenate([points, [(points[a] + points[b]) / 2]])
+    surface = np.concatenate([surface[1:], [[a, m, c], [m, b, c], [a, b, m]]])
+    tets = lastresort.delaunay(points)
+    with pytest.raises(lastresort.SurfaceError) as info:
+        lastresort.recover_boundary(points, tets, surface)
+    assert info.value.code == "degenerate_triangle" and info.value.elements == [(len(surface) - 1,)]
+
+
+def test_complex_and_ragged_arrays_are_input_errors():
+    points, tets, surface = cube_mesh()
+    with pytest.raises(lastresort.InputError, match="complex"):
+        lastresort.tet_quality(points + 1j, tets)
+    with pytest.raises(lastresort.InputError, match="integer"):
+        lastresort.missing_faces([[0, 1, 2, 3], [4, 5]], surface)
+    with pytest.raises(lastresort.InputError):
+        lastresort.delaunay([[0, 0, 0], [1, 0]])
+
+
+@pytest.mark.xfail(strict=True, reason="core: recover_boundary of a closed surface oriented inward "
+                   "(every triangle reversed) returns no tet, all faces 'budget' and, on the hull "
+                   "path from a mesh that has every face, recovered_faces = -12; it should recover "
+                   "it (saying it flipped it) or refuse it as inward oriented")
+def test_inward_oriented_surface_is_fixed_or_refused():
+    points, tets, surface = cube_mesh()
+    try:
+        new_tets, _, report = lastresort.recover_boundary(points, tets, surface[:, ::-1])
+    except lastresort.SurfaceError as exc:
+        assert "orient" in str(exc)
+        return
+    assert report["recovered_faces"] >= 0 and report["valid"] and len(new_tets)
+
+
+@pytest.mark.xfail(strict=True, reason="core: recover_boundary and improve_quality accept overlapping "
+                   "tets (the six-tet cube plus (0,1,2,centre)): recover takes the carved path and "
+                   "silently drops the extra tet, improve keeps it and reports valid")
+@pytest.mark.parametrize("call", ["recover_boundary", "improve_quality"])
+def test_overlapping_tets_are_refused(call):
+    points, tets, surface = cube_mesh()
+    points = np.concatenate([points, [[0.5, 0.5, 0.5]]])
+    tets = np.concatenate([tets, [[0, 1, 2, 8]]])
+    with pytest.raises(lastresort.MeshError) as info:
+        getattr(lastresort, call)(points, tets, surface)
+    assert (6,) in info.value.elements
+
+
+@pytest.mark.xfail(strict=True, reason="core: improve_quality accepts a flat input tet (returns it, "
+                   "valid False) where recover_boundary refuses it as invalid_mesh naming it")
+def test_improve_refuses_a_flat_tet():
+    points, tets, surface = cube_mesh()
+    points = np.concatenate([points, [[0.5, 0.0, 0.0]]])
+    tets = np.concatenate([tets, [[0, 1, 8, 4]]])
+    with pytest.raises(lastresort.MeshError) as info:
+        lastresort.improve_quality(points, tets)
+    assert info.value.elements == [(6,)]
