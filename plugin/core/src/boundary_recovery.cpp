@@ -196,13 +196,24 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   std::vector<internal::FaceOutcome> outcome(F, internal::FaceOutcome::budget);
   // Cheap searches first: most cavities fill within a few hundred nodes, and a
   // hard one must not spend the whole per-cavity budget before its cavity can
-  // grow (on a 20k-triangle surface that was 90% of the run). A pass that
-  // recovers nothing raises the budget tenfold, up to cavity_node_budget.
+  // grow (on a 20k-triangle surface that was 90% of the run). Likewise the
+  // layers beyond the paper's cavity: a search costs about its faces squared
+  // times its points per node, and on an 80k-triangle surface one face's grown
+  // cavities (200+ points) took half the run, while the neighbours recovered
+  // meanwhile often leave it a small cavity. A pass that recovers nothing
+  // first allows one more layer, up to max_growth, then raises the budget
+  // tenfold, up to cavity_node_budget.
   const std::int64_t full_budget = options.cavity_node_budget;
-  constexpr std::int64_t kFirstPassNodes = 2000;
+  constexpr std::int64_t kFirstPassNodes = 500;
   std::int64_t pass_budget =
       full_budget > 0 ? std::min(kFirstPassNodes, full_budget) : kFirstPassNodes;
+  int pass_growth = 0;
+  recoverer.set_max_growth(pass_growth);
   auto raise_budget = [&]() {
+    if (pass_growth < options.max_growth) {
+      recoverer.set_max_growth(++pass_growth);
+      return true;
+    }
     if (pass_budget <= 0 || pass_budget == full_budget) return false;  // already the full budget
     const std::int64_t next = pass_budget * 10;
     pass_budget = full_budget > 0 ? std::min(next, full_budget) : (next > 200 * kFirstPassNodes ? 0 : next);

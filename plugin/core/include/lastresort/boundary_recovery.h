@@ -27,9 +27,10 @@ struct RecoveryOptions {
   QualityMeasure measure = QualityMeasure::volume_ratio;
   // Per-cavity search budget (nodes; <= 0: unlimited). After a failed fill the
   // cavity grows (see max_growth); when the largest fails, the face waits at the
-  // back of the queue. The first pass gives each search at most 2,000 nodes; a
-  // pass that recovers nothing raises that tenfold up to this budget, and the
-  // run stops when a pass at this budget recovers nothing.
+  // back of the queue. The first pass gives each search at most 500 nodes and
+  // no layer beyond the paper's cavity; a pass that recovers nothing allows one
+  // more layer, up to max_growth, and then raises the budget tenfold up to this
+  // one; the run stops when a pass at the full growth and budget recovers nothing.
   std::int64_t cavity_node_budget = 100000;
   // Growth: the first cavity is the tets the missing triangle passes through
   // (closed under the shell faces it crosses), the next two add one layer of

@@ -41,6 +41,8 @@ class FaceRecoverer {
   void enable_open_cavities(bool on) { open_cavities_ = on; }
   // Nodes each cavity search may use (<= 0: unlimited); the run raises it pass by pass.
   void set_cavity_node_budget(std::int64_t nodes) { options_.cavity_node_budget = nodes; }
+  // Layers beyond the paper's cavity; the run raises it pass by pass too.
+  void set_max_growth(int layers) { options_.max_growth = layers; }
 
  private:
   // Adds the tets across shell faces that the triangle crosses until it lies in
