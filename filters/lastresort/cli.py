@@ -18,7 +18,8 @@ import numpy as np
 from . import analysis, meshing
 from .errors import InternalError, LastResortError
 from .interior import auto_interior_points
-from .io import match_vertices, read_surface, read_tetmesh, unique_rows, write_tetmesh
+from .io import (match_vertices, read_points, read_surface, read_tetmesh, unique_rows,
+                 write_tetmesh)
 from .report import quality_summary, write_json
 from .tetmesh import TetMesh
 
@@ -136,20 +137,6 @@ def _quality_options(p) -> None:
     p.add_argument("--measure", choices=analysis.QUALITY_MEASURES, default="volume_ratio")
 
 
-def _read_points_file(path: str) -> np.ndarray:
-    path = Path(path)
-    if path.suffix in (".txt", ".xyz", ".csv", ".pts"):
-        from .errors import MeshFileError
-
-        try:
-            return np.loadtxt(path, delimiter="," if path.suffix == ".csv" else None, ndmin=2)[:, :3]
-        except (OSError, ValueError) as exc:
-            raise MeshFileError(f"{path}: cannot read points ({exc})", code="parse_error") from None
-    import meshio
-
-    return np.asarray(meshio.read(str(path)).points, dtype=np.float64)
-
-
 class _Stages:
     """A tqdm bar over the stages of a long command, shown only on a terminal."""
 
@@ -176,7 +163,7 @@ def _tetrahedralize(args) -> int:
     if args.interior_points == "auto":
         interior = auto_interior_points(surface_points, triangles, seed=args.seed)
     elif args.interior_points:
-        interior = _read_points_file(args.interior_points)
+        interior = read_points(args.interior_points)
     # Surface vertices first (duplicate positions merged), then the interior points.
     points = unique_rows(np.concatenate([surface_points, interior]))
     tets = meshing.delaunay(points, seed=args.seed)

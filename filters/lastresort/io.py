@@ -1,18 +1,21 @@
 """Files: surfaces through pymeshlab, tet meshes through meshio; atomic writes."""
 from __future__ import annotations
 
+import contextlib
 import os
 import tempfile
+import warnings
+from io import StringIO
 from pathlib import Path
 
 import numpy as np
 
-from ._arrays import _few
+from ._arrays import _few, as_points
 from .errors import InputError, MeshFileError, SurfaceError, UnmatchedVertexError
 from .tetmesh import TetMesh
 
-__all__ = ["read_surface", "write_surface", "read_tetmesh", "write_tetmesh", "match_vertices",
-           "unique_rows", "atomic_output"]
+__all__ = ["read_surface", "write_surface", "read_tetmesh", "read_points", "write_tetmesh",
+           "match_vertices", "unique_rows", "atomic_output"]
 
 _TETGEN_SUFFIXES = (".node", ".ele")
 
@@ -36,6 +39,8 @@ def read_surface(path):
     except pymeshlab.PyMeshLabException as exc:
         raise MeshFileError(f"{path}: cannot read the surface ({exc})", code="parse_error") from None
     mesh = ms.current_mesh()
+    if path.suffix.lower() == ".stl":
+        _require_whole_binary_stl(path)
     # MeshLab silently deletes, on loading, vertices with NaN/inf coordinates (with their
     # triangles) and triangles with a repeated vertex: the surface would come back open or
     # renumbered. An independent read of the raw file names them instead.
@@ -44,6 +49,22 @@ def read_surface(path):
     if len(triangles) == 0:
         raise MeshFileError(f"{path}: the surface has no triangles", code="parse_error")
     return np.array(mesh.vertex_matrix(), dtype=np.float64), triangles
+
+
+def _require_whole_binary_stl(path: Path) -> None:
+    """A binary STL cut short loads in MeshLab with made-up corners for its last facets: its
+    size must be the 84 header bytes plus 50 per facet the header counts."""
+    size = path.stat().st_size
+    with open(path, "rb") as f:
+        head = f.read(84)
+    if len(head) < 84 or head.lstrip().startswith(b"solid"):
+        count = None  # ASCII (or too short to be binary: MeshLab has judged it already)
+    else:
+        count = int.from_bytes(head[80:84], "little")
+    if count is not None and size != 84 + 50 * count:
+        raise MeshFileError(f"{path}: truncated or corrupt binary STL: its header counts {count} "
+                            f"facets ({84 + 50 * count} bytes), the file has {size} bytes",
+                            code="parse_error")
 
 
 def _refuse_what_pymeshlab_drops(path: Path) -> None:
@@ -100,11 +121,58 @@ def write_surface(path, points, triangles, face_quality=None) -> None:
 
 def read_tetmesh(path) -> TetMesh:
     """Reads a tet mesh with meshio: Medit .mesh, .vtu, .vtk, Gmsh .msh, TetGen .node/.ele."""
-    import meshio
-
     path = Path(path)
     if path.suffix in _TETGEN_SUFFIXES:
         path = path.with_suffix(".node")
+    mesh = _read_meshio(path, "tet mesh")
+    try:
+        return TetMesh.from_meshio(mesh)
+    except InputError as exc:
+        raise MeshFileError(f"{path}: {exc}", code="parse_error", element_kind=exc.element_kind,
+                            elements=exc.elements) from None
+
+
+def read_points(path) -> np.ndarray:
+    """Points from a text file of ``x y z`` rows (.txt .xyz .pts; .csv comma-separated; extra
+    columns ignored) or the points of any mesh file meshio reads.
+
+    Returns
+    -------
+    (n, 3) float64; an empty text file gives no points.
+
+    Raises
+    ------
+    MeshFileError
+        Missing or unreadable file, rows with fewer than three numbers.
+    InputError
+        NaN/inf coordinates, naming the file's rows.
+    """
+    path = Path(path)
+    if path.suffix in (".txt", ".xyz", ".csv", ".pts"):
+        if not path.is_file():
+            raise MeshFileError(f"{path}: no such file", code="io_error")
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # numpy warns on an empty file
+                rows = np.loadtxt(path, delimiter="," if path.suffix == ".csv" else None, ndmin=2)
+        except (OSError, ValueError) as exc:
+            raise MeshFileError(f"{path}: cannot read points ({exc})", code="parse_error") from None
+        if rows.size == 0:
+            return np.empty((0, 3))
+        if rows.shape[1] < 3:
+            raise MeshFileError(f"{path}: point rows need 3 coordinates, got {rows.shape[1]}",
+                                code="parse_error")
+        points = rows[:, :3]
+    else:
+        points = _read_meshio(path, "points").points
+    return as_points(points, name=str(path))
+
+
+def _read_meshio(path: Path, what: str):
+    """The meshio.Mesh in ``path``, or MeshFileError saying why not."""
+    import meshio
+
+    if path.suffix == ".node":
         for part in (path, path.with_suffix(".ele")):
             _require_tetgen_header(part)
     if not path.is_file():
@@ -117,21 +185,15 @@ def read_tetmesh(path) -> TetMesh:
     first_error = None
     for reader in readers.get(path.suffix, [meshio.read]):
         try:
-            mesh = reader(str(path))
-            break
+            with contextlib.redirect_stdout(StringIO()):  # meshio.read prints its errors
+                return reader(str(path))
         # meshio raises many types (ReadError, ValueError, IndexError...) and, for some
         # unreadable files, calls sys.exit: a library must not end the user's program.
         except (Exception, SystemExit) as exc:
             first_error = first_error or exc
-    else:
-        detail = str(first_error) or "truncated or corrupt"  # some ReadErrors carry no message
-        raise MeshFileError(f"{path}: cannot read the tet mesh ({type(first_error).__name__}: "
-                            f"{detail})", code="parse_error")
-    try:
-        return TetMesh.from_meshio(mesh)
-    except InputError as exc:
-        raise MeshFileError(f"{path}: {exc}", code="parse_error", element_kind=exc.element_kind,
-                            elements=exc.elements) from None
+    detail = str(first_error) or "truncated or corrupt"  # some ReadErrors carry no message
+    raise MeshFileError(f"{path}: cannot read the {what} ({type(first_error).__name__}: "
+                        f"{detail})", code="parse_error")
 
 
 def _require_tetgen_header(path: Path) -> None:

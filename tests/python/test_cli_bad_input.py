@@ -565,6 +565,62 @@ def test_truncated_surface_files(tmp_path, capsys, suffix, fraction):
 
 
 @pytest.mark.parametrize("suffix", SURFACE_FORMATS)
+@pytest.mark.parametrize("fraction", [0.3, 0.6, 0.9])
+def test_truncated_surface_files_as_meshlab_writes_them(tmp_path, capsys, suffix, fraction):
+    # pymeshlab's own output: binary PLY and STL, OBJ and OFF with normals and colours.
+    points, tets, surface = cube_mesh()
+    whole = tmp_path / f"whole{suffix}"
+    lastresort.io.write_surface(whole, points, surface)
+    data = whole.read_bytes()
+    cut = tmp_path / f"cut{suffix}"
+    cut.write_bytes(data[:int(len(data) * fraction)])
+    raw = write_tet_file(tmp_path / "raw.vtu", points, tets)
+    before = files_of(tmp_path)
+    status, _, err = run(capsys, "recover", cut, raw, "-o", tmp_path / "o.mesh")
+    assert status == 3 and ("cut" in err or "offending edges" in err), err
+    assert files_of(tmp_path) == before
+
+
+def test_binary_stl_short_of_its_last_bytes(tmp_path, capsys):
+    # MeshLab loads it, making up the last corner: the facet count in the header says no.
+    points, tets, surface = cube_mesh()
+    whole = tmp_path / "whole.stl"
+    lastresort.io.write_surface(whole, points, surface)
+    cut = tmp_path / "cut.stl"
+    cut.write_bytes(whole.read_bytes()[:-7])
+    refused(capsys, tmp_path, ["tetrahedralize", cut, "-o", tmp_path / "o.mesh"],
+            "truncated or corrupt binary STL", "12 facets")
+
+
+@pytest.mark.parametrize("name,content,needle", [
+    ("two.txt", "0.5 0.5\n0.2 0.2\n", "need 3 coordinates"),
+    ("nan.xyz", "0.5 0.5 0.5\n0.5 nan 0.5\n", "offending vertices: [1]"),
+    ("words.txt", "a b c\n", "cannot read points"),
+    ("bad.vtu", "garbage", "cannot read the points"),
+    ("missing.pts", None, "no such file"),
+])
+def test_bad_interior_points_files(tmp_path, capsys, name, content, needle):
+    surface_path, _ = cube_files(tmp_path)
+    if content is not None:
+        (tmp_path / name).write_text(content)
+    refused(capsys, tmp_path, ["tetrahedralize", surface_path, "-o", tmp_path / "o.mesh",
+                               "--interior-points", tmp_path / name], needle)
+
+
+def test_interior_points_files_that_work(tmp_path, capsys):
+    surface_path, _ = cube_files(tmp_path)
+    (tmp_path / "none.txt").write_text("")
+    (tmp_path / "one.csv").write_text("0.5,0.25,0.5,7\n")  # extra columns are ignored
+    status, stdout, _ = run(capsys, "tetrahedralize", surface_path, "-o", tmp_path / "a.mesh",
+                            "--interior-points", tmp_path / "none.txt")
+    assert status == 0 and "(0 interior)" in stdout
+    status, stdout, _ = run(capsys, "tetrahedralize", surface_path, "-o", tmp_path / "b.mesh",
+                            "--interior-points", tmp_path / "one.csv")
+    assert status == 0 and "(1 interior)" in stdout
+    assert meshio.read(tmp_path / "b.mesh").points[-1].tolist() == [0.5, 0.25, 0.5]
+
+
+@pytest.mark.parametrize("suffix", SURFACE_FORMATS)
 def test_corrupt_surface_files(tmp_path, capsys, suffix):
     bad = tmp_path / f"bad{suffix}"
     bad.write_bytes(b"\x00garbage\xff" * 7)
