@@ -33,14 +33,17 @@ def read_surface(path):
     path = Path(path)
     if not path.is_file():
         raise MeshFileError(f"{path}: no such file", code="io_error")
+    # MeshLab's importers run in this process and crash, hang or misread on some broken
+    # files (see _PRELOAD_CHECKS): those are refused before it sees them.
+    check = _PRELOAD_CHECKS.get(path.suffix.lower())
+    if check is not None:
+        check(path)
     ms = pymeshlab.MeshSet()
     try:
         ms.load_new_mesh(str(path))
     except pymeshlab.PyMeshLabException as exc:
         raise MeshFileError(f"{path}: cannot read the surface ({exc})", code="parse_error") from None
     mesh = ms.current_mesh()
-    if path.suffix.lower() == ".stl":
-        _require_whole_binary_stl(path)
     # MeshLab silently deletes, on loading, vertices with NaN/inf coordinates (with their
     # triangles) and triangles with a repeated vertex: the surface would come back open or
     # renumbered. An independent read of the raw file names them instead.
@@ -49,6 +52,157 @@ def read_surface(path):
     if len(triangles) == 0:
         raise MeshFileError(f"{path}: the surface has no triangles", code="parse_error")
     return np.array(mesh.vertex_matrix(), dtype=np.float64), triangles
+
+
+def _corrupt(path: Path, what: str) -> MeshFileError:
+    return MeshFileError(f"{path}: truncated or corrupt: {what}", code="parse_error")
+
+
+def _text_rows(path: Path):
+    """(line number, tokens) of the non-blank lines not starting with '#' (MeshLab's rule:
+    a '#' later in a line is read as data, so it is left for the checks to refuse)."""
+    for number, line in enumerate(path.read_bytes().splitlines(), start=1):
+        tokens = line.split()
+        if tokens and not line.startswith(b"#"):
+            yield number, tokens
+
+
+def _bad_index_error(path: Path, bad: list, count: int) -> InputError:
+    return InputError(f"{path}: {len(bad)} faces have indices out of range (the file has "
+                      f"{count} vertices): faces {_few(bad)}", element_kind="face",
+                      elements=[(f,) for f in bad])
+
+
+def _numbers(path: Path, number: int, tokens, kind=float) -> list:
+    try:
+        return [kind(t) for t in tokens]
+    except ValueError:
+        raise _corrupt(path, f"line {number} is not numbers") from None
+
+
+def _check_off(path: Path) -> None:
+    """OFF as MeshLab's reader takes it without crashing or misreading: one vertex or face per
+    line, the header counts met, vertex lines of exactly the length the keyword implies
+    (extra numbers are read as the next vertex), face lines complete with indices in range
+    (unchecked for polygons), and no single colour-map number (an unchecked table index)."""
+    rows = _text_rows(path)
+    try:
+        _, head = next(rows)
+        keyword = head[0]
+        if not keyword.endswith(b"OFF"):
+            raise _corrupt(path, "no OFF keyword")
+        counts = head[1:] or next(rows)[1]
+        n_vertices, n_faces = int(counts[0]), int(counts[1])
+    except (StopIteration, ValueError, IndexError):
+        raise _corrupt(path, "no vertex and face counts") from None
+    if n_vertices < 0 or n_faces < 0:
+        raise _corrupt(path, f"negative counts {n_vertices} {n_faces}")
+    prefix = keyword[:-3]
+    vertex_length = 3 + 3 * (b"N" in prefix) + 2 * (b"ST" in prefix)
+    colours = (0, 2, 3, 4) if b"C" in prefix else (0,)
+    bad = []
+    seen_vertices = seen_faces = 0
+    for number, tokens in rows:
+        if seen_vertices < n_vertices:
+            _numbers(path, number, tokens)
+            if len(tokens) - vertex_length not in colours:
+                raise _corrupt(path, f"vertex line {number} has {len(tokens)} numbers")
+            seen_vertices += 1
+        elif seen_faces < n_faces:
+            values = _numbers(path, number, tokens[:1], int)
+            size = values[0]
+            if size < 3 or len(tokens) < size + 1:
+                raise _corrupt(path, f"face line {number} has {len(tokens) - 1} of {size} indices")
+            indices = _numbers(path, number, tokens[1:size + 1], int)
+            if len(tokens) - size - 1 not in (0, 2, 3, 4):
+                raise _corrupt(path, f"face line {number}: a colour of {len(tokens) - size - 1} "
+                                     f"numbers")
+            if min(indices) < 0 or max(indices) >= n_vertices:
+                bad.append(seen_faces)
+            seen_faces += 1
+        else:
+            break
+    if seen_vertices < n_vertices or seen_faces < n_faces:
+        raise _corrupt(path, f"the header counts {n_vertices} vertices and {n_faces} faces, "
+                             f"the file has {seen_vertices} and {seen_faces}")
+    if bad:
+        raise _bad_index_error(path, bad, n_vertices)
+
+
+def _check_obj(path: Path) -> None:
+    """OBJ as MeshLab's reader takes it: numeric vertex lines of 3+ numbers, faces of 3+
+    corners whose vertex, texture and normal indices (1-based, or negative: relative to
+    those so far) exist. MeshLab crashes on a vertex index past the end, aborts on a word,
+    misreads 0 and words as 0, and drops faces with other bad indices."""
+    rows = list(_text_rows(path))
+    totals = {kind: sum(1 for _, t in rows if t[0] == kind) for kind in (b"v", b"vt", b"vn")}
+    so_far = dict.fromkeys(totals, 0)
+    faces, bad = 0, []
+    for number, tokens in rows:
+        kind = tokens[0]
+        if kind in so_far:
+            values = _numbers(path, number, tokens[1:])
+            if kind == b"v" and len(values) < 3:
+                raise _corrupt(path, f"vertex line {number} has fewer than 3 coordinates")
+            so_far[kind] += 1
+        elif kind == b"f":
+            if len(tokens) < 4:
+                raise _corrupt(path, f"face line {number} has fewer than 3 corners")
+            in_range = True
+            for corner in tokens[1:]:
+                for part, ref in zip(corner.split(b"/"), (b"v", b"vt", b"vn")):
+                    if part == b"" and ref != b"v":
+                        continue  # "1//3": no texture index
+                    i = _numbers(path, number, [part], int)[0]
+                    in_range &= (1 <= i <= totals[ref]) or (-so_far[ref] <= i <= -1)
+            if not in_range:
+                bad.append(faces)
+            faces += 1
+    if bad:
+        raise _bad_index_error(path, bad, totals[b"v"])
+
+
+_PLY_TYPE_SIZES = {b"char": 1, b"uchar": 1, b"int8": 1, b"uint8": 1, b"short": 2, b"ushort": 2,
+                   b"int16": 2, b"uint16": 2, b"int": 4, b"uint": 4, b"int32": 4, b"uint32": 4,
+                   b"float": 4, b"float32": 4, b"double": 8, b"float64": 8}
+
+
+def _check_ply(path: Path) -> None:
+    """A PLY header MeshLab can take: complete, well-formed, and counting no more elements
+    than the body can hold (MeshLab crashes on a header cut short and spends minutes
+    allocating a huge count)."""
+    size = path.stat().st_size
+    with open(path, "rb") as f:
+        head = f.read(1 << 20)
+    end = head.find(b"end_header")
+    if not head.startswith(b"ply") or end < 0:
+        raise _corrupt(path, "no complete PLY header")
+    newline = head.find(b"\n", end)
+    body = size - (newline + 1) if newline >= 0 else 0
+    lines = [line.split() for line in head[:end].splitlines()[1:]]
+    binary, elements = None, []
+    for tokens in lines:
+        if not tokens or tokens[0] in (b"comment", b"obj_info"):
+            continue
+        if tokens[0] == b"format" and len(tokens) == 3:
+            binary = tokens[1] != b"ascii"
+        elif tokens[0] == b"element" and len(tokens) == 3 and tokens[2].isdigit():
+            elements.append([int(tokens[2]), 0])  # count, smallest row in bytes
+        elif tokens[0] == b"property" and elements and (
+                (len(tokens) == 3 and tokens[1] in _PLY_TYPE_SIZES) or
+                (len(tokens) == 5 and tokens[1] == b"list" and tokens[2] in _PLY_TYPE_SIZES
+                 and tokens[3] in _PLY_TYPE_SIZES)):
+            # ASCII: a value and a separator at least; binary: the scalar or the list's count.
+            count_type = tokens[2] if tokens[1] == b"list" else tokens[1]
+            elements[-1][1] += _PLY_TYPE_SIZES[count_type] if binary else 2
+        else:
+            raise _corrupt(path, f"PLY header line '{b' '.join(tokens).decode(errors='replace')}'")
+    if binary is None:
+        raise _corrupt(path, "no PLY format line")
+    needed = sum(count * row for count, row in elements) - (0 if binary else 1)
+    if needed > body:
+        raise _corrupt(path, f"the PLY header counts elements needing at least {needed} bytes, "
+                             f"the body has {body}")
 
 
 def _require_whole_binary_stl(path: Path) -> None:
@@ -65,6 +219,10 @@ def _require_whole_binary_stl(path: Path) -> None:
         raise MeshFileError(f"{path}: truncated or corrupt binary STL: its header counts {count} "
                             f"facets ({84 + 50 * count} bytes), the file has {size} bytes",
                             code="parse_error")
+
+
+_PRELOAD_CHECKS = {".off": _check_off, ".obj": _check_obj, ".ply": _check_ply,
+                   ".stl": _require_whole_binary_stl}
 
 
 def _refuse_what_pymeshlab_drops(path: Path) -> None:

@@ -224,8 +224,9 @@ def test_empty_files(tmp_path, capsys, suffix):
     empty = tmp_path / f"empty{suffix}"
     empty.write_bytes(b"")
     if suffix in SURFACE_FORMATS:
-        refused(capsys, tmp_path, ["tetrahedralize", empty, "-o", tmp_path / "o.mesh"],
-                "cannot read the surface")
+        err = refused(capsys, tmp_path, ["tetrahedralize", empty, "-o", tmp_path / "o.mesh"],
+                      empty.name)
+        assert "cannot read the surface" in err or "truncated or corrupt" in err
     else:
         points, tets, surface = cube_mesh()
         surface_path = write_surface_file(tmp_path / "surface.ply", points, surface)
@@ -624,8 +625,89 @@ def test_interior_points_files_that_work(tmp_path, capsys):
 def test_corrupt_surface_files(tmp_path, capsys, suffix):
     bad = tmp_path / f"bad{suffix}"
     bad.write_bytes(b"\x00garbage\xff" * 7)
-    refused(capsys, tmp_path, ["tetrahedralize", bad, "-o", tmp_path / "o.mesh"],
-            "cannot read the surface", bad.name)
+    err = refused(capsys, tmp_path, ["tetrahedralize", bad, "-o", tmp_path / "o.mesh"], bad.name)
+    assert "cannot read the surface" in err or "truncated or corrupt" in err
+
+
+_CUBE_OBJ = "".join(f"v {x} {y} {z}\n" for z in (0, 1) for y in (0, 1) for x in (0, 1))
+_CUBE_OFF_HEAD = "OFF\n8 12 0\n" + _CUBE_OBJ.replace("v ", "")
+_CUBE_OFF_FACES = "".join(f"3 {a} {b} {c}\n" for a, b, c in cube_mesh()[2][1:])
+
+# Files on which MeshLab's importers (C++, in this process) crash, abort, hang or misread:
+# each must be refused before MeshLab sees it, with the reason (and the face) named.
+MESHLAB_TRAPS = {
+    "ply_header_cut.ply": ("ply\nformat ascii 1.0\nelement vert", "no complete PLY header"),
+    "ply_no_count.ply": ("ply\nformat ascii 1.0\nelement vertex\nproperty float x\n"
+                         "end_header\n", "PLY header line 'element vertex'"),
+    "ply_huge_count.ply": ("ply\nformat ascii 1.0\nelement vertex 300000000\nproperty float x\n"
+                           "property float y\nproperty float z\nend_header\n0 0 0\n",
+                           "needing at least"),
+    "off_huge_count.off": ("OFF\n300000000 1 0\n0 0 0\n", "the header counts 300000000"),
+    "off_index_out.off": (_CUBE_OFF_HEAD + "3 0 1 99\n" + _CUBE_OFF_FACES, "faces 0"),
+    "off_polygon_out.off": (_CUBE_OFF_HEAD + "4 0 1 3 99\n" + _CUBE_OFF_FACES, "faces 0"),
+    "off_face_split.off": (_CUBE_OFF_HEAD + "3 0 1\n2\n" + _CUBE_OFF_FACES, "face line 11"),
+    "off_colour_index.off": (_CUBE_OFF_HEAD + "3 0 2 1 2147483647\n" + _CUBE_OFF_FACES,
+                             "a colour of 1 numbers"),
+    "off_inline_comment.off": (_CUBE_OFF_HEAD.replace("0 0 0\n", "0 0 0 # origin\n", 1)
+                               + "3 0 2 1\n" + _CUBE_OFF_FACES, "line 3 is not numbers"),
+    "obj_index_out.obj": (_CUBE_OBJ + "f 1 3 300000000\n", "faces 0"),
+    "obj_index_zero.obj": (_CUBE_OBJ + "f 0 1 2\n", "faces 0"),
+    "obj_word.obj": (_CUBE_OBJ + "f 1 x 3\n", "line 9 is not numbers"),
+    "obj_texture_out.obj": (_CUBE_OBJ + "vt 0 0\nf 1/1 3/1 2/7\n", "faces 0"),
+    "stl_huge_count.stl": (b"x" * 80 + (300000000).to_bytes(4, "little") + bytes(100),
+                           "counts 300000000 facets"),
+}
+
+
+def test_files_that_trap_meshlab_are_refused_before_it_reads_them(tmp_path):
+    """Run in a child process: should a check be lost, a crash fails this test, not the run."""
+    for name, (content, _) in MESHLAB_TRAPS.items():
+        path = tmp_path / name
+        path.write_bytes(content if isinstance(content, bytes) else content.encode())
+    script = (
+        "import json, sys\n"
+        "from lastresort.io import read_surface\n"
+        "import lastresort\n"
+        "out = {}\n"
+        "for path in sys.argv[1:]:\n"
+        "    try:\n"
+        "        read_surface(path)\n"
+        "        out[path] = None\n"
+        "    except lastresort.LastResortError as exc:\n"
+        "        out[path] = [type(exc).__name__, str(exc), exc.elements]\n"
+        "print(json.dumps(out))\n")
+    paths = [str(tmp_path / name) for name in MESHLAB_TRAPS]
+    done = subprocess.run([sys.executable, "-c", script, *paths], capture_output=True, text=True,
+                          timeout=300, env=dict(os.environ))
+    assert done.returncode == 0, done.stderr[-2000:]
+    results = json.loads(done.stdout)
+    for name, (_, needle) in MESHLAB_TRAPS.items():
+        outcome = results[str(tmp_path / name)]
+        assert outcome is not None, f"{name} was read"
+        kind, message, elements = outcome
+        assert needle in message and name in message, (name, message)
+        if needle == "faces 0":
+            assert kind == "InputError" and elements == [[0]]
+
+
+def test_valid_files_pass_the_meshlab_checks(tmp_path, pymeshlab_samples, samples):
+    # Every sample pymeshlab bundles, and what pymeshlab writes (binary PLY and STL, OBJ with
+    # normals, OFF with colours and normals), still loads.
+    for path in sorted(pymeshlab_samples.iterdir()):
+        if path.suffix.lower() in SURFACE_FORMATS:
+            points, triangles = read_surface(path)
+            assert len(triangles) > 0
+    points, triangles = read_surface(samples / "folded_sphere_small.ply")
+    for suffix in SURFACE_FORMATS:
+        lastresort.io.write_surface(tmp_path / f"out{suffix}", points, triangles)
+        again, again_triangles = read_surface(tmp_path / f"out{suffix}")
+        assert len(again) == len(points) and len(again_triangles) == len(triangles)
+    # Comment lines, CR LF line ends, polygons with valid indices.
+    text = ("# a cube\r\n" + _CUBE_OFF_HEAD.replace("8 12 0", "8 11 0").replace("\n", "\r\n")
+            + "4 0 2 3 1\r\n" + _CUBE_OFF_FACES[8:].replace("\n", "\r\n"))
+    quad = tmp_path / "quad.off"
+    quad.write_text(text)
+    assert len(read_surface(quad)[1]) == 12
 
 
 def test_binary_ply_with_a_nan_vertex(tmp_path, capsys):
