@@ -113,7 +113,7 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
                      threshold: float = 0.0, measure: str = "volume_ratio",
                      cavity_budget: int = 100000, max_growth: int = 3, total_budget: int = 0,
                      time_budget: float = 0.0, allow_steiner: bool = False,
-                     optimize: bool = False) -> RecoveryResult:
+                     optimize: bool = False, threads: int = 0) -> RecoveryResult:
     """Recovers every surface triangle as a face of the tet mesh, adding no vertex.
 
     Parameters
@@ -138,6 +138,9 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
     optimize : bool
         Search each cavity for its best fill (worst, then mean quality) rather than
         the first valid one; slower. ``improve_quality`` afterwards is the usual way.
+    threads : int
+        Threads searching the cavities of far-apart faces at once (0: every
+        core). The result is the same for every thread count.
 
     Returns
     -------
@@ -154,7 +157,8 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
     material_ids = as_materials(materials, len(tets))
     out = _core.recover_boundary(points, tets, surface, material_ids, path, float(threshold),
                                  measure, int(cavity_budget), int(max_growth), int(total_budget),
-                                 float(time_budget), bool(allow_steiner), bool(optimize))
+                                 float(time_budget), bool(allow_steiner), bool(optimize),
+                                 int(threads))
     new_points = out.pop("points")
     new_tets = out.pop("tets")
     new_materials = out.pop("materials")

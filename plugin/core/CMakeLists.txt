@@ -11,6 +11,9 @@ target_include_directories(lastresort_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(lastresort_core PUBLIC cxx_std_17)
+# Boundary recovery plans the cavities of far-apart faces on several threads.
+find_package(Threads REQUIRED)
+target_link_libraries(lastresort_core PUBLIC Threads::Threads)
 target_compile_options(lastresort_core PRIVATE -Wall -Wextra)
 # Exact predicates rely on IEEE rounding of each operation: a fused multiply-add
 # would change the rounding and void the filters' error bounds. -ffp-contract=off

@@ -10,7 +10,7 @@ void bind_recovery(nb::module_& m) {
                                const IndexArray& materials, const std::string& path, double threshold,
                                const std::string& measure, std::int64_t cavity_node_budget, int max_growth,
                                std::int64_t total_node_budget, double time_budget_seconds,
-                               bool allow_steiner, bool optimize) {
+                               bool allow_steiner, bool optimize, int threads) {
     RecoveryOptions options;
     options.path = parse_recovery_path(path);
     options.threshold = threshold;
@@ -21,6 +21,7 @@ void bind_recovery(nb::module_& m) {
     options.time_budget_seconds = time_budget_seconds;
     options.allow_steiner = allow_steiner;
     options.optimize = optimize;
+    options.threads = threads;
     const auto tet_rows = rows<4>(tets);
     const auto surface_rows = rows<3>(surface);
     const auto material_ids = indices(materials);

@@ -24,8 +24,10 @@ struct Input {
   std::vector<Tri> surface;
 };
 
-Input jittered_input(unsigned seed) {
-  const meshcore_fixtures::Mesh grid = meshcore_fixtures::kuhn_grid(3);
+// `cells` cubes per side; the surface bounds a 2×2×1 box of cubes (3) or the
+// cubes not on the lattice's outer layer (more).
+Input jittered_input(unsigned seed, int cells = 3) {
+  const meshcore_fixtures::Mesh grid = meshcore_fixtures::kuhn_grid(cells);
   Input in;
   in.points = grid.points;
   std::mt19937 rng(seed);
@@ -40,7 +42,9 @@ Input jittered_input(unsigned seed) {
       for (int k = 0; k < 3; ++k) c[k] += grid.points[v][k] / 4;
     // The unit cube holding the tet: a 2×2×1 box of whole cubes.
     const int cx = static_cast<int>(c[0]), cy = static_cast<int>(c[1]), cz = static_cast<int>(c[2]);
-    if (cx <= 1 && cy >= 1 && cz == 1) box.push_back(t);
+    const bool inner = cx >= 1 && cy >= 1 && cz >= 1 && cx < cells - 1 && cy < cells - 1 &&
+                       cz < cells - 1;
+    if (cells == 3 ? cx <= 1 && cy >= 1 && cz == 1 : inner) box.push_back(t);
   }
   for (const BoundaryFace& f : boundary_faces(box)) in.surface.push_back(f.vertices);
   in.delaunay_tets = delaunay(view(in.points)).tets;
@@ -60,6 +64,26 @@ TEST(DeterminismRecovery, RecoverBoundaryTwiceIsIdentical) {
   EXPECT_EQ(a.cavities, b.cavities);
   EXPECT_EQ(a.missing_faces_after, b.missing_faces_after);
   EXPECT_EQ(a.valid, b.valid);
+}
+
+// Cavities of far-apart faces are searched on several threads; the output may
+// depend on nothing but the input.
+TEST(DeterminismRecovery, RecoverBoundaryIsTheSameOnOneTwoAndFourThreads) {
+  const Input in = jittered_input(7, 8);
+  RecoveryOptions options;
+  options.threads = 1;
+  const RecoveryResult one = recover_boundary(view(in.points), in.delaunay_tets, in.surface, {}, options);
+  ASSERT_GT(one.missing_faces_before, 64);  // more than one batch
+  EXPECT_EQ(one.missing_faces_after, 0);
+  EXPECT_TRUE(one.valid);
+  for (int threads : {2, 4}) {
+    options.threads = threads;
+    const RecoveryResult r = recover_boundary(view(in.points), in.delaunay_tets, in.surface, {}, options);
+    EXPECT_EQ(r.tets, one.tets) << threads << " threads";
+    EXPECT_EQ(r.materials, one.materials);
+    EXPECT_EQ(r.nodes, one.nodes);
+    EXPECT_EQ(r.cavities, one.cavities);
+  }
 }
 
 TEST(DeterminismRecovery, FillCavityTwiceIsIdentical) {

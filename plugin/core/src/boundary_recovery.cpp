@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <map>
+#include <thread>
 
 #include "internal/exact_range.h"
 #include "internal/carving.h"
@@ -221,28 +222,74 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
     return true;
   };
   recoverer.set_cavity_node_budget(pass_budget);
+  // Faces are taken in batches, in queue order, skipping a face whose vertices'
+  // stars meet those of a face already in the batch (their cavities would likely
+  // overlap); a batch is planned in parallel and inserted in order.
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  constexpr std::size_t kBatch = 64;
+  std::vector<std::uint32_t> in_batch(mesh.points.size(), 0);
+  std::uint32_t batch_stamp = 0;
+  auto take = [&](Index f) {
+    for (Index v : surface[f])
+      for (Index t : mesh.vertex_tets[v])
+        for (Index u : mesh.tets[t])
+          if (in_batch[u] == batch_stamp) return false;
+    for (Index v : surface[f])
+      for (Index t : mesh.vertex_tets[v])
+        for (Index u : mesh.tets[t]) in_batch[u] = batch_stamp;
+    return true;
+  };
   std::vector<Index> queue;
   for (Index f = 0; f < F; ++f)
     if (!present[f] && !excluded[f]) queue.push_back(f);
-  while (!queue.empty() && !budget.exhausted) {
-    std::vector<Index> waiting;
-    bool progress = false;
-    for (std::size_t k = 0; k < queue.size(); ++k) {
-      Index f = queue[k];
-      if (present[f]) {
-        progress = true;
-        continue;
+  // One phase over `faces`: batches in queue order until each face has an outcome.
+  bool progress = false;
+  auto run_phase = [&](const std::vector<Index>& faces) {
+    std::vector<Index> deferred;
+    std::vector<Index> pending = faces;
+    while (!pending.empty() && !budget.exhausted) {
+      if (in_batch.size() < mesh.points.size()) in_batch.resize(mesh.points.size(), 0);
+      if (++batch_stamp == 0) {
+        std::fill(in_batch.begin(), in_batch.end(), 0);
+        batch_stamp = 1;
       }
-      if (budget.exhausted) {
-        waiting.push_back(f);
-        continue;
+      std::vector<Index> batch, rest;
+      for (Index f : pending) {
+        if (present[f]) progress = true;
+        else if (batch.size() < kBatch && take(f)) batch.push_back(f);
+        else rest.push_back(f);
       }
-      outcome[f] = recoverer.recover(f);
-      if (outcome[f] == internal::FaceOutcome::recovered)
-        progress = true;
-      else
-        waiting.push_back(f);
+      std::vector<Index> conflicted;
+      const std::vector<internal::FaceOutcome> outs =
+          recoverer.recover_batch(batch, threads, conflicted);
+      std::sort(conflicted.begin(), conflicted.end());
+      for (std::size_t i = 0; i < batch.size(); ++i) {
+        const Index f = batch[i];
+        if (std::binary_search(conflicted.begin(), conflicted.end(), f)) continue;
+        if (outs[i] == internal::FaceOutcome::deferred) deferred.push_back(f);
+        else outcome[f] = outs[i];
+        progress = progress || outs[i] == internal::FaceOutcome::recovered;
+      }
+      // The batch's conflicted faces go back among the rest, in queue order.
+      rest.insert(rest.end(), conflicted.begin(), conflicted.end());
+      std::sort(rest.begin(), rest.end());
+      pending = std::move(rest);
     }
+    std::sort(deferred.begin(), deferred.end());
+    return deferred;
+  };
+  using Recoverer = internal::FaceRecoverer;
+  while (!queue.empty() && !budget.exhausted) {
+    progress = false;
+    // Every face's small cavities first, then the vertex stars and growth for
+    // the faces those failed: the large searches are few and similar in cost,
+    // so batches of them keep the threads evenly busy.
+    recoverer.set_levels(0, Recoverer::kStarLevel - 1);
+    const std::vector<Index> hard = run_phase(queue);
+    recoverer.set_levels(Recoverer::kStarLevel, 1 << 20);
+    run_phase(hard);
     if (!progress && !raise_budget()) break;
     // The next pass takes every face still missing (in index order), including
     // any that a later cavity might have taken away again.

@@ -40,6 +40,9 @@ struct RecoveryOptions {
   // Keep searching each cavity for its best fill (worst, then mean quality)
   // instead of taking the first valid one. Off: recovery is much faster.
   bool optimize = false;
+  // Threads that search cavities of far-apart faces at once (<= 0: every
+  // core). The output is the same for every thread count.
+  int threads = 0;
   // Whole-run budgets; <= 0 means unlimited. On exhaustion the faces recovered
   // so far are kept and reported.
   std::int64_t total_node_budget = 0;

@@ -1,6 +1,9 @@
 #include "internal/recovery_faces.h"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
 
 #include "internal/recovery_contacts.h"
 #include "lastresort/errors.h"
@@ -68,7 +71,9 @@ FaceRecoverer::FaceRecoverer(WorkMesh& mesh, const std::vector<Tri>& surface,
       excluded_(excluded),
       options_(options),
       budget_(budget),
-      builder_(mesh) {
+      builder_(mesh),
+      scratch_(mesh),
+      remember_failures_(options.time_budget_seconds <= 0) {
   vt_offsets_.assign(mesh.points.size() + 1, 0);
   for (const Tri& t : surface)
     for (Index v : t) ++vt_offsets_[v + 1];
@@ -83,7 +88,7 @@ bool FaceRecoverer::vertex_in(const Cavity& cavity, Index v) const {
   return std::binary_search(cavity.vertices.begin(), cavity.vertices.end(), v);
 }
 
-bool FaceRecoverer::enclose(CavityBuilder& builder, const Tri& tri, Cavity& cavity) {
+bool FaceRecoverer::enclose(CavityBuilder& builder, const Tri& tri, Cavity& cavity) const {
   const Box tb = box_of(mesh_, tri);
   for (int round = 0; round < 64; ++round) {
     cavity = builder.extract_manifold();
@@ -164,8 +169,15 @@ std::vector<Tri> FaceRecoverer::constraints_for(const Cavity& cavity, Index f,
   return out;
 }
 
-CavityResult FaceRecoverer::fill(const Cavity& cavity, const std::vector<Tri>& constraints,
-                                 const std::vector<Index>& free_points) {
+bool FaceRecoverer::over_budget() const {
+  if (budget_.exhausted) return true;
+  if (budget_.total_nodes > 0 && budget_.nodes_used >= budget_.total_nodes) return true;
+  return budget_.seconds > 0 &&
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - budget_.start).count() >=
+             budget_.seconds;
+}
+
+CavityOptions FaceRecoverer::fill_options() const {
   CavityOptions co;
   co.threshold = options_.threshold;
   co.measure = options_.measure;
@@ -176,15 +188,24 @@ CavityResult FaceRecoverer::fill(const Cavity& cavity, const std::vector<Tri>& c
     co.node_budget = co.node_budget > 0 ? std::min(co.node_budget, left) : left;
   }
   co.time_budget_seconds = remaining_seconds(budget_);
-  CavityResult r;
+  return co;
+}
+
+CavityResult FaceRecoverer::search(const Cavity& cavity, const std::vector<Tri>& constraints,
+                                   const std::vector<Index>& free_points) const {
   try {
-    r = fill_cavity(mesh_.view(), cavity.shell, constraints, free_points, co);
+    return fill_cavity(mesh_.view(), cavity.shell, constraints, free_points, fill_options());
   } catch (const Error& e) {
     // A cavity the search refuses (e.g. a constraint it cannot place) is a
     // failed attempt, not a failed run; anything else is a bug.
     if (e.code() != ErrorCode::invalid_argument) throw;
-    r = CavityResult{};
+    return CavityResult{};
   }
+}
+
+CavityResult FaceRecoverer::fill(const Cavity& cavity, const std::vector<Tri>& constraints,
+                                 const std::vector<Index>& free_points) {
+  CavityResult r = search(cavity, constraints, free_points);
   budget_.nodes_used += r.nodes;
   ++budget_.cavities;
   return r;
@@ -205,6 +226,11 @@ bool FaceRecoverer::commit(const Cavity& cavity, const std::vector<Tet>& fill_te
   std::vector<Index> ids;
   if (!replace_cavity(mesh_, cavity, fill_tets, -1, &ids)) return false;
   for (Index t : ids) note(mesh_.tets[t]);
+  // Plans that read these slots before now are stale.
+  ++epoch_;
+  if (replaced_at_.size() < mesh_.tets.size()) replaced_at_.resize(mesh_.tets.size(), 0);
+  for (Index t : cavity.tets) replaced_at_[t] = epoch_;
+  for (Index t : ids) replaced_at_[t] = epoch_;
   for (Index g : touched) {
     const Tri& s = surface_[g];
     present_[g] = mesh_.find_face(s[0], s[1], s[2]).tet >= 0;
@@ -212,64 +238,111 @@ bool FaceRecoverer::commit(const Cavity& cavity, const std::vector<Tet>& fill_te
   return true;
 }
 
-FaceOutcome FaceRecoverer::recover(Index f) {
-  if (present_[f]) return FaceOutcome::recovered;
+bool FaceRecoverer::replaced_since(Index tet, std::uint64_t epoch) const {
+  return tet >= 0 && static_cast<std::size_t>(tet) < replaced_at_.size() &&
+         replaced_at_[tet] > epoch;
+}
+
+bool FaceRecoverer::stale(const FacePlan& p) const {
+  // Every tet a plan read is in its last (largest) cavity or across its shell.
+  for (Index t : p.cavity.tets)
+    if (replaced_since(t, p.epoch)) return true;
+  for (const FaceRef& o : p.cavity.shell_outside)
+    if (replaced_since(o.tet, p.epoch)) return true;
+  return false;
+}
+
+FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
+  const std::size_t slot = 2 * static_cast<std::size_t>(f) + (first_level_ > 0);
+  if (remember_failures_ && slot < failed_.size()) {
+    const FailedPlan& old = failed_[slot];
+    if (old.plan.face == f && old.plan.have_cavity && old.node_budget == fill_options().node_budget &&
+        old.growth == options_.max_growth && old.first_level == first_level_ &&
+        old.last_level == last_level_ && !stale(old.plan)) {
+      FacePlan again = old.plan;
+      again.nodes = 0, again.cavities = 0, again.remembered = true;
+      again.epoch = epoch_;
+      return again;
+    }
+  }
+  FacePlan p;
+  p.face = f;
+  p.epoch = epoch_;
   const Tri tri = surface_[f];
-  builder_.clear();
+  CavityBuilder& builder = scratch.builder;
+  builder.clear();
   // Smallest cavity first: the tets the triangle passes through (then closed
   // under crossings by `enclose`), then one and two layers more, then the
   // paper's cavity (the vertex stars), then `max_growth` layers. The second
   // layer matters: where one layer is infeasible, the vertex stars are often
   // three times its size, and the search cost grows much faster than that.
   const Box tri_box = box_of(mesh_, tri);
-  PlaneSides& sides = plane_sides_;
+  PlaneSides& sides = scratch.sides;
   sides.reset(mesh_, tri);
   for (Index v : tri)
     for (Index t : mesh_.vertex_tets[v]) {
       const Tet& tt = mesh_.tets[t];
-      if (builder_.contains(t)) continue;
+      if (builder.contains(t)) continue;
       Box tet_box = box_of(mesh_, {tt[0], tt[1], tt[2]});
       for (int k = 0; k < 3; ++k) {
         tet_box.lo[k] = std::min(tet_box.lo[k], mesh_.point(tt[3])[k]);
         tet_box.hi[k] = std::max(tet_box.hi[k], mesh_.point(tt[3])[k]);
       }
       if (!boxes_meet(tri_box, tet_box) || !sides.cuts_open_tet(tt)) continue;
-      if (triangle_meets_open_tet_ids(mesh_, tri, tt)) builder_.add(t);
+      if (triangle_meets_open_tet_ids(mesh_, tri, tt)) builder.add(t);
     }
   for (Index v : tri)
-    if (builder_.members().empty()) builder_.add_vertex_star(v);
-  if (builder_.members().empty()) return FaceOutcome::infeasible;  // no tet near the triangle
+    if (builder.members().empty()) builder.add_vertex_star(v);
+  if (builder.members().empty()) {  // no tet near the triangle
+    p.last = CavityStatus::infeasible;
+    return p;
+  }
 
-  CavityStatus last = CavityStatus::budget;
+  auto search_counted = [&](const Cavity& cavity, const std::vector<Tri>& constraints) {
+    CavityResult r = search(cavity, constraints, cavity.free_points);
+    p.nodes += r.nodes;
+    ++p.cavities;
+    return r;
+  };
   Cavity cavity;
-  bool have_cavity = false;
-  for (int level = 0; level <= std::max(0, options_.max_growth) + 3; ++level) {
-    if (level == 3) {
-      for (Index v : tri) builder_.add_vertex_star(v);
-    } else if (level > 0) {
-      builder_.grow_layer();
+  const int top = std::max(0, options_.max_growth) + kStarLevel;
+  for (int level = 0; level <= top; ++level) {
+    if (level > last_level_) {
+      p.final = false;
+      break;
     }
-    if (!enclose(builder_, tri, cavity)) {
+    if (level == kStarLevel) {
+      for (Index v : tri) builder.add_vertex_star(v);
+    } else if (level > 0) {
+      builder.grow_layer();
+    }
+    if (!enclose(builder, tri, cavity)) {
       if (open_cavities_) break;  // the triangle leaves the mesh: an open cavity
       continue;
     }
-    if (budget_.spent()) return FaceOutcome::stopped;
-    have_cavity = true;
+    if (level < first_level_) continue;  // searched in an earlier phase
+    if (over_budget()) {
+      p.stopped = true;
+      return p;
+    }
+    p.have_cavity = true;
     std::vector<Tri> constraints = constraints_for(cavity, f, true);
     const bool extras = constraints.size() > 1 + static_cast<std::size_t>(std::count_if(
                                                      cavity.interior_faces.begin(),
                                                      cavity.interior_faces.end(), [&](const Tri& t) {
                                                        return faces_.count(sorted_face(t)) > 0;
                                                      }));
-    CavityResult r = fill(cavity, constraints, cavity.free_points);
+    CavityResult r = search_counted(cavity, constraints);
     if ((r.status != CavityStatus::optimal && r.status != CavityStatus::feasible) && extras &&
-        !budget_.spent())
-      r = fill(cavity, constraints_for(cavity, f, false), cavity.free_points);
-    // After a commit the builder's tets are gone: stop either way.
-    if ((r.status == CavityStatus::optimal || r.status == CavityStatus::feasible) &&
-        commit(cavity, r.tets))
-      return present_[f] ? FaceOutcome::recovered : FaceOutcome::budget;
-    last = r.status;
+        !over_budget())
+      r = search_counted(cavity, constraints_for(cavity, f, false));
+    p.last = r.status;
+    if (r.status == CavityStatus::optimal || r.status == CavityStatus::feasible) {
+      p.found = true;
+      p.fill = std::move(r.tets);
+      p.cavity = std::move(cavity);
+      return p;
+    }
     // Carved path: a triangle against the mesh boundary needs an open cavity;
     // growing the closed one cannot help.
     if (open_cavities_) {
@@ -279,12 +352,34 @@ FaceOutcome FaceRecoverer::recover(Index f) {
       if (on_boundary) break;
     }
   }
+  p.cavity = std::move(cavity);
+  return p;
+}
+
+FaceOutcome FaceRecoverer::apply(FacePlan& p) {
+  const Index f = p.face;
+  budget_.nodes_used += p.nodes;
+  budget_.cavities += p.cavities;
+  if (present_[f]) return FaceOutcome::recovered;
+  if (p.stopped) return FaceOutcome::stopped;
+  if (!p.found && p.have_cavity && !p.remembered && remember_failures_) {
+    if (failed_.size() < 2 * surface_.size()) failed_.resize(2 * surface_.size());
+    failed_[2 * static_cast<std::size_t>(f) + (first_level_ > 0)] = {p, fill_options().node_budget, options_.max_growth, first_level_, last_level_};
+  }
+  // After a commit the planned tets are gone: stop either way.
+  if (p.found) {
+    if (commit(p.cavity, p.fill)) return present_[f] ? FaceOutcome::recovered : FaceOutcome::budget;
+    p.last = CavityStatus::budget;  // the safety net refused the fill
+  }
+  if (!p.final) return FaceOutcome::deferred;
+  CavityStatus last = p.last;
   if (open_cavities_ && !budget_.spent()) {
     FaceOutcome o = recover_open(f);
     if (o == FaceOutcome::recovered || o == FaceOutcome::stopped) return o;
     if (o == FaceOutcome::infeasible) last = CavityStatus::infeasible;
   }
-  if (options_.allow_steiner && have_cavity && last == CavityStatus::infeasible &&
+  const Cavity& cavity = p.cavity;
+  if (options_.allow_steiner && p.have_cavity && last == CavityStatus::infeasible &&
       !budget_.spent()) {
     // One point at the average of the cavity's vertices, kept only if it is
     // strictly on the inner side of every shell face (so strictly inside).
@@ -313,8 +408,60 @@ FaceOutcome FaceRecoverer::recover(Index f) {
       }
     }
   }
-  if (budget_.exhausted) return FaceOutcome::stopped;
+  if (budget_.spent()) return FaceOutcome::stopped;
   return last == CavityStatus::infeasible ? FaceOutcome::infeasible : FaceOutcome::budget;
+}
+
+FaceOutcome FaceRecoverer::recover(Index f) {
+  if (present_[f]) return FaceOutcome::recovered;
+  FacePlan p = plan(f, scratch_);
+  return apply(p);
+}
+
+std::vector<FaceOutcome> FaceRecoverer::recover_batch(const std::vector<Index>& batch,
+                                                      int threads,
+                                                      std::vector<Index>& conflicted) {
+  const int n = static_cast<int>(batch.size());
+  std::vector<FacePlan> plans(batch.size());
+  const int workers = std::max(1, std::min(threads, n));
+  while (static_cast<int>(worker_scratch_.size()) < workers) worker_scratch_.emplace_back(mesh_);
+  // Planning only reads the mesh, the surface tables and the budget.
+  std::atomic<int> next{0};
+  std::vector<std::exception_ptr> errors(workers);
+  auto work = [&](int w) {
+    try {
+      for (int i = next++; i < n; i = next++)
+        if (!present_[batch[i]]) plans[i] = plan(batch[i], worker_scratch_[w]);
+    } catch (...) {
+      errors[w] = std::current_exception();
+      next = n;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+
+  std::vector<FaceOutcome> outcomes(batch.size(), FaceOutcome::stopped);
+  for (int i = 0; i < n; ++i) {
+    FacePlan& p = plans[i];
+    const Index f = batch[i];
+    if (present_[f]) {
+      outcomes[i] = FaceOutcome::recovered;
+      continue;
+    }
+    if (budget_.spent()) continue;  // stopped
+    if (p.epoch < epoch_ && stale(p)) {  // an earlier insertion of this batch changed its tets
+      conflicted.push_back(f);
+      outcomes[i] = FaceOutcome::budget;
+      continue;
+    }
+    p.face = f;
+    outcomes[i] = apply(p);
+  }
+  return outcomes;
 }
 
 }  // namespace lastresort::internal

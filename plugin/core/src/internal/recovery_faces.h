@@ -13,7 +13,9 @@
 
 namespace lastresort::internal {
 
-enum class FaceOutcome { recovered, infeasible, budget, stopped };
+// `deferred`: the closed cavities of the levels allowed so far failed; larger
+// ones remain (FaceRecoverer::set_levels).
+enum class FaceOutcome { recovered, infeasible, budget, stopped, deferred };
 
 struct RecoveryBudget {
   std::int64_t total_nodes = 0;  // <= 0 unlimited
@@ -23,6 +25,30 @@ struct RecoveryBudget {
   Index cavities = 0;
   bool exhausted = false;
   bool spent();  // sets `exhausted` when a whole-run budget is used up
+};
+
+// Scratch of one planning thread.
+struct PlanScratch {
+  explicit PlanScratch(const WorkMesh& mesh) : builder(mesh) {}
+  CavityBuilder builder;
+  PlaneSides sides;  // of the seed search
+};
+
+// What the closed cavities around one missing triangle gave, found on the mesh
+// as it was (planning only reads the mesh, so faces plan in parallel).
+struct FacePlan {
+  Index face = -1;
+  bool found = false;      // `cavity` and `fill` are ready to insert
+  bool have_cavity = false;  // some closed cavity was searched (the last is `cavity`)
+  bool stopped = false;    // a whole-run budget ended
+  bool final = true;       // no larger closed cavity is left to try
+  CavityStatus last = CavityStatus::budget;
+  Cavity cavity;
+  std::vector<Tet> fill;
+  std::int64_t nodes = 0;
+  Index cavities = 0;
+  std::uint64_t epoch = 0;  // the mesh's commit count when planned
+  bool remembered = false;  // a stored failure, reused: nothing was searched
 };
 
 class FaceRecoverer {
@@ -35,6 +61,14 @@ class FaceRecoverer {
   // f (and possibly other Θ triangles) as faces and `present` is updated.
   FaceOutcome recover(Index f);
 
+  // The same for `batch` (faces in queue order), planned on up to `threads`
+  // threads against the mesh as it is, then inserted one by one in order. A
+  // plan whose tets (or the tets across its shell) an earlier insertion of the
+  // batch replaced is not used: its face is returned in `conflicted` for a
+  // later batch. The result depends on the batch, never on the thread count.
+  std::vector<FaceOutcome> recover_batch(const std::vector<Index>& batch, int threads,
+                                         std::vector<Index>& conflicted);
+
   Index steiner_points() const { return steiner_; }
   // Carved path: a triangle on the mesh boundary is recovered by an open cavity
   // capped with Θ triangles and stitch faces (recovery_open.cpp).
@@ -43,16 +77,29 @@ class FaceRecoverer {
   void set_cavity_node_budget(std::int64_t nodes) { options_.cavity_node_budget = nodes; }
   // Layers beyond the paper's cavity; the run raises it pass by pass too.
   void set_max_growth(int layers) { options_.max_growth = layers; }
+  // Cavity levels searched (0: the crossed tets, 1-2: layers, 3: the vertex
+  // stars, then growth): smaller levels are only built. A face whose levels up
+  // to `last` fail comes back `deferred`, without fallbacks.
+  void set_levels(int first, int last) { first_level_ = first, last_level_ = last; }
+  static constexpr int kStarLevel = 3;
 
  private:
   // Adds the tets across shell faces that the triangle crosses until it lies in
   // the closed cavity; returns false when it would have to leave the mesh.
-  bool enclose(CavityBuilder& builder, const Tri& tri, Cavity& cavity);
+  bool enclose(CavityBuilder& builder, const Tri& tri, Cavity& cavity) const;
   // Like enclose, but crossing the mesh boundary is allowed (the open cavity case).
   void enclose_open(CavityBuilder& builder, const Tri& tri, Cavity& cavity);
+  FacePlan plan(Index f, PlanScratch& scratch) const;
+  FaceOutcome apply(FacePlan& plan);
+  bool over_budget() const;  // spent() without marking: safe while planning
+  CavityOptions fill_options() const;
   FaceOutcome recover_open(Index f);
   std::vector<Tri> constraints_for(const Cavity& cavity, Index f, bool with_extra_missing) const;
   bool vertex_in(const Cavity& cavity, Index v) const;
+  // The search alone, on the mesh as it is (counts nothing).
+  CavityResult search(const Cavity& cavity, const std::vector<Tri>& constraints,
+                      const std::vector<Index>& free_points) const;
+  // search, counted in the run budget.
   CavityResult fill(const Cavity& cavity, const std::vector<Tri>& constraints,
                     const std::vector<Index>& free_points);
   bool commit(const Cavity& cavity, const std::vector<Tet>& fill_tets);
@@ -65,7 +112,25 @@ class FaceRecoverer {
   RecoveryOptions options_;
   RecoveryBudget& budget_;
   CavityBuilder builder_;
-  PlaneSides plane_sides_;  // scratch of the seed search
+  PlanScratch scratch_;  // of the sequential path
+  std::vector<PlanScratch> worker_scratch_;  // one per planning thread
+  // Commits so far, and per tet slot the commit that last replaced it: a plan
+  // is stale when a tet it read was replaced after it was made.
+  std::uint64_t epoch_ = 0;
+  std::vector<std::uint64_t> replaced_at_;
+  bool replaced_since(Index tet, std::uint64_t epoch) const;
+  bool stale(const FacePlan& plan) const;
+  // The last failed plan of each face with the limits it ran under: planning
+  // again on the same tets with the same limits gives the same failure, and
+  // faces waiting for a hard neighbour are retried every pass.
+  struct FailedPlan {
+    FacePlan plan;
+    std::int64_t node_budget;
+    int growth, first_level, last_level;
+  };
+  std::vector<FailedPlan> failed_;  // by face and phase (2f, 2f + 1); plan.face < 0 when none
+  bool remember_failures_ = true;   // off under a time budget (answers depend on the clock)
+  int first_level_ = 0, last_level_ = 1 << 20;
   // Θ triangles incident to each point (CSR), for the extra missing faces a cavity may take.
   std::vector<Index> vt_offsets_, vt_faces_;
   Index steiner_ = 0;
