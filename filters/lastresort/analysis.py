@@ -122,6 +122,7 @@ class ValidationReport:
     non_positive_tets: np.ndarray = field(repr=False)
     overshared_faces: np.ndarray = field(repr=False)
     misoriented_faces: np.ndarray = field(repr=False)
+    overlapping_tets: np.ndarray = field(repr=False)
     extra_boundary_faces: np.ndarray = field(repr=False)
     flipped_boundary_faces: np.ndarray = field(repr=False)
     missing_surface_faces: np.ndarray = field(repr=False)
@@ -140,7 +141,8 @@ def validate(points, tets, surface=None, materials=None) -> ValidationReport:
     """Exact check that ``tets`` is a valid Steiner-free conforming mesh of ``surface``.
 
     Valid means: every tet strictly positively oriented (exact orientation test);
-    each face in at most two tets, with opposite orientations; every boundary face
+    each face in at most two tets, with opposite orientations; no part of the
+    mesh lying over another (the boundary winds once around each part); every boundary face
     a surface triangle with the surface's (outward) orientation; every surface
     triangle a mesh face; every surface vertex used. With ``materials`` (m,),
     surface triangles inside the mesh must separate different materials. Without

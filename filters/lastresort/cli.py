@@ -256,6 +256,9 @@ def _recover(args) -> int:
     print(f"path {report['path']}: {report['missing_faces_before']} missing faces, "
           f"{report['recovered_faces']} recovered, {report['missing_faces_after']} left, "
           f"{report['steiner_points']} Steiner points, valid={report['valid']} -> {args.output}")
+    if report["reversed_faces"]:
+        print(f"note: {len(report['reversed_faces'])} surface triangles form shells oriented "
+              f"inward; they were reversed (first: {report['reversed_faces'][:5]})")
     for u in report["unrecovered"]:
         print(f"unrecovered face {u['index']} {u['face']}: {u['reason']}")
     return EXIT_OK if report["missing_faces_after"] == 0 and report["valid"] else EXIT_INCOMPLETE

@@ -148,7 +148,9 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         ``tets`` (k, 4) int32, ``materials`` (k,) int32 and ``report``: a dict
         with ``path``, ``missing_faces_before``, ``missing_faces_after``,
         ``recovered_faces``, ``steiner_points``, ``valid``, ``unrecovered`` (list of
-        ``{face: [i, j, k], index, reason}``), ``quality_before``, ``quality_after``,
+        ``{face: [i, j, k], index, reason}``), ``reversed_faces`` (indices of the
+        triangles of shells given inward oriented, which were reversed),
+        ``quality_before``, ``quality_after``,
         ``points`` (the output points; equal to the input unless Steiner points were allowed).
     """
     points = as_points(points)
@@ -173,6 +175,7 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
                          "intersecting_faces": u["intersecting_faces"]} for u in out["unrecovered"]],
         "quality_before": _summary(quality_stats(points, tets, measure, threshold)),
         "quality_after": _summary(quality_stats(new_points, new_tets, measure, threshold)),
+        "reversed_faces": out["reversed_faces"].tolist(),
         "cavities": out["cavities"],
         "nodes": out["nodes"],
         "points": new_points,

@@ -67,6 +67,7 @@ void bind_mesh(nb::module_& m) {
     d["non_positive_tets"] = to_numpy(r.non_positive_tets);
     d["overshared_faces"] = to_numpy(r.overshared_faces);
     d["misoriented_faces"] = to_numpy(r.misoriented_faces);
+    d["overlapping_tets"] = to_numpy(r.overlapping_tets);
     d["extra_boundary_faces"] = to_numpy(r.extra_boundary_faces);
     d["flipped_boundary_faces"] = to_numpy(r.flipped_boundary_faces);
     d["missing_surface_faces"] = to_numpy(r.missing_surface_faces);

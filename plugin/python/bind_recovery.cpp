@@ -54,6 +54,7 @@ void bind_recovery(nb::module_& m) {
     d["nodes"] = r.nodes;
     d["cavities"] = r.cavities;
     d["valid"] = r.valid;
+    d["reversed_faces"] = to_numpy(std::move(r.reversed_faces));
     return d;
   });
   m.def("carve_by_centroid", [](const PointsArray& points, const TetsArray& tets, const TrisArray& surface) {

@@ -15,6 +15,7 @@
 #include "lastresort/cavity_search.h"
 #include "lastresort/delaunay.h"
 #include "lastresort/errors.h"
+#include "lastresort/improve.h"
 #include "lastresort/predicates.h"
 #include "lastresort/tet_mesh.h"
 #include "lastresort/validate.h"
@@ -397,6 +398,51 @@ TEST(BadInputRecovery, InvertedOrNonConformingInputMeshIsRefusedOrRepaired) {
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::invalid_mesh) << e.what();
   }
+}
+
+// A tet lying over others without sharing a face with them: the validator
+// finds the boundary winding twice around it, and every entry point taking a
+// tet mesh refuses it naming it; the same tet twice shares its faces
+// three ways (overshared). Found at the Python level (test_bad_input.py).
+TEST(BadInputRecovery, OverlappingTetsAreFoundAndRefused) {
+  const meshcore_fixtures::Mesh cube = meshcore_fixtures::cube5();
+  std::vector<Point> p = cube.points;
+  p.push_back({0.5, 0.5, 0.5});
+  std::vector<Tet> tets = cube.tets;
+  const Index extra = static_cast<Index>(tets.size());
+  Tet over{0, 3, 5, 8};  // no face of it is a face of cube5 (whose diagonals avoid 0-3, 0-5, 3-5)
+  if (orient3d(p[0].data(), p[3].data(), p[5].data(), p[8].data()) < 0) std::swap(over[0], over[1]);
+  tets.push_back(over);
+  EXPECT_TRUE(validate(view(p), cube.tets, cube.surface).valid());
+  const ValidationReport v = validate(view(p), tets, {});
+  ASSERT_FALSE(v.overlapping_tets.empty()) << v.summary();
+  EXPECT_TRUE(std::count(v.overlapping_tets.begin(), v.overlapping_tets.end(), extra));
+  for (const auto& call : std::vector<std::function<void()>>{
+           [&] { recover_boundary(view(p), tets, cube.surface); },
+           [&] { improve_quality(view(p), tets, cube.surface); },
+           [&] { carve_by_centroid(view(p), tets, cube.surface); }}) {
+    const Error e = expect_error(call, ErrorCode::invalid_mesh);
+    EXPECT_EQ(e.element_kind(), ElementKind::tet);
+    EXPECT_TRUE(std::count(e.elements().begin(), e.elements().end(), std::vector<Index>{extra}))
+        << e.what();
+  }
+  // A flat tet: improve_quality refuses it too, naming it.
+  std::vector<Point> q = cube.points;
+  q.push_back({0.5, 0, 0});  // on the edge 0-1
+  std::vector<Tet> flat = cube.tets;
+  flat.push_back({0, 1, 8, 4});
+  const Error e = expect_error([&] { improve_quality(view(q), flat, {}); }, ErrorCode::invalid_mesh);
+  EXPECT_EQ(e.elements(), (Elements{{extra}}));
+}
+
+// carve_by_centroid scales its input into the predicates' range like every
+// other entry point: the cube at 2^-600 keeps all its tets.
+TEST(BadInputRecovery, CarveAtTinyScale) {
+  const meshcore_fixtures::Mesh cube = meshcore_fixtures::cube5();
+  std::vector<Point> p = cube.points;
+  for (Point& x : p)
+    for (double& c : x) c = std::ldexp(c, -600);
+  EXPECT_EQ(carve_by_centroid(view(p), cube.tets, cube.surface).size(), cube.tets.size());
 }
 
 }  // namespace

@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 import lastresort
+from lastresort.io import read_surface
 from lastresort.cli import main
 from lastresort.io import atomic_output, read_tetmesh, write_tetmesh
 from conftest import cube_mesh
@@ -218,9 +219,6 @@ def test_coordinate_span_beyond_2_200_is_refused_naming_the_extremes(call):
     assert info.value.element_kind == "vertex" and info.value.elements == [(1,), (7,)]
 
 
-@pytest.mark.xfail(strict=True, reason="core/binding: carve_by_centroid neither rescales nor checks "
-                   "the coordinate range: the unit cube scaled by 2^-600 comes back with no tet "
-                   "(all 6 centroids are inside), and a span beyond 2^200 is not refused")
 def test_carve_at_tiny_scale_and_wide_span():
     points, tets, surface = cube_mesh()
     assert len(lastresort.carve(points * 2.0 ** -600, tets, surface)) == 6
@@ -261,23 +259,42 @@ def test_complex_and_ragged_arrays_are_input_errors():
         lastresort.delaunay([[0, 0, 0], [1, 0]])
 
 
-@pytest.mark.xfail(strict=True, reason="core: recover_boundary of a closed surface oriented inward "
-                   "(every triangle reversed) returns no tet, all faces 'budget' and, on the hull "
-                   "path from a mesh that has every face, recovered_faces = -12; it should recover "
-                   "it (saying it flipped it) or refuse it as inward oriented")
-def test_inward_oriented_surface_is_fixed_or_refused():
+def test_inward_oriented_surface_is_fixed_and_said():
+    """A shell given inward as a whole is reversed (exactly decided) and listed."""
     points, tets, surface = cube_mesh()
-    try:
-        new_tets, _, report = lastresort.recover_boundary(points, tets, surface[:, ::-1])
-    except lastresort.SurfaceError as exc:
-        assert "orient" in str(exc)
-        return
-    assert report["recovered_faces"] >= 0 and report["valid"] and len(new_tets)
+    new_tets, _, report = lastresort.recover_boundary(points, tets, surface[:, ::-1])
+    assert report["recovered_faces"] == 0 and report["valid"] and len(new_tets) == len(tets)
+    assert report["reversed_faces"] == list(range(len(surface)))
 
 
-@pytest.mark.xfail(strict=True, reason="core: recover_boundary and improve_quality accept overlapping "
-                   "tets (the six-tet cube plus (0,1,2,centre)): recover takes the carved path and "
-                   "silently drops the extra tet, improve keeps it and reports valid")
+def test_only_the_inward_shell_of_nested_shells_is_reversed(samples):
+    points, surface = read_surface(samples / "nested_shells.ply")
+    # The shell of the last triangle: its edge-connected part.
+    by_edge = {}
+    for f, t in enumerate(surface):
+        for a, b in ((t[0], t[1]), (t[1], t[2]), (t[2], t[0])):
+            by_edge.setdefault((min(a, b), max(a, b)), []).append(f)
+    inner = np.zeros(len(surface), bool)
+    stack = [len(surface) - 1]
+    while stack:
+        f = stack.pop()
+        if inner[f]:
+            continue
+        inner[f] = True
+        t = surface[f]
+        for a, b in ((t[0], t[1]), (t[1], t[2]), (t[2], t[0])):
+            stack.extend(by_edge[(min(a, b), max(a, b))])
+    assert 0 < inner.sum() < len(surface)
+    given = surface.copy()
+    given[inner] = given[inner][:, ::-1]
+    tets = lastresort.delaunay(points)
+    _, materials, report = lastresort.recover_boundary(points, tets, given)
+    _, expected_materials, expected = lastresort.recover_boundary(points, tets, surface)
+    assert report["reversed_faces"] == np.flatnonzero(inner).tolist()
+    assert expected["reversed_faces"] == [] and report["valid"]
+    assert np.array_equal(materials, expected_materials)
+
+
 @pytest.mark.parametrize("call", ["recover_boundary", "improve_quality"])
 def test_overlapping_tets_are_refused(call):
     points, tets, surface = cube_mesh()
@@ -288,8 +305,6 @@ def test_overlapping_tets_are_refused(call):
     assert (6,) in info.value.elements
 
 
-@pytest.mark.xfail(strict=True, reason="core: improve_quality accepts a flat input tet (returns it, "
-                   "valid False) where recover_boundary refuses it as invalid_mesh naming it")
 def test_improve_refuses_a_flat_tet():
     points, tets, surface = cube_mesh()
     points = np.concatenate([points, [[0.5, 0.0, 0.0]]])

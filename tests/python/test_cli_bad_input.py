@@ -345,9 +345,6 @@ def test_inconsistent_orientation_is_reported_not_fixed(tmp_path, capsys):
             "not consistently oriented", f"offending edges: {named}")
 
 
-@pytest.mark.xfail(strict=True, reason="core: recover_boundary on a closed surface oriented inward "
-                   "reports 'missing_faces_before 0, recovered -12, 12 left (budget)' instead of "
-                   "recovering it flipped or refusing it as inward oriented")
 def test_inward_oriented_surface_is_fixed_or_refused(tmp_path, capsys):
     points, tets, surface = cube_mesh()
     surface_path, mesh_path = cube_files(tmp_path, ".ply", ".vtu", surface=surface[:, ::-1])
@@ -451,8 +448,6 @@ def test_zero_volume_tet_is_named(tmp_path, capsys):
             "not positively oriented", "offending tets: [6]")
 
 
-@pytest.mark.xfail(strict=True, reason="core: improve_quality accepts an input with a flat tet "
-                   "(writes it back, valid=False, exit 1) instead of refusing it as invalid_mesh")
 def test_improve_refuses_a_zero_volume_tet(tmp_path, capsys):
     points, tets, surface = cube_mesh()
     points = np.concatenate([points, [[0.5, 0.0, 0.0]]])
@@ -492,9 +487,6 @@ def test_overlapping_tets_are_named_by_check(tmp_path, capsys):
     assert 6 in overlapping
 
 
-@pytest.mark.xfail(strict=True, reason="core: recover_boundary and improve_quality accept "
-                   "overlapping tets (the six-tet cube plus tet (0,1,2,centre)): recover takes the "
-                   "carved path, silently drops the extra tet and says valid; improve says valid")
 @pytest.mark.parametrize("command", ["recover", "improve"])
 def test_overlapping_tets_are_refused(tmp_path, capsys, command):
     points, tets, surface = overlapping_cube()

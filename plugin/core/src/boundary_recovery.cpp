@@ -9,6 +9,8 @@
 #include <thread>
 
 #include "internal/exact_range.h"
+#include "internal/input_mesh.h"
+#include "internal/winding.h"
 #include "internal/carving.h"
 #include "internal/recovery_faces.h"
 #include "internal/recovery_hull.h"
@@ -81,24 +83,6 @@ void check_tets(PointsView points, const std::vector<Tet>& tets,
   if (!materials.empty() && materials.size() != tets.size())
     throw Error(ErrorCode::invalid_argument,
                 "recover_boundary: materials must have one entry per tet");
-  // Inverted or flat input tets would be carried along silently (a lone one has
-  // no neighbour for face_adjacency to catch): name them. Non-finite points are
-  // left to the surface check, which names the vertices.
-  auto finite = [&](Index v) {
-    return std::isfinite(points[v][0]) && std::isfinite(points[v][1]) && std::isfinite(points[v][2]);
-  };
-  for (Index t = 0; t < static_cast<Index>(tets.size()); ++t) {
-    const Tet& k = tets[t];
-    if (finite(k[0]) && finite(k[1]) && finite(k[2]) && finite(k[3]) &&
-        orient3d(points[k[0]], points[k[1]], points[k[2]], points[k[3]]) <= 0)
-      bad.push_back(t);
-  }
-  if (!bad.empty())
-    throw Error(ErrorCode::invalid_mesh,
-                "recover_boundary: " + std::to_string(bad.size()) +
-                    " input tet(s) are not positively oriented (inverted or flat), first: tet " +
-                    std::to_string(bad.front()),
-                ElementKind::tet, as_elements(bad));
 }
 
 // Topological checks of Θ (throws); returns the self-intersecting pairs.
@@ -142,10 +126,74 @@ void check_vertices_used(const WorkMesh& mesh, const std::vector<Tri>& surface) 
                 ElementKind::vertex, as_elements(unused));
 }
 
+// Θ triangles of edge-connected parts oriented inward as a whole. For a part,
+// a triangle present in the mesh is looked at from the tets on its two sides:
+// the part's own winding number there is 1 and 0 when it is oriented outward,
+// 0 and -1 when inward (exact ray crossings, internal/winding.h). Tets using
+// ghost points are skipped; a part none of whose triangles is present (or
+// whose tets are all undecided) is left as given.
+std::vector<Index> inward_faces(const WorkMesh& mesh, const std::vector<Tri>& surface,
+                                Index first_ghost) {
+  const Index F = static_cast<Index>(surface.size());
+  std::vector<Index> part(F);
+  for (Index f = 0; f < F; ++f) part[f] = f;
+  auto root = [&](Index f) {
+    while (part[f] != f) f = part[f] = part[part[f]];
+    return f;
+  };
+  std::vector<std::pair<Edge, Index>> edges;
+  for (Index f = 0; f < F; ++f)
+    for (int i = 0; i < 3; ++i) {
+      Index a = surface[f][i], b = surface[f][(i + 1) % 3];
+      edges.push_back({{std::min(a, b), std::max(a, b)}, f});
+    }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 1; i < edges.size(); ++i)
+    if (edges[i].first == edges[i - 1].first) {
+      const Index a = root(edges[i].second), b = root(edges[i - 1].second);
+      if (a != b) part[std::max(a, b)] = std::min(a, b);
+    }
+  std::vector<std::vector<Index>> members(F);
+  for (Index f = 0; f < F; ++f) members[root(f)].push_back(f);
+  auto real = [&](Index t) {
+    if (t < 0) return false;
+    for (Index v : mesh.tets[t])
+      if (v >= first_ghost) return false;
+    return true;
+  };
+  std::vector<Index> inward;
+  for (Index r = 0; r < F; ++r) {
+    if (members[r].empty()) continue;
+    std::vector<Tri> shell;
+    for (Index f : members[r]) shell.push_back(surface[f]);
+    constexpr int kTries = 4;
+    int tries = 0, verdict = 0;  // +1 outward, -1 inward
+    for (Index f : members[r]) {
+      if (verdict != 0 || tries == kTries) break;
+      const Tri& s = surface[f];
+      const internal::FaceRef ref = mesh.find_face(s[0], s[1], s[2]);
+      if (ref.tet < 0) continue;
+      ++tries;
+      std::vector<Tet> beside;
+      for (Index t : {ref.tet, mesh.adjacent[ref.tet][ref.local]})
+        if (real(t)) beside.push_back(mesh.tets[t]);
+      for (int w : internal::tet_windings(mesh.view(), beside, shell)) {
+        if (w == internal::kUndecidedWinding) continue;
+        if (w > 0) verdict = verdict < 0 ? 2 : 1;
+        if (w < 0) verdict = verdict > 0 ? 2 : -1;
+      }
+      if (verdict == 2) verdict = 0;  // contradictory (interfaces): keep looking
+    }
+    if (verdict < 0) inward.insert(inward.end(), members[r].begin(), members[r].end());
+  }
+  std::sort(inward.begin(), inward.end());
+  return inward;
+}
+
 }  // namespace
 
 RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>& tets,
-                                const std::vector<Tri>& surface,
+                                const std::vector<Tri>& given_surface,
                                 const std::vector<Index>& materials,
                                 const RecoveryOptions& options) {
   // Decisions are made on coordinates in the predicates' exact range; the output
@@ -153,12 +201,16 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   const internal::ExactRangePoints in_range(caller_points, "recover_boundary");
   const PointsView points = in_range.view();
   check_tets(points, tets, materials);
-  const auto intersecting = check_theta(points, surface);
-  const Index F = static_cast<Index>(surface.size());
+  const auto intersecting = check_theta(points, given_surface);
+  // Inverted, flat, non-conforming or overlapping input tets would be carried
+  // along silently: name them. (After the surface check, which names
+  // non-finite vertices.)
+  internal::require_conforming_mesh(points, tets, "recover_boundary");
+  const Index F = static_cast<Index>(given_surface.size());
 
   WorkMesh mesh(points, tets, materials);
-  check_vertices_used(mesh, surface);
-  const FaceIndex faces = internal::index_faces(surface);
+  check_vertices_used(mesh, given_surface);
+  const FaceIndex faces = internal::index_faces(given_surface);  // unoriented keys
 
   RecoveryResult result;
   result.path_used = options.path;
@@ -171,6 +223,11 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   const Index first_ghost = static_cast<Index>(mesh.points.size());
   if (result.path_used == RecoveryPath::hull) internal::add_hull_pyramids(mesh, boundary);
   const Index first_steiner = static_cast<Index>(mesh.points.size());
+  // Θ as recovered: shells given inward are reversed (orientation decides
+  // which side is inside, for the regions and the validator).
+  result.reversed_faces = inward_faces(mesh, given_surface, first_ghost);
+  std::vector<Tri> surface = given_surface;
+  for (Index f : result.reversed_faces) std::swap(surface[f][1], surface[f][2]);
 
   // Self-intersecting triangles are left out; each remembers its partners.
   std::vector<char> excluded(F, 0);
@@ -400,9 +457,13 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   return result;
 }
 
-std::vector<Tet> carve_by_centroid(PointsView points, const std::vector<Tet>& tets,
+std::vector<Tet> carve_by_centroid(PointsView caller_points, const std::vector<Tet>& tets,
                                    const std::vector<Tri>& surface) {
+  // Only tets come out: a scaled copy decides the same.
+  const internal::ExactRangePoints in_range(caller_points, "carve_by_centroid");
+  const PointsView points = in_range.view();
   check_tets(points, tets, {});
+  internal::require_conforming_mesh(points, tets, "carve_by_centroid");
   for (Index f = 0; f < static_cast<Index>(surface.size()); ++f)
     for (Index v : surface[f])
       if (v < 0 || v >= points.count)

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "internal/exact_range.h"
+#include "internal/input_mesh.h"
 #include "internal/carving.h"
 #include "lastresort/cavity_search.h"
 #include "lastresort/errors.h"
@@ -64,6 +65,7 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
   check_input(points, tets, surface, materials);
   const internal::ExactRangePoints in_range(points, "improve_quality");
   points = in_range.view();
+  internal::require_conforming_mesh(points, tets, "improve_quality");
   ImproveResult result;
   WorkMesh mesh(points, tets, materials);  // labels: materials, or -1 everywhere
   const internal::FaceIndex faces = internal::index_faces(surface);

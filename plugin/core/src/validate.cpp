@@ -10,6 +10,7 @@
 #include <string>
 
 #include "internal/exact_range.h"
+#include "internal/winding.h"
 #include "internal/mesh_faces.h"
 #include "lastresort/errors.h"
 #include "lastresort/predicates.h"
@@ -92,6 +93,7 @@ std::string ValidationReport::summary() const {
   append_list(out, non_positive_tets, "tets not positively oriented (inverted or flat)", print_index);
   append_list(out, overshared_faces, "faces in more than two tets", print_tri);
   append_list(out, misoriented_faces, "faces shared with the same orientation", print_tri);
+  append_list(out, overlapping_tets, "tets overlapped by another part of the mesh", print_index);
   append_list(out, extra_boundary_faces, "boundary faces not on the surface", print_tri);
   append_list(out, flipped_boundary_faces, "boundary faces oriented against the surface", print_tri);
   append_list(out, missing_surface_faces, "surface triangles missing from the mesh", print_index);
@@ -143,10 +145,23 @@ ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
   const bool with_surface = !surface.empty();
   std::vector<char> present(surface.size(), 0);
   std::size_t next = 0;  // first Θ key not below the current face key
+  // Face-connected parts (union-find) and the mesh boundary, for the overlap test.
+  std::vector<Index> part(tets.size());
+  for (std::size_t t = 0; t < tets.size(); ++t) part[t] = static_cast<Index>(t);
+  auto root = [&](Index t) {
+    while (part[t] != t) t = part[t] = part[part[t]];
+    return t;
+  };
+  std::vector<Tri> mesh_boundary;
   table.for_each_face([&](const Tri& key, const FaceUse* first, const FaceUse* last) {
     const auto uses = last - first;
     if (uses > 2) report.overshared_faces.push_back(key);
     if (uses == 2 && first[0].odd == first[1].odd) report.misoriented_faces.push_back(key);
+    if (uses == 1) mesh_boundary.push_back(outward_face(tets[first->tet], first->local));
+    if (uses == 2) {
+      const Index a = root(first[0].tet), b = root(first[1].tet);
+      if (a != b) part[std::max(a, b)] = std::min(a, b);
+    }
     if (!with_surface) return;
 
     while (next < theta.size() && theta[next].key < key) ++next;
@@ -166,6 +181,29 @@ ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
       for (std::size_t k = next; k < end; ++k) report.material_mismatch_faces.push_back(theta[k].index);
     }
   });
+
+  // A conforming mesh covers each point of its union once: the winding number
+  // of its boundary is 1 inside. A part lying over another part (sharing no
+  // face with it) is inside the other's boundary too and winds 2 or more.
+  // Checked at one interior point per part (overlaps within one face-connected
+  // part, which need an edge its tets wind around twice, are not looked for).
+  if (report.overshared_faces.empty() && report.misoriented_faces.empty() &&
+      report.out_of_range_tets.empty()) {
+    std::vector<Tet> samples;
+    std::vector<Index> sample_ids;
+    std::vector<char> seen(tets.size(), 0);
+    for (std::size_t t = 0; t < tets.size(); ++t) {
+      const Index r = root(static_cast<Index>(t));
+      if (skip[t] || seen[r]) continue;
+      seen[r] = 1;
+      samples.push_back(tets[t]);
+      sample_ids.push_back(static_cast<Index>(t));
+    }
+    const std::vector<int> winding = internal::tet_windings(points, samples, mesh_boundary);
+    for (std::size_t k = 0; k < samples.size(); ++k)
+      if (winding[k] != internal::kUndecidedWinding && winding[k] != 1)
+        report.overlapping_tets.push_back(sample_ids[k]);
+  }
 
   if (with_surface) {
     for (std::size_t f = 0; f < surface.size(); ++f)

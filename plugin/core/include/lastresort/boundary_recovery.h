@@ -79,6 +79,9 @@ struct RecoveryResult {
   std::int64_t nodes = 0;      // cavity search nodes, all cavities
   Index cavities = 0;          // cavity searches run
   bool valid = false;          // the exact validator's verdict on the output
+  // Θ triangles of shells given inward oriented (every triangle reversed), which
+  // the recovery reversed: the output is validated against Θ with them reversed.
+  std::vector<Index> reversed_faces;
 };
 
 // Recovers every triangle of `surface` (Θ, indices into points; closed shells,
@@ -95,7 +98,10 @@ struct RecoveryResult {
 // orientation throw, as does a Θ vertex that no tet uses (unmatched_vertex) and
 // a tet index out of range (invalid_argument). Self-intersecting triangles are
 // not refused: they are left out of the recovery and reported in `unrecovered`
-// (intersecting_input) when missing; the rest is recovered.
+// (intersecting_input) when missing; the rest is recovered. A shell (an
+// edge-connected part of Θ) oriented inward as a whole, found exactly by the
+// winding number of its triangles at a tet beside it, is reversed and listed
+// in `reversed_faces`.
 //
 // Hull path: flat hull facets get temporary ghost apexes outside the hull so
 // that Θ triangles lying on the hull are interior faces too; every tet using a

@@ -31,6 +31,10 @@ struct ValidationReport {
   std::vector<Index> non_positive_tets;
   std::vector<Tri> overshared_faces;        // in more than two tets
   std::vector<Tri> misoriented_faces;       // shared by two tets with the same orientation
+  // Tets covered twice: for each set of tets connected through shared faces,
+  // the first tet with a representable interior point, when the mesh boundary
+  // winds around that point other than once (another part of the mesh overlaps it).
+  std::vector<Index> overlapping_tets;
   std::vector<Tri> extra_boundary_faces;    // mesh boundary faces that are not outer Θ triangles
   std::vector<Tri> flipped_boundary_faces;  // on Θ but oriented against it
   std::vector<Index> missing_surface_faces; // Θ triangles (indices) that are not mesh faces
@@ -39,7 +43,7 @@ struct ValidationReport {
 
   bool valid() const {
     return out_of_range_tets.empty() && non_positive_tets.empty() && overshared_faces.empty() &&
-           misoriented_faces.empty() && extra_boundary_faces.empty() &&
+           misoriented_faces.empty() && overlapping_tets.empty() && extra_boundary_faces.empty() &&
            flipped_boundary_faces.empty() && missing_surface_faces.empty() &&
            missing_vertices.empty() && material_mismatch_faces.empty();
   }

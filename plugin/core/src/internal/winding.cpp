@@ -1,0 +1,112 @@
+#include "internal/winding.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lastresort/intersections.h"
+#include "lastresort/predicates.h"
+
+namespace lastresort::internal {
+
+std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
+                              const std::vector<Tri>& surface) {
+  std::vector<int> winding(tets.size(), kUndecidedWinding);
+  if (points.count == 0) return winding;
+  if (surface.empty()) {
+    std::fill(winding.begin(), winding.end(), 0);
+    return winding;
+  }
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = points[0][a];
+  for (Index i = 0; i < points.count; ++i)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], points[i][a]);
+      hi[a] = std::max(hi[a], points[i][a]);
+    }
+  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1.0});
+  const double far_x = hi[0] + extent;
+
+  // A grid over (y, z) of the triangles' boxes: an axis ray (+x) meets only the
+  // triangles of its cell.
+  const Index F = static_cast<Index>(surface.size());
+  const int G = std::max(1, std::min(256, static_cast<int>(std::sqrt(F / 2.0))));
+  const double cy = (hi[1] - lo[1]) / G, cz = (hi[2] - lo[2]) / G;
+  auto cell = [&](double v, double base, double size) {
+    if (!(size > 0)) return 0;
+    int c = static_cast<int>((v - base) / size);
+    return std::clamp(c, 0, G - 1);
+  };
+  std::vector<std::vector<Index>> grid(static_cast<std::size_t>(G) * G);
+  std::vector<double> tri_xmax(F);
+  for (Index f = 0; f < F; ++f) {
+    double ylo = 1e300, yhi = -1e300, zlo = 1e300, zhi = -1e300, xmax = -1e300;
+    for (Index v : surface[f]) {
+      ylo = std::min(ylo, points[v][1]);
+      yhi = std::max(yhi, points[v][1]);
+      zlo = std::min(zlo, points[v][2]);
+      zhi = std::max(zhi, points[v][2]);
+      xmax = std::max(xmax, points[v][0]);
+    }
+    tri_xmax[f] = xmax;
+    // Widen by one cell either side so that rounding in `cell` never loses a triangle.
+    int y0 = std::max(0, cell(ylo, lo[1], cy) - 1), y1 = std::min(G - 1, cell(yhi, lo[1], cy) + 1);
+    int z0 = std::max(0, cell(zlo, lo[2], cz) - 1), z1 = std::min(G - 1, cell(zhi, lo[2], cz) + 1);
+    for (int y = y0; y <= y1; ++y)
+      for (int z = z0; z <= z1; ++z) grid[static_cast<std::size_t>(y) * G + z].push_back(f);
+  }
+
+  // Signed crossing count along p→q over `candidates` (all triangles when null);
+  // false when the ray touches Θ degenerately.
+  auto cast = [&](const double* p, const double* q, const std::vector<Index>* candidates,
+                  int& sum) {
+    sum = 0;
+    auto test = [&](Index f) {
+      const Tri& t = surface[f];
+      Contact c = segment_triangle(p, q, points[t[0]], points[t[1]], points[t[2]]);
+      if (c == Contact::touching) return false;
+      if (c == Contact::crossing)
+        sum += orient3d(points[t[0]], points[t[1]], points[t[2]], q) > 0 ? 1 : -1;
+      return true;
+    };
+    if (candidates) {
+      for (Index f : *candidates)
+        if (tri_xmax[f] >= p[0] && !test(f)) return false;
+    } else {
+      for (Index f = 0; f < F; ++f)
+        if (!test(f)) return false;
+    }
+    return true;
+  };
+
+  static const double kWeights[5][4] = {
+      {1, 1, 1, 1}, {2, 1, 1, 1}, {1, 2, 1, 1}, {1, 1, 2, 1}, {1, 1, 1, 2}};
+  static const double kTilt[3][2] = {{0.3131, 0.1737}, {-0.2719, 0.4123}, {0.1171, -0.3607}};
+  for (std::size_t t = 0; t < tets.size(); ++t) {
+    const Tet& tt = tets[t];
+    for (int w = 0; w < 5 && winding[t] == kUndecidedWinding; ++w) {
+      double p[3];
+      const double total = kWeights[w][0] + kWeights[w][1] + kWeights[w][2] + kWeights[w][3];
+      for (int a = 0; a < 3; ++a)
+        p[a] = (kWeights[w][0] * points[tt[0]][a] + kWeights[w][1] * points[tt[1]][a] +
+                kWeights[w][2] * points[tt[2]][a] + kWeights[w][3] * points[tt[3]][a]) /
+               total;
+      if (point_in_tet(p, points[tt[0]], points[tt[1]], points[tt[2]], points[tt[3]]) !=
+          Containment::interior)
+        continue;
+      int sum = 0;
+      double q[3] = {far_x, p[1], p[2]};
+      const auto& cands = grid[static_cast<std::size_t>(cell(p[1], lo[1], cy)) * G +
+                               cell(p[2], lo[2], cz)];
+      bool ok = cast(p, q, &cands, sum);
+      for (int d = 0; d < 3 && !ok; ++d) {
+        double q2[3] = {far_x, p[1] + kTilt[d][0] * extent, p[2] + kTilt[d][1] * extent};
+        ok = cast(p, q2, nullptr, sum);
+      }
+      if (!ok) continue;
+      winding[t] = sum;
+    }
+  }
+  return winding;
+}
+
+}  // namespace lastresort::internal
