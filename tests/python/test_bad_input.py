@@ -312,3 +312,28 @@ def test_improve_refuses_a_flat_tet():
     with pytest.raises(lastresort.MeshError) as info:
         lastresort.improve_quality(points, tets)
     assert info.value.elements == [(6,)]
+
+
+def self_folding_fan():
+    """11 positive tets around the edge (0, 1), each sharing a face with the next, turning
+    1.375 times on a slowly widening circle: locally conforming, one face-connected part,
+    overlapping itself. Listed from the middle of the fan (tets 5..10, then 0..4)."""
+    ring = [[(1 + 0.01 * i) * np.cos(i * np.pi / 4), (1 + 0.01 * i) * np.sin(i * np.pi / 4), 0.0]
+            for i in range(12)]
+    points = np.array([[0, 0, -1.0], [0, 0, 1.0]] + ring)
+    tets = np.array([[0, 1, 2 + i, 3 + i] for i in range(11)])
+    assert np.all(lastresort.tet_quality(points, tets) > 0)
+    return points, tets[list(range(5, 11)) + list(range(5))]
+
+
+@pytest.mark.xfail(strict=True, reason="core: validate's winding test at one point per "
+                   "face-connected part misses a part folding over itself (self_folding_fan: "
+                   "'valid'), and improve_quality accepts it")
+@pytest.mark.parametrize("call", ["validate", "improve_quality"])
+def test_a_mesh_folding_over_itself_is_not_valid(call):
+    points, tets = self_folding_fan()
+    if call == "validate":
+        assert not lastresort.validate(points, tets).valid
+    else:
+        with pytest.raises(lastresort.MeshError):
+            lastresort.improve_quality(points, tets)

@@ -488,6 +488,21 @@ def test_overlapping_tets_are_named_by_check(tmp_path, capsys):
     assert 6 in overlapping
 
 
+def test_a_mesh_folding_over_itself_is_named_by_check(tmp_path, capsys):
+    from test_bad_input import self_folding_fan
+
+    points, tets = self_folding_fan()
+    faces, _ = lastresort.boundary_faces(tets)
+    surface_path = write_surface_file(tmp_path / "boundary.ply", points, faces)
+    mesh_path = write_tet_file(tmp_path / "fan.vtu", points, tets)
+    report_path = tmp_path / "r.json"
+    status, stdout, _ = run(capsys, "check", surface_path, mesh_path, "--report", report_path)
+    assert status == 1 and "overlapping tets: " in stdout
+    problems = json.loads(report_path.read_text())["mesh_problems"]
+    # Tets 5 and 8 (fan tets 10 and 2) hold the boundary faces that cross.
+    assert problems["overlapping_tets"] == [5, 8] and problems["intersecting_boundary_faces"]
+
+
 @pytest.mark.parametrize("command", ["recover", "improve"])
 def test_overlapping_tets_are_refused(tmp_path, capsys, command):
     points, tets, surface = overlapping_cube()
