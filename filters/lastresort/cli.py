@@ -18,8 +18,8 @@ import numpy as np
 from . import analysis, meshing
 from .errors import InternalError, LastResortError
 from .interior import auto_interior_points
-from .io import (match_vertices, read_points, read_surface, read_tetmesh, unique_rows,
-                 write_tetmesh)
+from .io import (match_vertices, read_points, read_surface, read_tetmesh, tetmesh_format,
+                 unique_rows, write_tetmesh)
 from .report import quality_summary, write_json
 from .tetmesh import TetMesh
 
@@ -158,6 +158,7 @@ class _Stages:
 
 
 def _tetrahedralize(args) -> int:
+    tetmesh_format(args.output)  # an unsupported output is refused before the work
     surface_points, triangles = read_surface(args.surface)
     interior = np.empty((0, 3))
     if args.interior_points == "auto":
@@ -238,6 +239,7 @@ def _mesh_problems(mesh: TetMesh) -> dict:
 
 
 def _recover(args) -> int:
+    tetmesh_format(args.output)  # an unsupported output is refused before the work
     start = time.perf_counter()
     mesh, surface = _load_pair(args.surface, args.tetmesh)
     tets, materials, report = meshing.recover_boundary(
@@ -266,6 +268,7 @@ def _recover(args) -> int:
 
 
 def _improve(args) -> int:
+    tetmesh_format(args.output)  # an unsupported output is refused before the work
     start = time.perf_counter()
     if args.surface:
         mesh, surface = _load_pair(args.surface, args.tetmesh)

@@ -15,7 +15,7 @@ from .errors import InputError, MeshFileError, SurfaceError, UnmatchedVertexErro
 from .tetmesh import TetMesh
 
 __all__ = ["read_surface", "write_surface", "read_tetmesh", "read_points", "write_tetmesh",
-           "match_vertices", "unique_rows", "atomic_output"]
+           "tetmesh_format", "match_vertices", "unique_rows", "atomic_output"]
 
 _TETGEN_SUFFIXES = (".node", ".ele")
 
@@ -376,6 +376,7 @@ def write_tetmesh(path, mesh: TetMesh) -> None:
     import meshio
 
     path = Path(path)
+    file_format = tetmesh_format(path)
     out = mesh.to_meshio()
     if path.suffix == ".mesh":
         out.cell_data = {"medit:ref": [mesh.materials]}
@@ -387,11 +388,15 @@ def write_tetmesh(path, mesh: TetMesh) -> None:
             os.replace(tmp_ele, path.with_suffix(".ele"))
         return
     with atomic_output(path) as tmp:
-        meshio.write(str(tmp), out, file_format=_meshio_format(path))
+        meshio.write(str(tmp), out, file_format=file_format)
 
 
-def _meshio_format(path: Path) -> str:
-    formats = {".mesh": "medit", ".vtu": "vtu", ".vtk": "vtk", ".msh": "gmsh"}
+def tetmesh_format(path) -> str:
+    """The meshio format ``write_tetmesh`` uses for ``path``; InputError for other suffixes
+    (the CLI asks before doing the work, not after)."""
+    path = Path(path)
+    formats = {".mesh": "medit", ".vtu": "vtu", ".vtk": "vtk", ".msh": "gmsh", ".node": "tetgen",
+               ".ele": "tetgen"}
     if path.suffix not in formats:
         raise InputError(f"{path}: unsupported tet mesh format (use .mesh, .vtu, .vtk, .msh, .node)")
     return formats[path.suffix]
@@ -405,20 +410,39 @@ class atomic_output:
         self.path = Path(path)
 
     def __enter__(self) -> Path:
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        fd, name = tempfile.mkstemp(prefix=f".{self.path.stem}.", suffix=self.path.suffix,
-                                    dir=self.path.parent)
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            fd, name = tempfile.mkstemp(prefix=f".{self.path.stem}.", suffix=self.path.suffix,
+                                        dir=self.path.parent)
+        except OSError as exc:  # a file where a folder should be, no permission, read-only...
+            raise self._cannot_write(exc) from None
         os.close(fd)
         self.tmp = Path(name)
         return self.tmp
 
     def __exit__(self, exc_type, exc, tb):
         if exc_type is None:
-            os.replace(self.tmp, self.path)
-        else:
-            for leftover in (self.tmp, self.tmp.with_suffix(".ele")):
-                leftover.unlink(missing_ok=True)
+            try:
+                # mkstemp made it private (0600): give it the mode a plain new file gets.
+                os.chmod(self.tmp, 0o666 & ~_umask())
+                os.replace(self.tmp, self.path)
+                return False
+            except OSError as error:  # e.g. the output is an existing folder
+                exc_type, exc = type(error), error
+        for leftover in (self.tmp, self.tmp.with_suffix(".ele")):
+            leftover.unlink(missing_ok=True)
+        if issubclass(exc_type, OSError) and not isinstance(exc, MeshFileError):
+            raise self._cannot_write(exc) from None
         return False
+
+    def _cannot_write(self, exc: OSError) -> MeshFileError:
+        return MeshFileError(f"{self.path}: cannot write ({exc.strerror or exc})", code="io_error")
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def match_vertices(surface_points, tet_points) -> np.ndarray:

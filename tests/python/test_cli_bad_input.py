@@ -730,6 +730,38 @@ def test_binary_ply_with_a_nan_vertex(tmp_path, capsys):
             "offending vertices: [2]")
 
 
+# --- outputs ---------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("command", ["tetrahedralize", "recover", "improve"])
+@pytest.mark.parametrize("where", ["folder", "under_a_file", "unsupported"])
+def test_unwritable_or_unsupported_outputs(tmp_path, capsys, command, where):
+    surface_path, mesh_path = cube_files(tmp_path)
+    if where == "folder":  # an existing folder where the output file should go
+        (tmp_path / "taken.mesh").mkdir()
+        out, needle = tmp_path / "taken.mesh", "cannot write"
+    elif where == "under_a_file":
+        out, needle = surface_path / "out.mesh", "cannot write"
+    else:
+        out, needle = tmp_path / "out.xyz", "unsupported tet mesh format"
+    args = {"tetrahedralize": ["tetrahedralize", surface_path, "-o", out],
+            "recover": ["recover", surface_path, mesh_path, "-o", out],
+            "improve": ["improve", mesh_path, "-o", out]}[command]
+    refused(capsys, tmp_path, args, needle, str(out))
+    if where == "folder":
+        assert list((tmp_path / "taken.mesh").iterdir()) == []
+
+
+def test_outputs_get_a_plain_file_mode(tmp_path, capsys):
+    surface_path, mesh_path = cube_files(tmp_path)
+    for name in ("a.mesh", "a.vtu", "a.node"):
+        assert run(capsys, "recover", surface_path, mesh_path, "-o", tmp_path / name)[0] == 0
+    assert run(capsys, "check", surface_path, mesh_path, "--report", tmp_path / "r.json")[0] == 0
+    mask = os.umask(0)
+    os.umask(mask)
+    for name in ("a.mesh", "a.vtu", "a.node", "a.ele", "r.json"):
+        assert (tmp_path / name).stat().st_mode & 0o777 == 0o666 & ~mask, name
+
+
 # --- degenerate lattices must work ----------------------------------------------------------
 
 def lattice_surface(n):
