@@ -168,9 +168,10 @@ _PLY_TYPE_SIZES = {b"char": 1, b"uchar": 1, b"int8": 1, b"uint8": 1, b"short": 2
 
 
 def _check_ply(path: Path) -> None:
-    """A PLY header MeshLab can take: complete, well-formed, and counting no more elements
+    """A PLY file MeshLab can take: a complete, well-formed header counting no more elements
     than the body can hold (MeshLab crashes on a header cut short and spends minutes
-    allocating a huge count)."""
+    allocating a huge count), faces in a ``vertex_indices`` list, and for ASCII one complete
+    numeric row per line (MeshLab reads uninitialised memory on a malformed row)."""
     size = path.stat().st_size
     with open(path, "rb") as f:
         head = f.read(1 << 20)
@@ -178,31 +179,62 @@ def _check_ply(path: Path) -> None:
     if not head.startswith(b"ply") or end < 0:
         raise _corrupt(path, "no complete PLY header")
     newline = head.find(b"\n", end)
-    body = size - (newline + 1) if newline >= 0 else 0
-    lines = [line.split() for line in head[:end].splitlines()[1:]]
-    binary, elements = None, []
-    for tokens in lines:
+    body_start = newline + 1 if newline >= 0 else size
+    binary, elements = None, []  # elements: [name, count, smallest row in bytes, [is list]]
+    for tokens in (line.split() for line in head[:end].splitlines()[1:]):
         if not tokens or tokens[0] in (b"comment", b"obj_info"):
             continue
         if tokens[0] == b"format" and len(tokens) == 3:
             binary = tokens[1] != b"ascii"
         elif tokens[0] == b"element" and len(tokens) == 3 and tokens[2].isdigit():
-            elements.append([int(tokens[2]), 0])  # count, smallest row in bytes
+            elements.append([tokens[1], int(tokens[2]), 0, [], []])
         elif tokens[0] == b"property" and elements and (
                 (len(tokens) == 3 and tokens[1] in _PLY_TYPE_SIZES) or
                 (len(tokens) == 5 and tokens[1] == b"list" and tokens[2] in _PLY_TYPE_SIZES
                  and tokens[3] in _PLY_TYPE_SIZES)):
             # ASCII: a value and a separator at least; binary: the scalar or the list's count.
-            count_type = tokens[2] if tokens[1] == b"list" else tokens[1]
-            elements[-1][1] += _PLY_TYPE_SIZES[count_type] if binary else 2
+            is_list = tokens[1] == b"list"
+            elements[-1][2] += _PLY_TYPE_SIZES[tokens[2 if is_list else 1]] if binary else 2
+            elements[-1][3].append(is_list)
+            elements[-1][4].append(tokens[-1])
         else:
             raise _corrupt(path, f"PLY header line '{b' '.join(tokens).decode(errors='replace')}'")
     if binary is None:
         raise _corrupt(path, "no PLY format line")
-    needed = sum(count * row for count, row in elements) - (0 if binary else 1)
-    if needed > body:
+    needed = sum(count * row for _, count, row, _, _ in elements) - (0 if binary else 1)
+    if needed > size - body_start:
         raise _corrupt(path, f"the PLY header counts elements needing at least {needed} bytes, "
-                             f"the body has {body}")
+                             f"the body has {size - body_start}")
+    for name, _, _, _, properties in elements:
+        if name == b"face" and not {b"vertex_indices", b"vertex_index"} & set(properties):
+            raise _corrupt(path, "PLY faces without a vertex_indices list")
+    if not binary:
+        _check_ascii_ply_rows(path, body_start, elements)
+
+
+def _check_ascii_ply_rows(path: Path, body_start: int, elements) -> None:
+    with open(path, "rb") as f:
+        f.seek(body_start)
+        rows = (line.split() for line in f.read().splitlines())
+        rows = (tokens for tokens in rows if tokens)
+        number = 0
+        for name, count, _, lists, _ in elements:
+            for _ in range(count):
+                tokens = next(rows, None)
+                number += 1
+                if tokens is None:
+                    raise _corrupt(path, f"the body ends in {name.decode(errors='replace')} "
+                                         f"row {number}")
+                at = 0
+                try:
+                    for is_list in lists:
+                        at += 1 + (int(tokens[at]) if is_list else 0)
+                    [float(t) for t in tokens]
+                except (ValueError, IndexError):
+                    at = -1
+                if at != len(tokens):
+                    raise _corrupt(path, f"body row {number} does not match its "
+                                         f"{name.decode(errors='replace')} properties")
 
 
 def _require_whole_binary_stl(path: Path) -> None:

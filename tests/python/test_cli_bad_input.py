@@ -640,6 +640,11 @@ _CUBE_OBJ = "".join(f"v {x} {y} {z}\n" for z in (0, 1) for y in (0, 1) for x in 
 _CUBE_OFF_HEAD = "OFF\n8 12 0\n" + _CUBE_OBJ.replace("v ", "")
 _CUBE_OFF_FACES = "".join(f"3 {a} {b} {c}\n" for a, b, c in cube_mesh()[2][1:])
 
+_CUBE_PLY = ("ply\nformat ascii 1.0\nelement vertex 8\nproperty double x\nproperty double y\n"
+             "property double z\nelement face 12\nproperty list uchar int vertex_indices\n"
+             "end_header\n" + _CUBE_OBJ.replace("v ", "")
+             + "".join(f"3 {a} {b} {c}\n" for a, b, c in cube_mesh()[2]))
+
 # Files on which MeshLab's importers (C++, in this process) crash, abort, hang or misread:
 # each must be refused before MeshLab sees it, with the reason (and the face) named.
 MESHLAB_TRAPS = {
@@ -649,6 +654,11 @@ MESHLAB_TRAPS = {
     "ply_huge_count.ply": ("ply\nformat ascii 1.0\nelement vertex 300000000\nproperty float x\n"
                            "property float y\nproperty float z\nend_header\n0 0 0\n",
                            "needing at least"),
+    "ply_bad_row.ply": (_CUBE_PLY.replace("0 1 0\n", "0 1..0 0\n", 1),
+                        "body row 3 does not match its vertex properties"),
+    "ply_row_cut.ply": (_CUBE_PLY.replace("1 1 1\n", "1 1\n"), "body row 8 does not match"),
+    "ply_faces_renamed.ply": (_CUBE_PLY.replace("vertex_indices", "ertex_indices"),
+                              "PLY faces without a vertex_indices list"),
     "off_huge_count.off": ("OFF\n300000000 1 0\n0 0 0\n", "the header counts 300000000"),
     "off_index_out.off": (_CUBE_OFF_HEAD + "3 0 1 99\n" + _CUBE_OFF_FACES, "faces 0"),
     "off_polygon_out.off": (_CUBE_OFF_HEAD + "4 0 1 3 99\n" + _CUBE_OFF_FACES, "faces 0"),
@@ -715,6 +725,12 @@ def test_valid_files_pass_the_meshlab_checks(tmp_path, pymeshlab_samples, sample
     quad = tmp_path / "quad.off"
     quad.write_text(text)
     assert len(read_surface(quad)[1]) == 12
+    # The untouched files the traps above are made from.
+    (tmp_path / "cube.ply").write_text(_CUBE_PLY)
+    (tmp_path / "cube.off").write_text(_CUBE_OFF_HEAD + "3 0 2 1\n" + _CUBE_OFF_FACES)
+    surface = cube_mesh()[2]
+    assert np.array_equal(read_surface(tmp_path / "cube.ply")[1], surface)
+    assert np.array_equal(read_surface(tmp_path / "cube.off")[1], [[0, 2, 1], *surface[1:]])
 
 
 def test_binary_ply_with_a_nan_vertex(tmp_path, capsys):
