@@ -89,9 +89,14 @@ bool Front::start(double bound) {
     const auto& v = faces_[s].v;
     faces_[s].two_sided = active_.count(oriented_key(v[0], v[2], v[1])) > 0;
   }
-  for (int s = 0; s < face_count_; ++s) build_candidates(s, bound);
-  for (int s = 0; s < face_count_; ++s)
-    if (!has_candidate_above(faces_[s], bound)) return false;
+  // Constraint sides first: they are the faces most often left without a
+  // candidate, and one such face proves the cavity unfillable without the rest.
+  for (int pass = 0; pass < 2; ++pass)
+    for (int s = 0; s < face_count_; ++s) {
+      if (faces_[s].two_sided != (pass == 0)) continue;
+      build_candidates(s, bound);
+      if (!has_candidate_above(faces_[s], bound)) return false;
+    }
   return true;
 }
 

@@ -253,9 +253,11 @@ bool FaceRecoverer::stale(const FacePlan& p) const {
 }
 
 FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
-  const std::size_t slot = 2 * static_cast<std::size_t>(f) + (first_level_ > 0);
-  if (remember_failures_ && slot < failed_.size()) {
-    const FailedPlan& old = failed_[slot];
+  const auto found = remember_failures_
+                         ? failed_.find(2 * static_cast<std::size_t>(f) + (first_level_ > 0))
+                         : failed_.end();
+  if (found != failed_.end()) {
+    const FailedPlan& old = found->second;
     if (old.plan.face == f && old.plan.have_cavity && old.node_budget == fill_options().node_budget &&
         old.growth == options_.max_growth && old.first_level == first_level_ &&
         old.last_level == last_level_ && !stale(old.plan)) {
@@ -363,12 +365,15 @@ FaceOutcome FaceRecoverer::apply(FacePlan& p) {
   if (present_[f]) return FaceOutcome::recovered;
   if (p.stopped) return FaceOutcome::stopped;
   if (!p.found && p.have_cavity && !p.remembered && remember_failures_) {
-    if (failed_.size() < 2 * surface_.size()) failed_.resize(2 * surface_.size());
     failed_[2 * static_cast<std::size_t>(f) + (first_level_ > 0)] = {p, fill_options().node_budget, options_.max_growth, first_level_, last_level_};
   }
   // After a commit the planned tets are gone: stop either way.
   if (p.found) {
-    if (commit(p.cavity, p.fill)) return present_[f] ? FaceOutcome::recovered : FaceOutcome::budget;
+    if (commit(p.cavity, p.fill)) {
+      failed_.erase(2 * static_cast<std::size_t>(f));  // its failures no longer matter
+      failed_.erase(2 * static_cast<std::size_t>(f) + 1);
+      return present_[f] ? FaceOutcome::recovered : FaceOutcome::budget;
+    }
     p.last = CavityStatus::budget;  // the safety net refused the fill
   }
   if (!p.final) return FaceOutcome::deferred;

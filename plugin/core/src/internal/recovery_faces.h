@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "internal/carving.h"
@@ -128,7 +129,9 @@ class FaceRecoverer {
     std::int64_t node_budget;
     int growth, first_level, last_level;
   };
-  std::vector<FailedPlan> failed_;  // by face and phase (2f, 2f + 1); plan.face < 0 when none
+  // By face and phase (2f, 2f + 1), for the faces that failed only; looked up,
+  // never iterated.
+  std::unordered_map<std::size_t, FailedPlan> failed_;
   bool remember_failures_ = true;   // off under a time budget (answers depend on the clock)
   int first_level_ = 0, last_level_ = 1 << 20;
   // Θ triangles incident to each point (CSR), for the extra missing faces a cavity may take.
