@@ -18,8 +18,8 @@ import numpy as np
 from . import analysis, meshing
 from .errors import InternalError, LastResortError
 from .interior import auto_interior_points
-from .io import (match_vertices, read_points, read_surface, read_tetmesh, tetmesh_format,
-                 unique_rows, write_tetmesh)
+from .io import (match_vertices, read_points, read_surface, read_tetmesh, require_writable,
+                 tetmesh_format, unique_rows, write_tetmesh)
 from .report import quality_summary, write_json
 from .tetmesh import TetMesh
 
@@ -157,8 +157,17 @@ class _Stages:
         self.bar.close()
 
 
+def _check_outputs(args) -> None:
+    """Refuses an unsupported or unwritable output before the work, so that a failing run
+    writes nothing rather than the mesh without its report."""
+    tetmesh_format(args.output)
+    for path in (args.output, getattr(args, "report", None)):
+        if path:
+            require_writable(path)
+
+
 def _tetrahedralize(args) -> int:
-    tetmesh_format(args.output)  # an unsupported output is refused before the work
+    _check_outputs(args)
     surface_points, triangles = read_surface(args.surface)
     interior = np.empty((0, 3))
     if args.interior_points == "auto":
@@ -184,6 +193,8 @@ def _load_pair(surface_path: str, tetmesh_path: str):
 
 
 def _check(args) -> int:
+    if args.report:
+        require_writable(args.report)
     mesh, surface = _load_pair(args.surface, args.tetmesh)
     missing = analysis.missing_faces(mesh.tets, surface)
     missing_e = analysis.missing_edges(mesh.tets, surface)
@@ -239,7 +250,7 @@ def _mesh_problems(mesh: TetMesh) -> dict:
 
 
 def _recover(args) -> int:
-    tetmesh_format(args.output)  # an unsupported output is refused before the work
+    _check_outputs(args)
     start = time.perf_counter()
     mesh, surface = _load_pair(args.surface, args.tetmesh)
     tets, materials, report = meshing.recover_boundary(
@@ -268,7 +279,7 @@ def _recover(args) -> int:
 
 
 def _improve(args) -> int:
-    tetmesh_format(args.output)  # an unsupported output is refused before the work
+    _check_outputs(args)
     start = time.perf_counter()
     if args.surface:
         mesh, surface = _load_pair(args.surface, args.tetmesh)

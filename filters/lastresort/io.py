@@ -15,7 +15,8 @@ from .errors import InputError, MeshFileError, SurfaceError, UnmatchedVertexErro
 from .tetmesh import TetMesh
 
 __all__ = ["read_surface", "write_surface", "read_tetmesh", "read_points", "write_tetmesh",
-           "tetmesh_format", "match_vertices", "unique_rows", "atomic_output"]
+           "tetmesh_format", "require_writable", "match_vertices", "unique_rows",
+           "atomic_output"]
 
 _TETGEN_SUFFIXES = (".node", ".ele")
 
@@ -432,6 +433,24 @@ def tetmesh_format(path) -> str:
     if path.suffix not in formats:
         raise InputError(f"{path}: unsupported tet mesh format (use .mesh, .vtu, .vtk, .msh, .node)")
     return formats[path.suffix]
+
+
+def require_writable(path) -> None:
+    """MeshFileError unless ``atomic_output`` could write ``path``: not a folder, and the
+    nearest existing folder above it writable (checked before a long run, not after)."""
+    path = Path(path)
+    folder = path.parent
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    if path.is_dir():
+        reason = "Is a directory"
+    elif not folder.is_dir():
+        reason = f"{folder} is not a directory"
+    elif not os.access(folder, os.W_OK | os.X_OK):
+        reason = f"{folder} is not writable"
+    else:
+        return
+    raise MeshFileError(f"{path}: cannot write ({reason})", code="io_error")
 
 
 class atomic_output:

@@ -337,3 +337,14 @@ def test_a_mesh_folding_over_itself_is_not_valid(call):
     else:
         with pytest.raises(lastresort.MeshError):
             lastresort.improve_quality(points, tets)
+
+
+def test_writing_where_a_folder_is_in_the_way_is_a_mesh_file_error(tmp_path):
+    points, tets, _ = cube_mesh()
+    (tmp_path / "taken.vtu").mkdir()
+    (tmp_path / "file").write_text("")
+    for target in (tmp_path / "taken.vtu", tmp_path / "file" / "below.mesh"):
+        with pytest.raises(lastresort.MeshFileError, match="cannot write"):
+            write_tetmesh(target, lastresort.TetMesh(points, tets))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["file", "taken.vtu"]
+    assert list((tmp_path / "taken.vtu").iterdir()) == []

@@ -767,6 +767,19 @@ def test_unwritable_or_unsupported_outputs(tmp_path, capsys, command, where):
         assert list((tmp_path / "taken.mesh").iterdir()) == []
 
 
+@pytest.mark.parametrize("command", ["check", "recover", "improve"])
+def test_an_unwritable_report_is_refused_before_anything_is_written(tmp_path, capsys, command):
+    surface_path, mesh_path = cube_files(tmp_path)
+    (tmp_path / "taken.json").mkdir()
+    args = command_args(command, surface_path, mesh_path, tmp_path / "out.mesh")
+    if command == "check":
+        args += ["--report", tmp_path / "taken.json"]
+    else:
+        args[args.index("--report") + 1] = tmp_path / "taken.json"
+    refused(capsys, tmp_path, args, "taken.json: cannot write")
+    assert not (tmp_path / "out.mesh").exists()
+
+
 def test_outputs_get_a_plain_file_mode(tmp_path, capsys):
     surface_path, mesh_path = cube_files(tmp_path)
     for name in ("a.mesh", "a.vtu", "a.node"):
