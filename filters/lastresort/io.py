@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import re
 import tempfile
 import warnings
 from io import StringIO
@@ -11,7 +12,8 @@ from pathlib import Path
 import numpy as np
 
 from ._arrays import _few, as_points
-from .errors import InputError, MeshFileError, SurfaceError, UnmatchedVertexError
+from .errors import (InputError, LastResortError, MeshFileError, SurfaceError,
+                     UnmatchedVertexError)
 from .tetmesh import TetMesh
 
 __all__ = ["read_surface", "write_surface", "read_tetmesh", "read_points", "write_tetmesh",
@@ -36,19 +38,22 @@ def read_surface(path):
         raise MeshFileError(f"{path}: no such file", code="io_error")
     # MeshLab's importers run in this process and crash, hang or misread on some broken
     # files (see _PRELOAD_CHECKS): those are refused before it sees them.
-    check = _PRELOAD_CHECKS.get(path.suffix.lower())
-    if check is not None:
-        check(path)
+    # MeshLab also deletes, on loading, vertices with NaN/inf coordinates (with their
+    # triangles) and triangles with a repeated vertex: the surface would come back open or
+    # renumbered. The file's own vertices and faces, read independently, name them instead.
+    suffix = path.suffix.lower()
+    check = _PRELOAD_CHECKS.get(suffix)
+    raw = check(path) if check is not None else None
+    if raw is None and suffix in (".ply", ".stl"):
+        raw = _raw_with_meshio(path)
+    if raw is not None:
+        _refuse_what_meshlab_drops(path, *raw, facets=suffix == ".stl")
     ms = pymeshlab.MeshSet()
     try:
         ms.load_new_mesh(str(path))
     except pymeshlab.PyMeshLabException as exc:
         raise MeshFileError(f"{path}: cannot read the surface ({exc})", code="parse_error") from None
     mesh = ms.current_mesh()
-    # MeshLab silently deletes, on loading, vertices with NaN/inf coordinates (with their
-    # triangles) and triangles with a repeated vertex: the surface would come back open or
-    # renumbered. An independent read of the raw file names them instead.
-    _refuse_what_pymeshlab_drops(path)
     triangles = mesh.face_matrix().astype(np.int32)
     if len(triangles) == 0:
         raise MeshFileError(f"{path}: the surface has no triangles", code="parse_error")
@@ -81,7 +86,7 @@ def _numbers(path: Path, number: int, tokens, kind=float) -> list:
         raise _corrupt(path, f"line {number} is not numbers") from None
 
 
-def _check_off(path: Path) -> None:
+def _check_off_slowly(path: Path) -> None:
     """OFF as MeshLab's reader takes it without crashing or misreading: one vertex or face per
     line, the header counts met, vertex lines of exactly the length the keyword implies
     (extra numbers are read as the next vertex), face lines complete with indices in range
@@ -130,7 +135,7 @@ def _check_off(path: Path) -> None:
         raise _bad_index_error(path, bad, n_vertices)
 
 
-def _check_obj(path: Path) -> None:
+def _check_obj_slowly(path: Path) -> None:
     """OBJ as MeshLab's reader takes it: numeric vertex lines of 3+ numbers, faces of 3+
     corners whose vertex, texture and normal indices (1-based, or negative: relative to
     those so far) exist. MeshLab crashes on a vertex index past the end, aborts on a word,
@@ -142,8 +147,8 @@ def _check_obj(path: Path) -> None:
     for number, tokens in rows:
         kind = tokens[0]
         if kind in so_far:
-            values = _numbers(path, number, tokens[1:])
-            if kind == b"v" and len(values) < 3:
+            # Only positions matter: MeshLab reads a word in a texture or normal as 0, harmlessly.
+            if kind == b"v" and len(_numbers(path, number, tokens[1:])) < 3:
                 raise _corrupt(path, f"vertex line {number} has fewer than 3 coordinates")
             so_far[kind] += 1
         elif kind == b"f":
@@ -161,6 +166,153 @@ def _check_obj(path: Path) -> None:
             faces += 1
     if bad:
         raise _bad_index_error(path, bad, totals[b"v"])
+
+
+class _Irregular(Exception):
+    """The vectorized scan met something it does not judge: the line-by-line check will."""
+
+
+def _floats(tokens) -> np.ndarray:
+    try:
+        return np.array(tokens, dtype=bytes).astype(np.float64)
+    except ValueError:
+        raise _Irregular() from None
+
+
+def _ints(tokens) -> np.ndarray:
+    try:
+        return np.array(tokens, dtype=bytes).astype(np.int64)
+    except (ValueError, OverflowError):
+        raise _Irregular() from None
+
+
+def _token_counts(lines) -> np.ndarray:
+    return np.fromiter((len(line.split()) for line in lines), dtype=np.int64, count=len(lines))
+
+
+def _first_corners(counts, skip: int):
+    """Token positions of each line's first three values after ``skip`` leading tokens."""
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    return starts[:, None] + skip + np.arange(3)
+
+
+def _check_off(path: Path):
+    """OFF checks (see _check_off_slowly), vectorized for the regular files; returns the
+    file's points and face corners."""
+    try:
+        return _scan_off(path)
+    except LastResortError:
+        raise
+    except (_Irregular, IndexError, ValueError):
+        _check_off_slowly(path)  # raises naming the problem, or finds the file fine
+        return _raw_with_meshio(path)
+
+
+def _scan_off(path: Path):
+    rows = [line for line in path.read_bytes().splitlines()
+            if line.strip() and not line.startswith(b"#")]
+    head = rows[0].split()
+    keyword, counts = head[0], head[1:]
+    first = 1 if counts else 2
+    counts = counts or rows[1].split()
+    n_vertices, n_faces = int(counts[0]), int(counts[1])
+    if not keyword.endswith(b"OFF") or n_vertices < 0 or n_faces < 0:
+        raise _Irregular()
+    vertices, faces = rows[first:first + n_vertices], rows[first + n_vertices:first + n_vertices + n_faces]
+    if len(vertices) < n_vertices or len(faces) < n_faces:
+        raise _Irregular()
+    prefix = keyword[:-3]
+    vertex_length = 3 + 3 * (b"N" in prefix) + 2 * (b"ST" in prefix)
+    v_counts = _token_counts(vertices)
+    if not np.isin(v_counts - vertex_length, (0, 2, 3, 4) if b"C" in prefix else (0,)).all():
+        raise _Irregular()
+    v_values = _floats(b" ".join(vertices).split())
+    points = v_values[_first_corners(v_counts, 0)] if n_vertices else np.empty((0, 3))
+    f_counts = _token_counts(faces)
+    f_values = _ints(b" ".join(faces).split())
+    starts = np.concatenate([[0], np.cumsum(f_counts)[:-1]]).astype(np.int64)
+    sizes = f_values[starts] if n_faces else np.empty(0, np.int64)
+    if (sizes < 3).any() or not np.isin(f_counts - sizes - 1, (0, 2, 3, 4)).all():
+        raise _Irregular()
+    corner_face = np.repeat(np.arange(n_faces), sizes)
+    within = np.arange(len(corner_face)) - np.repeat(np.cumsum(sizes) - sizes, sizes)
+    corner_vertex = f_values[starts[corner_face] + 1 + within]
+    bad = np.unique(corner_face[(corner_vertex < 0) | (corner_vertex >= n_vertices)])
+    if bad.size:
+        raise _bad_index_error(path, bad.tolist(), n_vertices)
+    return points, corner_face, corner_vertex
+
+
+_OBJ_KINDS = {b"v": 1, b"vt": 2, b"vn": 3, b"f": 4}
+_OBJ_THREE_SLASHES = re.compile(rb"/[-\d]*/[-\d]*/")
+_OBJ_ODD_SIGN = re.compile(rb"-(?!\d)|(?<![\s/])-")
+
+
+def _check_obj(path: Path):
+    """OBJ checks (see _check_obj_slowly), vectorized for the regular files; returns the
+    file's points and face corners."""
+    try:
+        return _scan_obj(path)
+    except LastResortError:
+        raise
+    except (_Irregular, IndexError, ValueError):
+        _check_obj_slowly(path)  # raises naming the problem, or finds the file fine
+        return _raw_with_meshio(path)
+
+
+def _scan_obj(path: Path):
+    lines = path.read_bytes().splitlines()
+    if any(line[:1] in (b" ", b"\t") and line.strip() for line in lines):
+        raise _Irregular()  # indented statements: leave them to the line-by-line check
+    kinds = np.fromiter((_OBJ_KINDS.get(line.split(None, 1)[0], 0) if line else 0
+                         for line in lines), dtype=np.int8, count=len(lines))
+    vertices = [lines[i] for i in np.flatnonzero(kinds == 1)]
+    faces = [lines[i] for i in np.flatnonzero(kinds == 4)]
+    totals = {k: int(np.count_nonzero(kinds == k)) for k in (1, 2, 3)}
+    v_counts = _token_counts(vertices)
+    if not vertices or not faces or (v_counts < 4).any():
+        raise _Irregular()
+    v_tokens = np.array(b" ".join(vertices).split(), dtype=bytes)
+    keep = np.ones(len(v_tokens), bool)
+    keep[_first_corners(v_counts, 0)[:, 0]] = False  # the "v" of each line
+    if not (v_tokens[~keep] == b"v").all():
+        raise _Irregular()
+    v_values = np.full(len(v_tokens), np.nan)
+    v_values[keep] = _floats(v_tokens[keep])
+    points = v_values[_first_corners(v_counts, 1)] if vertices else np.empty((0, 3))
+    f_counts = _token_counts(faces) - 1
+    if (f_counts < 3).any():
+        raise _Irregular()
+    text = b"\n".join(faces)
+    # Corners of the forms i, i/t, i//n, i/t/n and nothing else (the line-by-line check judges
+    # the rest): only these bytes, "f" only as each line's keyword, signs only before digits.
+    if (text.translate(None, b"0123456789-/ \t\nf") or text.count(b"f") != len(faces)
+            or any(gap + b"/" in text for gap in (b" ", b"\t", b"\n"))
+            or _OBJ_THREE_SLASHES.search(text)
+            or (b"-" in text and _OBJ_ODD_SIGN.search(text))):
+        raise _Irregular()
+    if b"/" in text:
+        # Texture and normal indices (a corner's 2nd and 3rd fields) must exist too; relative
+        # or out-of-range ones are left to the line-by-line check, which names the faces.
+        for pattern, total in ((rb"\d/(-?\d+)", totals[2]), (rb"/-?\d*/(-?\d+)", totals[3])):
+            numbers = _ints(re.findall(pattern, text))
+            if (numbers < 1).any() or (numbers > total).any():
+                raise _Irregular()
+        text = re.sub(rb"/\S*", b"", text)
+    tokens = np.array(text.split(), dtype=bytes)
+    keep = np.ones(len(tokens), bool)
+    markers = np.concatenate([[0], np.cumsum(f_counts + 1)[:-1]]).astype(np.int64)
+    if len(tokens) != int((f_counts + 1).sum()) or not (tokens[markers] == b"f").all():
+        raise _Irregular()
+    keep[markers] = False
+    index = _ints(tokens[keep])
+    corner_face = np.repeat(np.arange(len(faces)), f_counts)
+    so_far = np.cumsum(kinds == 1)[np.flatnonzero(kinds == 4)][corner_face]
+    valid = ((index >= 1) & (index <= totals[1])) | ((index <= -1) & (-index <= so_far))
+    bad = np.unique(corner_face[~valid])
+    if bad.size:
+        raise _bad_index_error(path, bad.tolist(), totals[1])
+    return points, corner_face, np.where(index > 0, index - 1, so_far + index)
 
 
 _PLY_TYPE_SIZES = {b"char": 1, b"uchar": 1, b"int8": 1, b"uint8": 1, b"short": 2, b"ushort": 2,
@@ -258,28 +410,30 @@ _PRELOAD_CHECKS = {".off": _check_off, ".obj": _check_obj, ".ply": _check_ply,
                    ".stl": _require_whole_binary_stl}
 
 
-def _refuse_what_pymeshlab_drops(path: Path) -> None:
-    """Raises naming the non-finite vertices and the triangles with a repeated vertex of a
-    .ply/.obj/.off/.stl file, read raw with meshio (which keeps them). Other formats, and
-    files meshio cannot parse although pymeshlab did, are not checked."""
+def _raw_with_meshio(path: Path):
+    """(points, face of each corner, vertex of each corner) of a surface file as written
+    (meshio keeps what MeshLab drops), or None when meshio cannot parse it."""
     import meshio
 
     readers = {".ply": meshio.ply.read, ".obj": meshio.obj.read, ".off": meshio.off.read,
                ".stl": meshio.stl.read}
-    reader = readers.get(path.suffix.lower())
-    if reader is None:
-        return
     try:
-        raw = reader(str(path))
+        raw = readers[path.suffix.lower()](str(path))
     except (Exception, SystemExit):
-        return
-    points = np.asarray(raw.points, dtype=np.float64)
+        return None
     triangles = np.concatenate([np.asarray(c.data).reshape(-1, 3) for c in raw.cells
                                 if c.type == "triangle"] or [np.empty((0, 3), int)])
-    bad_points = ~np.isfinite(points).all(axis=1) if points.ndim == 2 else np.zeros(0, bool)
-    if path.suffix.lower() == ".stl":
-        # STL has no vertex list (meshio merges equal corners): name the facets instead.
-        bad = np.flatnonzero(bad_points[triangles].any(axis=1)) if len(triangles) else bad_points[:0]
+    return (np.asarray(raw.points, dtype=np.float64).reshape(-1, 3),
+            np.repeat(np.arange(len(triangles)), 3), triangles.ravel())
+
+
+def _refuse_what_meshlab_drops(path: Path, points, corner_face, corner_vertex,
+                               facets: bool = False) -> None:
+    """Raises naming the non-finite vertices (the facets using them when ``facets``: STL has
+    no vertex list) and the faces that repeat a vertex."""
+    bad_points = ~np.isfinite(points).all(axis=1)
+    if facets:
+        bad = np.unique(corner_face[bad_points[corner_vertex]])
         if bad.size:
             raise InputError(f"{path}: {bad.size} facets have non-finite (NaN/inf) coordinates: "
                              f"facets {_few(bad)}", code="non_finite", element_kind="face",
@@ -289,8 +443,9 @@ def _refuse_what_pymeshlab_drops(path: Path) -> None:
         raise InputError(f"{path}: {bad.size} vertices have non-finite (NaN/inf) coordinates: "
                          f"vertices {_few(bad)}", code="non_finite", element_kind="vertex",
                          elements=[(int(v),) for v in bad])
-    repeated = np.flatnonzero((triangles[:, 0] == triangles[:, 1]) | (triangles[:, 1] == triangles[:, 2])
-                              | (triangles[:, 0] == triangles[:, 2]))
+    order = np.lexsort((corner_vertex, corner_face))
+    face, vertex = corner_face[order], corner_vertex[order]
+    repeated = np.unique(face[1:][(face[1:] == face[:-1]) & (vertex[1:] == vertex[:-1])])
     if repeated.size:
         raise SurfaceError(f"{path}: {repeated.size} triangles repeat a vertex (degenerate): "
                            f"triangles {_few(repeated)}", code="degenerate_triangle",
