@@ -418,19 +418,27 @@ def _raw_with_meshio(path: Path):
     readers = {".ply": meshio.ply.read, ".obj": meshio.obj.read, ".off": meshio.off.read,
                ".stl": meshio.stl.read}
     try:
-        raw = readers[path.suffix.lower()](str(path))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # meshio's STL size test overflows on ASCII files
+            raw = readers[path.suffix.lower()](str(path))
     except (Exception, SystemExit):
+        return None
+    points = np.asarray(raw.points, dtype=np.float64)
+    if points.ndim != 2 or points.shape[1] < 3:
         return None
     triangles = np.concatenate([np.asarray(c.data).reshape(-1, 3) for c in raw.cells
                                 if c.type == "triangle"] or [np.empty((0, 3), int)])
-    return (np.asarray(raw.points, dtype=np.float64).reshape(-1, 3),
-            np.repeat(np.arange(len(triangles)), 3), triangles.ravel())
+    # OBJ's optional 4th coordinate (w) is not a position.
+    return points[:, :3], np.repeat(np.arange(len(triangles)), 3), triangles.ravel()
 
 
 def _refuse_what_meshlab_drops(path: Path, points, corner_face, corner_vertex,
                                facets: bool = False) -> None:
     """Raises naming the non-finite vertices (the facets using them when ``facets``: STL has
     no vertex list) and the faces that repeat a vertex."""
+    outside = (corner_vertex < 0) | (corner_vertex >= len(points))
+    if outside.any():
+        raise _bad_index_error(path, np.unique(corner_face[outside]).tolist(), len(points))
     bad_points = ~np.isfinite(points).all(axis=1)
     if facets:
         bad = np.unique(corner_face[bad_points[corner_vertex]])

@@ -346,3 +346,134 @@ def test_fill_cavity_fills_a_convex_polyhedron_optimally(shape):
     quality = lastresort.tet_quality(vertices, fill.tets)
     assert np.all(quality > 0)
     assert fill.min_quality == pytest.approx(quality.min(), rel=1e-9)
+
+
+# --- mutated files ----------------------------------------------------------------------------
+
+@st.composite
+def mutated(draw, data: bytes) -> bytes:
+    """A few byte edits of a valid file: overwrite, delete a run, insert a troublesome token,
+    or cut the rest."""
+    data = bytearray(data)
+    for _ in range(draw(st.integers(1, 4))):
+        at = draw(st.integers(0, max(len(data) - 1, 0)))
+        edit = draw(st.sampled_from(["set", "delete", "insert", "cut"]))
+        if edit == "set" and data:
+            data[at] = draw(st.integers(0, 255))
+        elif edit == "delete":
+            del data[at:at + draw(st.integers(1, 20))]
+        elif edit == "insert":
+            data[at:at] = draw(st.sampled_from([b"0", b"-1", b"9999999999", b"nan", b" ", b"\n",
+                                                b"#", b"e", b"/", b"//", b"3", b"f", b"v"]))
+        else:
+            del data[at:]
+    return bytes(data)
+
+
+def _surface_samples(tmp):
+    """Valid cube files: hand-written ASCII and pymeshlab's own output, per format."""
+    from test_cli_bad_input import write_surface_file
+    from lastresort.io import write_surface
+
+    points, _, surface = cube_mesh()
+    files = {}
+    for suffix in (".ply", ".obj", ".off", ".stl"):
+        write_surface_file(tmp / f"ascii{suffix}", points, surface)
+        write_surface(tmp / f"meshlab{suffix}", points, surface)
+        files[f"ascii{suffix}"] = (tmp / f"ascii{suffix}").read_bytes()
+        files[f"meshlab{suffix}"] = (tmp / f"meshlab{suffix}").read_bytes()
+    return files
+
+
+@pytest.fixture(scope="module")
+def surface_samples(tmp_path_factory):
+    return _surface_samples(tmp_path_factory.mktemp("surfaces"))
+
+
+def _tet_samples(tmp):
+    from lastresort.io import write_tetmesh
+
+    points, tets, _ = cube_mesh()
+    files = {}
+    for suffix in (".mesh", ".vtu", ".vtk", ".msh", ".node"):
+        write_tetmesh(tmp / f"cube{suffix}", lastresort.TetMesh(points, tets))
+        files[suffix] = (tmp / f"cube{suffix}").read_bytes()
+    files[".ele"] = (tmp / "cube.ele").read_bytes()
+    return files
+
+
+@pytest.fixture(scope="module")
+def tet_samples(tmp_path_factory):
+    return _tet_samples(tmp_path_factory.mktemp("tets"))
+
+
+@settings(FUZZ, max_examples=300)
+@given(data=st.data())
+def test_mutated_surface_files_are_read_or_refused(surface_samples, tmp_path_factory, data):
+    # In this process: MeshLab's importers crash on some broken files, which read_surface
+    # must refuse before they see them (a crash here ends the run).
+    name = data.draw(st.sampled_from(sorted(surface_samples)))
+    path = tmp_path_factory.mktemp("m") / name
+    path.write_bytes(data.draw(mutated(surface_samples[name])))
+    try:
+        points, triangles = read_surface_file(path)
+    except lastresort.LastResortError as exc:
+        assert str(path) in str(exc)
+        return
+    assert points.dtype == np.float64 and points.shape[1] == 3 and np.isfinite(points).all()
+    assert triangles.min() >= 0 and triangles.max() < len(points)
+
+
+def read_surface_file(path):
+    from lastresort.io import read_surface
+
+    return read_surface(path)
+
+
+@settings(FUZZ, max_examples=300)
+@given(data=st.data())
+def test_mutated_tet_mesh_files_are_read_or_refused(tet_samples, tmp_path_factory, data):
+    from lastresort.io import read_tetmesh
+
+    suffix = data.draw(st.sampled_from([".mesh", ".vtu", ".vtk", ".msh", ".node", ".ele"]))
+    folder = tmp_path_factory.mktemp("m")
+    for part, content in tet_samples.items():
+        if part in (".node", ".ele"):
+            (folder / f"cube{part}").write_bytes(content)
+    (folder / f"cube{suffix}").write_bytes(data.draw(mutated(tet_samples[suffix])))
+    try:
+        mesh = read_tetmesh(folder / f"cube{'.node' if suffix == '.ele' else suffix}")
+    except lastresort.LastResortError as exc:
+        assert "cube" in str(exc)
+        return
+    assert np.isfinite(mesh.points).all() and mesh.tets.max() < len(mesh.points)
+    assert len(mesh.materials) == len(mesh.tets)
+
+
+@settings(FUZZ, max_examples=400)
+@given(data=st.data())
+def test_fast_and_line_by_line_surface_checks_agree(surface_samples, tmp_path_factory, data):
+    """The vectorized OBJ/OFF scans accept only what the line-by-line checks accept, and
+    refuse by name only what they refuse."""
+    import lastresort.io as lio
+
+    name = data.draw(st.sampled_from([n for n in sorted(surface_samples)
+                                      if n.endswith((".obj", ".off"))]))
+    path = tmp_path_factory.mktemp("m") / name
+    path.write_bytes(data.draw(mutated(surface_samples[name])))
+    fast, slow = (lio._scan_obj, lio._check_obj_slowly) if name.endswith(".obj") else (
+        lio._scan_off, lio._check_off_slowly)
+
+    def outcome(check):
+        try:
+            check(path)
+            return "accepted"
+        except lastresort.LastResortError:
+            return "refused"
+        except (lio._Irregular, IndexError, ValueError):
+            return "irregular"
+
+    fast_says, slow_says = outcome(fast), outcome(slow)
+    assert slow_says != "irregular"
+    if fast_says != "irregular":
+        assert fast_says == slow_says
