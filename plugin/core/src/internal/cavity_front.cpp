@@ -146,11 +146,13 @@ void Front::build_candidates(int slot, double bound) {
   }
   for (Index apex = 0; apex < problem_.size(); ++apex) {
     if (f.side[apex] <= 0) continue;  // also skips the face's own vertices
-    const double q = geometry_.usable_quality(a, b, c, apex);
+    const double q = geometry_.shape_quality(a, b, c, apex);
     if (q <= bound) continue;
     TetProbe probe{Tet{a, b, c, apex}, with_point(f.box, geometry_.point(apex)), f.side};
     // The face that blocked the previous apex often blocks this one too: try
-    // it first (the verdict is the same, only found sooner).
+    // it first (the verdict is the same, only found sooner), and before the
+    // emptiness test, which scans the cavity's points. (A tet both blocked and
+    // not empty is then recorded as blocked: a true reason, so still sound.)
     Block block = Block::none;
     int blocker = 0;
     auto test = [&](int s) {
@@ -159,7 +161,10 @@ void Front::build_candidates(int slot, double bound) {
       blocker = h.created_level;
       return block != Block::none;
     };
-    if (last_blocker < 0 || faces_[last_blocker].box.disjoint(probe.box) || !test(last_blocker)) {
+    const bool blocked_by_last =
+        last_blocker >= 0 && !faces_[last_blocker].box.disjoint(probe.box) && test(last_blocker);
+    if (!blocked_by_last && !geometry_.empty(a, b, c, apex)) continue;
+    if (!blocked_by_last) {
       for (const ActiveFace& h : ahead)
         if (h.slot != last_blocker && !h.box.disjoint(probe.box) && test(h.slot)) {
           last_blocker = h.slot;

@@ -87,7 +87,7 @@ bool CavityGeometry::empty_of_other_points(const Tet& t) {
 }
 
 CavityGeometry::TetInfo CavityGeometry::compute(const Tet& s) {
-  TetInfo info{0, kUnusable};
+  TetInfo info{0, -1, kUnusable};
   info.sorted_sign = static_cast<std::int8_t>(orient_(s[0], s[1], s[2], s[3]));
   if (info.sorted_sign == 0) return info;
   const Tet c = info.sorted_sign > 0 ? s : Tet{s[1], s[0], s[2], s[3]};
@@ -96,19 +96,43 @@ CavityGeometry::TetInfo CavityGeometry::compute(const Tet& s) {
   // near-flat tet): usable at threshold 0 and ranked last, so that any valid
   // mesh of the cavity (e.g. the tets it was cut from) is a fill the search finds.
   if (!(q > 0)) q = std::numeric_limits<double>::denorm_min();
-  if (q > threshold_ && empty_of_other_points(c)) info.quality = q;
+  if (q > threshold_) info.quality = q;
   return info;
 }
 
-double CavityGeometry::usable_quality(Index a, Index b, Index c, Index d) {
+CavityGeometry::TetInfo* CavityGeometry::info(Index a, Index b, Index c, Index d, int* parity) {
   Tet s{a, b, c, d};
-  const int parity = sort_with_parity(s);
+  *parity = sort_with_parity(s);
   const std::uint64_t key = tet_key(s);
   // Sorted distinct ids: the key is never 0 (the empty-slot marker).
-  const TetInfo* found = tets_.find(key);
-  const TetInfo info = found ? *found : compute(s);
-  if (!found) tets_.insert(key, info);
-  return info.sorted_sign * parity > 0 ? info.quality : kUnusable;
+  if (TetInfo* found = tets_.find(key)) return found;
+  tets_.insert(key, compute(s));
+  return tets_.find(key);
+}
+
+double CavityGeometry::shape_quality(Index a, Index b, Index c, Index d) {
+  int parity = 0;
+  const TetInfo* t = info(a, b, c, d, &parity);
+  return t->sorted_sign * parity > 0 ? t->quality : kUnusable;
+}
+
+bool CavityGeometry::empty(Index a, Index b, Index c, Index d) {
+  int parity = 0;
+  TetInfo* t = info(a, b, c, d, &parity);
+  if (t->empty < 0) {
+    Tet s{a, b, c, d};
+    sort_with_parity(s);
+    if (t->sorted_sign < 0) std::swap(s[0], s[1]);
+    const bool e = empty_of_other_points(s);
+    t = info(a, b, c, d, &parity);  // the table may not have moved, but look again
+    t->empty = e ? 1 : 0;
+  }
+  return t->empty == 1;
+}
+
+double CavityGeometry::usable_quality(Index a, Index b, Index c, Index d) {
+  const double q = shape_quality(a, b, c, d);
+  return q != kUnusable && empty(a, b, c, d) ? q : kUnusable;
 }
 
 Tet CavityGeometry::canonical_order(Index a, Index b, Index c, Index d) const {

@@ -52,6 +52,12 @@ class CavityGeometry {
   // tet whose computed quality rounds to 0 or below counts as the smallest
   // positive double.
   double usable_quality(Index a, Index b, Index c, Index d);
+  // The two halves of usable_quality, so that a caller can try a cheap
+  // rejection in between: the quality when positively oriented in this order
+  // and above the threshold (kUnusable otherwise), and whether no other cavity
+  // point is in the closed tet (call only when shape_quality is usable).
+  double shape_quality(Index a, Index b, Index c, Index d);
+  bool empty(Index a, Index b, Index c, Index d);
 
   // The positively oriented vertex order the quality was computed in (sorted
   // ids, first two swapped when needed), so tet_quality of the output tet
@@ -96,9 +102,11 @@ class CavityGeometry {
  private:
   struct TetInfo {
     std::int8_t sorted_sign;  // orient3d of the sorted vertex order
-    double quality;           // kUnusable when flat, too poor or not empty
+    std::int8_t empty;        // no other cavity point in the closed tet: 1, 0, or -1 unknown
+    double quality;           // kUnusable when flat or too poor
   };
   TetInfo compute(const Tet& sorted_ids);
+  TetInfo* info(Index a, Index b, Index c, Index d, int* parity);
   bool empty_of_other_points(const Tet& positive);
 
   const CavityProblem& problem_;

@@ -30,6 +30,10 @@ class FlatKeyMap {
     }
   }
 
+  Value* find(std::uint64_t key) {
+    return const_cast<Value*>(static_cast<const FlatKeyMap&>(*this).find(key));
+  }
+
   void insert(std::uint64_t key, Value value) {
     if (2 * (size_ + 1) > keys_.size()) grow();
     place(key, value);
