@@ -232,11 +232,10 @@ def _check(args) -> int:
 
 def _mesh_problems(mesh: TetMesh) -> dict:
     """What makes the tet mesh non-conforming, naming the elements: inverted or flat tets,
-    faces in three tets or shared with one orientation, parts lying over others (the exact
-    validator, without a surface); then a part folding over itself, which the validator's one
-    winding test per part can miss: a locally conforming mesh of positive tets covers each
-    point as many times as its boundary winds around it, so it overlaps only where its
-    boundary faces meet other than at shared edges and vertices (exact intersection tests)."""
+    faces in three tets or shared with one orientation, parts lying over others or folding
+    over themselves (the exact validator, without a surface); then, as a second exact test,
+    boundary faces meeting other than at shared edges and vertices: a locally conforming
+    mesh of positive tets covers each point as many times as its boundary winds around it."""
     report = analysis.validate(mesh.points, mesh.tets).as_dict()
     found = {k: v for k, v in report.items() if k not in ("valid", "summary") and len(v)}
     if found:

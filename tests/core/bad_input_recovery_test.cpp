@@ -445,4 +445,34 @@ TEST(BadInputRecovery, CarveAtTinyScale) {
   EXPECT_EQ(carve_by_centroid(view(p), cube.tets, cube.surface).size(), cube.tets.size());
 }
 
+// Tets around the edge (0, 1), each sharing a face with the next: on a circle
+// of 8 they close into a proper ring; turning 1.375 times on a widening circle
+// they overlap themselves while every face matches (found at the Python level).
+TEST(BadInputRecovery, TetsFoldingAroundAnEdgeAreOverlapping) {
+  auto fan = [](int count, int steps, double widen) {
+    std::vector<Point> p = {{0, 0, -1}, {0, 0, 1}};
+    for (int i = 0; i < count + 1; ++i) {
+      const double r = 1 + widen * i, angle = 2 * M_PI * i / steps;
+      p.push_back({r * std::cos(angle), r * std::sin(angle), 0});
+    }
+    std::vector<Tet> tets;
+    for (int i = 0; i < count; ++i) {
+      const Index c = 2 + i, d = i + 1 == steps ? 2 : 3 + i;
+      tets.push_back(orient3d(p[0].data(), p[1].data(), p[c].data(), p[d].data()) > 0
+                         ? Tet{0, 1, c, d}
+                         : Tet{1, 0, c, d});
+    }
+    return std::make_pair(p, tets);
+  };
+  const auto [ring_points, ring] = fan(8, 8, 0.0);  // closes: tet 7 ends at point 2
+  EXPECT_TRUE(validate(view(ring_points), ring, {}).overlapping_tets.empty())
+      << validate(view(ring_points), ring, {}).summary();
+  const auto [points, folded] = fan(11, 8, 0.01);
+  const ValidationReport v = validate(view(points), folded, {});
+  EXPECT_FALSE(v.valid());
+  EXPECT_FALSE(v.overlapping_tets.empty()) << v.summary();
+  EXPECT_TRUE(v.overshared_faces.empty() && v.misoriented_faces.empty());
+  expect_error([&] { improve_quality(view(points), folded, {}); }, ErrorCode::invalid_mesh);
+}
+
 }  // namespace

@@ -326,9 +326,6 @@ def self_folding_fan():
     return points, tets[list(range(5, 11)) + list(range(5))]
 
 
-@pytest.mark.xfail(strict=True, reason="core: validate's winding test at one point per "
-                   "face-connected part misses a part folding over itself (self_folding_fan: "
-                   "'valid'), and improve_quality accepts it")
 @pytest.mark.parametrize("call", ["validate", "improve_quality"])
 def test_a_mesh_folding_over_itself_is_not_valid(call):
     points, tets = self_folding_fan()

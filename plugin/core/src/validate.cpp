@@ -10,6 +10,7 @@
 #include <string>
 
 #include "internal/exact_range.h"
+#include "internal/edge_winding.h"
 #include "internal/winding.h"
 #include "internal/mesh_faces.h"
 #include "lastresort/errors.h"
@@ -185,8 +186,8 @@ ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
   // A conforming mesh covers each point of its union once: the winding number
   // of its boundary is 1 inside. A part lying over another part (sharing no
   // face with it) is inside the other's boundary too and winds 2 or more.
-  // Checked at one interior point per part (overlaps within one face-connected
-  // part, which need an edge its tets wind around twice, are not looked for).
+  // Checked at one interior point per part; a part overlapping itself turns
+  // more than once around one of its edges, which is checked edge by edge.
   if (report.overshared_faces.empty() && report.misoriented_faces.empty() &&
       report.out_of_range_tets.empty()) {
     std::vector<Tet> samples;
@@ -203,6 +204,15 @@ ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
     for (std::size_t k = 0; k < samples.size(); ++k)
       if (winding[k] != internal::kUndecidedWinding && winding[k] != 1)
         report.overlapping_tets.push_back(sample_ids[k]);
+    // A part folding over itself turns more than once around some edge.
+    std::vector<char> not_positive = skip;
+    for (Index t : report.non_positive_tets) not_positive[t] = 1;
+    for (Index t : internal::tets_folding_around_edges(points, tets, not_positive))
+      report.overlapping_tets.push_back(t);
+    std::sort(report.overlapping_tets.begin(), report.overlapping_tets.end());
+    report.overlapping_tets.erase(
+        std::unique(report.overlapping_tets.begin(), report.overlapping_tets.end()),
+        report.overlapping_tets.end());
   }
 
   if (with_surface) {

@@ -33,7 +33,9 @@ struct ValidationReport {
   std::vector<Tri> misoriented_faces;       // shared by two tets with the same orientation
   // Tets covered twice: for each set of tets connected through shared faces,
   // the first tet with a representable interior point, when the mesh boundary
-  // winds around that point other than once (another part of the mesh overlaps it).
+  // winds around that point other than once (another part of the mesh overlaps
+  // it); and tets where the tets around one of their edges turn back or turn
+  // more than once around it (a part folding over itself).
   std::vector<Index> overlapping_tets;
   std::vector<Tri> extra_boundary_faces;    // mesh boundary faces that are not outer Θ triangles
   std::vector<Tri> flipped_boundary_faces;  // on Θ but oriented against it
