@@ -7,103 +7,118 @@
 
 namespace lastresort::internal {
 
+namespace {
+
+struct Wedge {
+  Index t, x, y;  // the tet and its two vertices off the edge
+  bool used;
+};
+
+// The tet of `ring` (around edge ab) where the fan turns back or passes again
+// through the half-plane it started from, or -1.
+Index fold_around(PointsView points, Index a, Index b, std::vector<Wedge>& ring,
+                  std::vector<Index>& chain, std::vector<Index>& chain_tets) {
+  auto p = [&](Index v) { return points[v]; };
+  auto count = [&](Index x) {
+    int c = 0;
+    for (const Wedge& w : ring) c += (w.x == x) + (w.y == x);
+    return c;
+  };
+  // A boundary fan starts at a wedge with an apex no other wedge has.
+  std::size_t start = 0;
+  Index first = ring[0].x;
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    if (count(ring[k].x) == 1) { start = k, first = ring[k].x; break; }
+    if (count(ring[k].y) == 1) { start = k, first = ring[k].y; break; }
+  }
+  chain.assign(1, first);
+  chain_tets.clear();
+  Index at = first;
+  for (std::size_t w = start;;) {
+    ring[w].used = true;
+    at = ring[w].x == at ? ring[w].y : ring[w].x;
+    chain.push_back(at);
+    chain_tets.push_back(ring[w].t);
+    std::size_t next = ring.size();
+    for (std::size_t k = 0; k < ring.size(); ++k)
+      if (!ring[k].used && (ring[k].x == at || ring[k].y == at)) { next = k; break; }
+    if (next == ring.size()) break;
+    w = next;
+  }
+  for (const Wedge& r : ring)
+    if (!r.used) return -1;  // not one fan or ring (a non-manifold edge): other checks' business
+  const bool closed = chain.back() == chain.front();
+  const std::size_t m = chain.size() - 1;  // wedges
+  const Index c0 = chain[0];
+  const int sense = orient3d(p(a), p(b), p(c0), p(chain[1]));
+  if (sense == 0) return -1;  // a flat tet: reported as not positive
+  // side[k] = orient(a, b, c0, c_k): where c_k is relative to c0's plane.
+  int previous = sense;  // side of c_1
+  for (std::size_t k = 1; k < m; ++k) {
+    const Index c = chain[k], d = chain[k + 1];
+    // Every wedge turns the same way.
+    if (orient3d(p(a), p(b), p(c), p(d)) != sense) return chain_tets[k];
+    if (closed && k + 1 == m) break;  // the last wedge ends at c0
+    const int next = orient3d(p(a), p(b), p(c0), p(d));
+    // The wedge (c, d) holds c0's half-plane strictly inside: c0 after c and before d.
+    if (-previous == sense && next == sense) return chain_tets[k];
+    // d lies in c0's half-plane (not the opposite one, told apart by c1's plane).
+    if (next == 0 && orient3d(p(a), p(b), p(chain[1]), p(d)) ==
+                         orient3d(p(a), p(b), p(chain[1]), p(c0)))
+      return chain_tets[k];
+    previous = next;
+  }
+  return -1;
+}
+
+}  // namespace
+
 std::vector<Index> tets_folding_around_edges(PointsView points, const std::vector<Tet>& tets,
                                              const std::vector<char>& skip) {
-  // (edge, tet) for the six edges of every tet, grouped by edge.
-  struct Use {
-    Index a, b, t;
-    bool operator<(const Use& o) const {
-      return a != o.a ? a < o.a : b != o.b ? b < o.b : t < o.t;
-    }
-  };
-  std::vector<Use> uses;
-  uses.reserve(6 * tets.size());
-  for (Index t = 0; t < static_cast<Index>(tets.size()); ++t) {
-    if (skip[t]) continue;
-    const Tet& v = tets[t];
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j) uses.push_back({std::min(v[i], v[j]), std::max(v[i], v[j]), t});
+  // Tets by vertex (CSR), so each edge's tets are gathered locally instead of
+  // sorting six entries per tet.
+  const Index n = points.count;
+  std::vector<Index> offsets(static_cast<std::size_t>(n) + 1, 0), incident;
+  for (Index t = 0; t < static_cast<Index>(tets.size()); ++t)
+    if (!skip[t])
+      for (Index v : tets[t]) ++offsets[v + 1];
+  for (Index v = 0; v < n; ++v) offsets[v + 1] += offsets[v];
+  incident.resize(offsets[n]);
+  {
+    std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
+    for (Index t = 0; t < static_cast<Index>(tets.size()); ++t)
+      if (!skip[t])
+        for (Index v : tets[t]) incident[fill[v]++] = t;
   }
-  std::sort(uses.begin(), uses.end());
-  auto p = [&](Index v) { return points[v]; };
-
   std::vector<Index> bad;
-  struct Wedge {
-    Index t, x, y;  // the tet and its two vertices off the edge
-    bool used;
-  };
+  std::vector<std::pair<Index, Index>> around;  // (b, tet) for the edges (a, b), b > a
   std::vector<Wedge> ring;
-  std::vector<Index> chain;  // apex sequence c_0, c_1, ...
-  std::vector<Index> chain_tets;
-  for (std::size_t i = 0; i < uses.size();) {
-    std::size_t j = i;
-    while (j < uses.size() && uses[j].a == uses[i].a && uses[j].b == uses[i].b) ++j;
-    const Index a = uses[i].a, b = uses[i].b;
-    ring.clear();
-    for (std::size_t k = i; k < j; ++k) {
-      const Tet& v = tets[uses[k].t];
-      Index off[2], n = 0;
-      for (Index w : v)
-        if (w != a && w != b) off[n++] = w;
-      ring.push_back({uses[k].t, off[0], off[1], false});
+  std::vector<Index> chain, chain_tets;
+  for (Index a = 0; a < n; ++a) {
+    around.clear();
+    for (Index k = offsets[a]; k < offsets[a + 1]; ++k) {
+      const Index t = incident[k];
+      for (Index b : tets[t])
+        if (b > a) around.push_back({b, t});
     }
-    i = j;
-    if (ring.size() < 2) continue;
-    // Start a boundary fan at a wedge with an apex no other wedge has.
-    auto count = [&](Index x) {
-      int c = 0;
-      for (const Wedge& w : ring) c += (w.x == x) + (w.y == x);
-      return c;
-    };
-    std::size_t start = 0;
-    Index first = ring[0].x;
-    for (std::size_t k = 0; k < ring.size(); ++k) {
-      if (count(ring[k].x) == 1) { start = k, first = ring[k].x; break; }
-      if (count(ring[k].y) == 1) { start = k, first = ring[k].y; break; }
+    std::sort(around.begin(), around.end());
+    for (std::size_t i = 0; i < around.size();) {
+      std::size_t j = i;
+      while (j < around.size() && around[j].first == around[i].first) ++j;
+      const Index b = around[i].first;
+      if (j - i >= 2) {
+        ring.clear();
+        for (std::size_t k = i; k < j; ++k) {
+          Index off[2], m = 0;
+          for (Index w : tets[around[k].second])
+            if (w != a && w != b) off[m++] = w;
+          ring.push_back({around[k].second, off[0], off[1], false});
+        }
+        const Index culprit = fold_around(points, a, b, ring, chain, chain_tets);
+        if (culprit >= 0) bad.push_back(culprit);
+      }
+      i = j;
     }
-    chain.assign(1, first);
-    chain_tets.clear();
-    Index at = first;
-    std::size_t w = start;
-    bool broken = false;
-    while (true) {
-      ring[w].used = true;
-      at = ring[w].x == at ? ring[w].y : ring[w].x;
-      chain.push_back(at);
-      chain_tets.push_back(ring[w].t);
-      std::size_t next = ring.size();
-      for (std::size_t k = 0; k < ring.size(); ++k)
-        if (!ring[k].used && (ring[k].x == at || ring[k].y == at)) { next = k; break; }
-      if (next == ring.size()) break;
-      w = next;
-    }
-    for (const Wedge& r : ring) broken = broken || !r.used;
-    if (broken) continue;  // not one fan or ring (a non-manifold edge): other checks' business
-    const bool closed = chain.back() == chain.front();
-    // One turning sense along the chain.
-    const Index c0 = chain[0];
-    const int sense = orient3d(p(a), p(b), p(chain[0]), p(chain[1]));
-    if (sense == 0) continue;  // a flat tet: reported as not positive
-    Index culprit = -1;
-    for (std::size_t k = 0; k + 1 < chain.size() && culprit < 0; ++k)
-      if (orient3d(p(a), p(b), p(chain[k]), p(chain[k + 1])) != sense) culprit = chain_tets[k];
-    // Passing again through the half-plane of (a, b) toward c0: an apex in it,
-    // or a later wedge containing it strictly. The plane through (a, b, c1)
-    // tells c0's half-plane from the opposite one.
-    const int c0_side = orient3d(p(a), p(b), p(chain[1]), p(c0));
-    const std::size_t last = closed ? chain.size() - 2 : chain.size() - 1;  // last wedge ends at c0 when closed
-    for (std::size_t k = 1; k < chain.size() && culprit < 0; ++k) {
-      const Index c = chain[k];
-      if (closed && k == chain.size() - 1) break;  // back at c0
-      if (orient3d(p(a), p(b), p(c0), p(c)) == 0 && k > 1 &&
-          orient3d(p(a), p(b), p(chain[1]), p(c)) == c0_side)
-        culprit = chain_tets[k - 1];
-      if (k <= last && k + 1 < chain.size() && !(closed && k + 1 == chain.size() - 1) &&
-          orient3d(p(a), p(b), p(c), p(c0)) == sense &&
-          orient3d(p(a), p(b), p(c0), p(chain[k + 1])) == sense)
-        culprit = chain_tets[k];
-    }
-    if (culprit >= 0) bad.push_back(culprit);
   }
   std::sort(bad.begin(), bad.end());
   bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
