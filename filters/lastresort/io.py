@@ -333,14 +333,16 @@ def _check_ply(path: Path) -> None:
         raise _corrupt(path, "no complete PLY header")
     newline = head.find(b"\n", end)
     body_start = newline + 1 if newline >= 0 else size
-    binary, elements = None, []  # elements: [name, count, smallest row in bytes, [is list]]
+    # elements: [name, count, smallest row in bytes, [is list], [property name], [types]]
+    binary, order, elements = None, "<", []
     for tokens in (line.split() for line in head[:end].splitlines()[1:]):
         if not tokens or tokens[0] in (b"comment", b"obj_info"):
             continue
         if tokens[0] == b"format" and len(tokens) == 3:
             binary = tokens[1] != b"ascii"
+            order = ">" if tokens[1] == b"binary_big_endian" else "<"
         elif tokens[0] == b"element" and len(tokens) == 3 and tokens[2].isdigit():
-            elements.append([tokens[1], int(tokens[2]), 0, [], []])
+            elements.append([tokens[1], int(tokens[2]), 0, [], [], []])
         elif tokens[0] == b"property" and elements and (
                 (len(tokens) == 3 and tokens[1] in _PLY_TYPE_SIZES) or
                 (len(tokens) == 5 and tokens[1] == b"list" and tokens[2] in _PLY_TYPE_SIZES
@@ -350,19 +352,110 @@ def _check_ply(path: Path) -> None:
             elements[-1][2] += _PLY_TYPE_SIZES[tokens[2 if is_list else 1]] if binary else 2
             elements[-1][3].append(is_list)
             elements[-1][4].append(tokens[-1])
+            elements[-1][5].append(tokens[2:4] if is_list else [tokens[1]])
         else:
             raise _corrupt(path, f"PLY header line '{b' '.join(tokens).decode(errors='replace')}'")
     if binary is None:
         raise _corrupt(path, "no PLY format line")
-    needed = sum(count * row for _, count, row, _, _ in elements) - (0 if binary else 1)
+    needed = sum(count * row for _, count, row, *_ in elements) - (0 if binary else 1)
     if needed > size - body_start:
         raise _corrupt(path, f"the PLY header counts elements needing at least {needed} bytes, "
                              f"the body has {size - body_start}")
-    for name, _, _, _, properties in elements:
+    for name, _, _, _, properties, _ in elements:
         if name == b"face" and not {b"vertex_indices", b"vertex_index"} & set(properties):
             raise _corrupt(path, "PLY faces without a vertex_indices list")
     if not binary:
         _check_ascii_ply_rows(path, body_start, elements)
+    else:
+        _check_binary_ply_body(path, body_start, elements, order)
+
+
+_PLY_NUMPY = {b"char": "i1", b"int8": "i1", b"uchar": "u1", b"uint8": "u1", b"short": "i2",
+              b"int16": "i2", b"ushort": "u2", b"uint16": "u2", b"int": "i4", b"int32": "i4",
+              b"uint": "u4", b"uint32": "u4", b"float": "f4", b"float32": "f4", b"double": "f8",
+              b"float64": "f8"}
+
+
+def _check_binary_ply_body(path: Path, body_start: int, elements, order: str) -> None:
+    """Binary rows as the header describes them, the body long enough for all, face lists of
+    3+ vertex indices in range (valgrind: MeshLab reads uninitialised memory otherwise)."""
+    body = np.fromfile(path, dtype=np.uint8, offset=body_start)
+    n_vertices = next((count for name, count, *_ in elements if name == b"vertex"), 0)
+    at = 0
+    for name, count, _, lists, names, types in elements:
+        is_face = name == b"face"
+        if not any(lists):
+            at += count * sum(np.dtype(order + _PLY_NUMPY[t[0]]).itemsize for t in types)
+            continue
+        # The regular layout first: every list as long as in the first row.
+        fields, position = [], at
+        for k, (is_list, kind) in enumerate(zip(lists, types)):
+            scalar = np.dtype(order + _PLY_NUMPY[kind[0]])
+            if position + scalar.itemsize > len(body):
+                raise _corrupt(path, f"the binary PLY body ends in its first {name.decode()} row")
+            fields.append((f"p{k}", scalar))
+            if is_list:
+                length = int(body[position:position + scalar.itemsize].view(scalar)[0])
+                item = np.dtype(order + _PLY_NUMPY[kind[1]])
+                fields.append((f"v{k}", item, (max(length, 0),)))
+                position += scalar.itemsize + max(length, 0) * item.itemsize
+            else:
+                position += scalar.itemsize
+        row = np.dtype(fields)
+        rows = body[at:at + count * row.itemsize]
+        regular = len(rows) == count * row.itemsize
+        if regular:
+            rows = rows.view(row)
+            regular = all((rows[f"p{k}"] == rows[f"p{k}"][0]).all()
+                          for k, is_list in enumerate(lists) if is_list and count)
+        if not regular:  # lists of several lengths (polygons), or a corrupt body
+            at = _walk_binary_ply_rows(path, body, at, name, count, lists, names, types, order,
+                                       n_vertices)
+            continue
+        for k, is_list in enumerate(lists):
+            if not is_list:
+                continue
+            lengths = rows[f"p{k}"]
+            if is_face and names[k] in (b"vertex_indices", b"vertex_index") and count:
+                if lengths[0] < 3:
+                    raise _corrupt(path, f"binary PLY faces of {int(lengths[0])} vertices")
+                indices = rows[f"v{k}"].reshape(count, -1)
+                bad = np.flatnonzero(((indices < 0) | (indices >= n_vertices)).any(axis=1))
+                if bad.size:
+                    raise _bad_index_error(path, bad.tolist(), n_vertices)
+        at += count * row.itemsize
+    if at > len(body):
+        raise _corrupt(path, "the binary PLY body is shorter than its header says")
+
+
+def _walk_binary_ply_rows(path: Path, body, at: int, name: bytes, count: int, lists, names,
+                          types, order: str, n_vertices: int) -> int:
+    """Row by row, for lists of several lengths: returns where the element's rows end."""
+    shown = name.decode(errors="replace")
+    bad = []
+    for index in range(count):
+        for is_list, property_name, kind in zip(lists, names, types):
+            scalar = np.dtype(order + _PLY_NUMPY[kind[0]])
+            if at + scalar.itemsize > len(body):
+                raise _corrupt(path, f"the binary PLY body ends in {shown} row {index}")
+            if not is_list:
+                at += scalar.itemsize
+                continue
+            length = int(body[at:at + scalar.itemsize].view(scalar)[0])
+            at += scalar.itemsize
+            item = np.dtype(order + _PLY_NUMPY[kind[1]])
+            if length < 0 or at + length * item.itemsize > len(body):
+                raise _corrupt(path, f"binary PLY {shown} row {index}: a list of {length}")
+            values = body[at:at + length * item.itemsize].view(item)
+            at += length * item.itemsize
+            if name == b"face" and property_name in (b"vertex_indices", b"vertex_index"):
+                if length < 3:
+                    raise _corrupt(path, f"binary PLY face {index} has {length} vertices")
+                if ((values < 0) | (values >= n_vertices)).any():
+                    bad.append(index)
+    if bad:
+        raise _bad_index_error(path, bad, n_vertices)
+    return at
 
 
 def _check_ascii_ply_rows(path: Path, body_start: int, elements) -> None:
@@ -371,7 +464,7 @@ def _check_ascii_ply_rows(path: Path, body_start: int, elements) -> None:
         rows = (line.split() for line in f.read().splitlines())
         rows = (tokens for tokens in rows if tokens)
         number = 0
-        for name, count, _, lists, _ in elements:
+        for name, count, _, lists, *_ in elements:
             for _ in range(count):
                 tokens = next(rows, None)
                 number += 1

@@ -646,6 +646,18 @@ _CUBE_PLY = ("ply\nformat ascii 1.0\nelement vertex 8\nproperty double x\nproper
              "end_header\n" + _CUBE_OBJ.replace("v ", "")
              + "".join(f"3 {a} {b} {c}\n" for a, b, c in cube_mesh()[2]))
 
+def _binary_ply(faces, order="<") -> bytes:
+    """The cube's vertices and the given faces (lists of any length) as binary PLY."""
+    endian = "little" if order == "<" else "big"
+    head = (f"ply\nformat binary_{endian}_endian 1.0\nelement vertex 8\nproperty double x\n"
+            f"property double y\nproperty double z\nelement face {len(faces)}\n"
+            f"property list uchar int vertex_indices\nend_header\n").encode()
+    rows = b"".join(bytes([len(f)]) + np.asarray(f, order + "i4").tobytes() for f in faces)
+    return head + cube_mesh()[0].astype(order + "f8").tobytes() + rows
+
+
+_CUBE_FACES = [list(map(int, f)) for f in cube_mesh()[2]]
+
 # Files on which MeshLab's importers (C++, in this process) crash, abort, hang or misread:
 # each must be refused before MeshLab sees it, with the reason (and the face) named.
 MESHLAB_TRAPS = {
@@ -660,6 +672,12 @@ MESHLAB_TRAPS = {
     "ply_row_cut.ply": (_CUBE_PLY.replace("1 1 1\n", "1 1\n"), "body row 8 does not match"),
     "ply_faces_renamed.ply": (_CUBE_PLY.replace("vertex_indices", "ertex_indices"),
                               "PLY faces without a vertex_indices list"),
+    "ply_binary_index_out.ply": (_binary_ply(_CUBE_FACES[:-1] + [[0, 1, 99]]), "faces 11"),
+    "ply_binary_polygon_out.ply": (_binary_ply(_CUBE_FACES[:-1] + [[0, 1, 5, 99]]), "faces 11"),
+    "ply_binary_list_count.ply": (_binary_ply(_CUBE_FACES).replace(b"\x03\x00\x00\x00\x00",
+                                                                   b"\xc8\x00\x00\x00\x00", 1),
+                                  "a list of 200"),
+    "ply_binary_edge.ply": (_binary_ply(_CUBE_FACES[:-1] + [[0, 1]]), "face 11 has 2 vertices"),
     "off_huge_count.off": ("OFF\n300000000 1 0\n0 0 0\n", "the header counts 300000000"),
     "off_index_out.off": (_CUBE_OFF_HEAD + "3 0 1 99\n" + _CUBE_OFF_FACES, "faces 0"),
     "off_polygon_out.off": (_CUBE_OFF_HEAD + "4 0 1 3 99\n" + _CUBE_OFF_FACES, "faces 0"),
@@ -729,6 +747,11 @@ def test_valid_files_pass_the_meshlab_checks(tmp_path, pymeshlab_samples, sample
     # The untouched files the traps above are made from.
     (tmp_path / "cube.ply").write_text(_CUBE_PLY)
     (tmp_path / "cube.off").write_text(_CUBE_OFF_HEAD + "3 0 2 1\n" + _CUBE_OFF_FACES)
+    # Binary PLY in both byte orders, with a quad among the triangles (triangulated by MeshLab).
+    (tmp_path / "big_endian.ply").write_bytes(_binary_ply(_CUBE_FACES, ">"))
+    (tmp_path / "quad.ply").write_bytes(_binary_ply([[0, 2, 3, 1]] + _CUBE_FACES[2:]))
+    assert np.array_equal(read_surface(tmp_path / "big_endian.ply")[1], _CUBE_FACES)
+    assert len(read_surface(tmp_path / "quad.ply")[1]) == 12
     surface = cube_mesh()[2]
     assert np.array_equal(read_surface(tmp_path / "cube.ply")[1], surface)
     assert np.array_equal(read_surface(tmp_path / "cube.off")[1], [[0, 2, 1], *surface[1:]])
