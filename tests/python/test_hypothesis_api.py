@@ -4,6 +4,7 @@ Derandomized and database-less, with bounded example counts: CI runs the same
 examples every time, in bounded time. Each property says what must hold for any
 input: a valid result or a lastresort error, never another exception or a crash.
 """
+import re
 from fractions import Fraction
 
 import numpy as np
@@ -381,7 +382,9 @@ def _surface_samples(tmp):
         write_surface_file(tmp / f"ascii{suffix}", points, surface)
         write_surface(tmp / f"meshlab{suffix}", points, surface)
         files[f"ascii{suffix}"] = (tmp / f"ascii{suffix}").read_bytes()
-        files[f"meshlab{suffix}"] = (tmp / f"meshlab{suffix}").read_bytes()
+        # pymeshlab's OBJ names the (random) temporary file: fixed, for fixed examples.
+        files[f"meshlab{suffix}"] = re.sub(rb"# Object .*", b"# Object cube",
+                                           (tmp / f"meshlab{suffix}").read_bytes())
     return files
 
 
@@ -455,7 +458,7 @@ def test_mutated_tet_mesh_files_are_read_or_refused(tet_samples, tmp_path_factor
 def test_fast_and_line_by_line_surface_checks_agree(surface_samples, tmp_path_factory, data):
     """The vectorized OBJ/OFF scans accept only what the line-by-line checks accept, and
     refuse by name only what they refuse."""
-    import lastresort.io as lio
+    import lastresort._surface_files as lio
 
     name = data.draw(st.sampled_from([n for n in sorted(surface_samples)
                                       if n.endswith((".obj", ".off"))]))
