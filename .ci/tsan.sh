@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Builds the C++ core and its tests with ThreadSanitizer in build/tsan and runs
+# the tests whose recovery runs on several threads (planning reads the mesh
+# while nothing writes it; TSan checks that). Any report fails the run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs="${LASTRESORT_JOBS:-2}"
+cmake -S . -B build/tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DLASTRESORT_BUILD_PYTHON=OFF -DLASTRESORT_TSAN=ON >/dev/null
+cmake --build build/tsan -j "$jobs" --target lastresort_core_tests
+export TSAN_OPTIONS="halt_on_error=1"
+build/tsan/tests/core/lastresort_core_tests \
+  --gtest_filter='Determinism*:BoundaryRecovery*:BadInputRecovery*:Improve*'
+echo "tsan: no data race reported"
