@@ -212,7 +212,7 @@ class ImproveResult(NamedTuple):
 def improve_quality(points, tets, surface=None, materials=None, threshold: float = 0.3,
                     measure: str = "volume_ratio", cavity_budget: int = 2000, max_passes: int = 3,
                     total_budget: int = 0, time_budget: float = 0.0, grow: int = 0,
-                    star_threshold: float = 0.05) -> ImproveResult:
+                    star_threshold: float = 0.05, threads: int = 0) -> ImproveResult:
     """Raises the worst elements by LAST RESORT cavity refills, adding or moving no vertex.
 
     Elements with quality <= ``threshold`` are processed worst first: a cavity
@@ -241,6 +241,9 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     star_threshold : float
         Elements at or below it also get the paper's (larger, slower) cavity;
         the default 0.05 is the sliver level. ``threshold`` gives it to all.
+    threads : int
+        Threads searching the cavities of far-apart elements at once (0: every
+        core). The result is the same for every thread count.
 
     Returns
     -------
@@ -256,7 +259,8 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     material_ids = as_materials(materials, len(tets))
     out = _core.improve_quality(points, tets, surface, material_ids, float(threshold), measure,
                                 int(cavity_budget), int(max_passes), int(total_budget),
-                                float(time_budget), int(grow), float(star_threshold))
+                                float(time_budget), int(grow), float(star_threshold),
+                                int(threads))
     before = quality_stats(points, tets, measure, threshold)
     after = quality_stats(points, out["tets"], measure, threshold)
     report = {

@@ -9,7 +9,7 @@ void bind_improve(nb::module_& m) {
   m.def("improve_quality", [](const PointsArray& points, const TetsArray& tets, const TrisArray& surface,
                               const IndexArray& materials, double threshold, const std::string& measure,
                               std::int64_t cavity_node_budget, int max_passes, std::int64_t total_node_budget,
-                              double time_budget_seconds, int grow, double star_cavity_threshold) {
+                              double time_budget_seconds, int grow, double star_cavity_threshold, int threads) {
     ImproveOptions options;
     options.threshold = threshold;
     options.measure = parse_quality_measure(measure);
@@ -19,6 +19,7 @@ void bind_improve(nb::module_& m) {
     options.time_budget_seconds = time_budget_seconds;
     options.grow = grow;
     options.star_cavity_threshold = star_cavity_threshold;
+    options.threads = threads;
     const auto tet_rows = rows<4>(tets);
     const auto surface_rows = rows<3>(surface);
     const auto material_ids = indices(materials);

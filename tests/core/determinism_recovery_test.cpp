@@ -8,6 +8,7 @@
 #include "lastresort/boundary_recovery.h"
 #include "lastresort/cavity_search.h"
 #include "lastresort/delaunay.h"
+#include "lastresort/improve.h"
 #include "lastresort/tet_mesh.h"
 #include "meshcore_fixtures.h"
 
@@ -83,6 +84,29 @@ TEST(DeterminismRecovery, RecoverBoundaryIsTheSameOnOneTwoAndFourThreads) {
     EXPECT_EQ(r.materials, one.materials);
     EXPECT_EQ(r.nodes, one.nodes);
     EXPECT_EQ(r.cavities, one.cavities);
+  }
+}
+
+TEST(DeterminismRecovery, ImproveQualityIsTheSameOnOneTwoAndFourThreads) {
+  const Input in = jittered_input(7, 8);
+  const RecoveryResult recovered =
+      recover_boundary(view(in.points), in.delaunay_tets, in.surface, {}, {});
+  ASSERT_TRUE(recovered.valid);
+  ImproveOptions options;
+  options.threshold = 0.5;
+  options.threads = 1;
+  const ImproveResult one =
+      improve_quality(view(recovered.points), recovered.tets, in.surface, recovered.materials, options);
+  EXPECT_GT(one.improved_elements, 64);  // more than one batch of refills
+  EXPECT_TRUE(one.valid);
+  for (int threads : {2, 4}) {
+    options.threads = threads;
+    const ImproveResult r = improve_quality(view(recovered.points), recovered.tets, in.surface,
+                                            recovered.materials, options);
+    EXPECT_EQ(r.tets, one.tets) << threads << " threads";
+    EXPECT_EQ(r.materials, one.materials);
+    EXPECT_EQ(r.nodes, one.nodes);
+    EXPECT_EQ(r.improved_elements, one.improved_elements);
   }
 }
 

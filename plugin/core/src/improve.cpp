@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <atomic>
+#include <exception>
 #include <map>
+#include <thread>
 
 #include "internal/exact_range.h"
 #include "internal/input_mesh.h"
@@ -89,7 +92,6 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
            (options.time_budget_seconds > 0 && elapsed() >= options.time_budget_seconds);
   };
 
-  CavityBuilder builder(mesh);
   std::map<Tet, UnimprovedReason> last_reason;  // by vertices: slots are reused
   // Searches that were not accepted, by their exact input: a later pass meeting
   // the same cavity (same tets in the same slots, so the same shell, constraints
@@ -97,6 +99,118 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
   // budget makes answers depend on the clock, so then nothing is remembered.
   std::map<std::vector<Index>, CavityStatus> rejected_status;
   const bool remember = options.time_budget_seconds <= 0;
+
+  // What the cavities around one target gave, found on the mesh as it was:
+  // planning only reads (the mesh, the qualities, the memo), so targets far
+  // apart plan on several threads; refills are inserted in target order.
+  struct Plan {
+    Index target = -1;
+    bool accepted = false;
+    Cavity cavity;
+    std::vector<Tet> fill;
+    CavityStatus status = CavityStatus::infeasible;
+    std::int64_t nodes = 0;
+    Index cavities = 0;
+    std::vector<std::pair<std::vector<Index>, CavityStatus>> rejected;
+  };
+  auto plan_target = [&](Index t, CavityBuilder& builder) {
+    Plan p;
+    p.target = t;
+    const Tet target = mesh.tets[t];
+    const double q0 = quality[t];
+    // Level 0: the element and its face neighbours (cheap, like a flip);
+    // level 1: one more layer of face neighbours; level 2, for the worst
+    // elements only: the paper's cavity (every tet sharing a vertex with it),
+    // grown by `grow` layers. Its searches cost milliseconds each, ten to a
+    // hundred times the smaller ones, and most targets need no more.
+    builder.clear();
+    builder.restrict_to_label(mesh.labels[t]);
+    builder.add(t);
+    for (int i = 0; i < 4; ++i) builder.add(mesh.adjacent[t][i]);
+    const int levels = q0 <= options.star_cavity_threshold ? 3 : 2;
+    for (int level = 0; level < levels && !spent(); ++level) {
+      if (level == 1) {
+        builder.grow_layer();
+      } else if (level == 2) {
+        for (Index v : target) builder.add_vertex_star(v);
+        for (int g = 0; g < options.grow; ++g) builder.grow_layer();
+      }
+      Cavity cavity = builder.extract_manifold();
+      if (!cavity.nonmanifold_edges.empty()) continue;
+      double worst = 1e300, mean = 0;
+      for (Index c : cavity.tets) {
+        worst = std::min(worst, quality[c]);
+        mean += quality[c];
+      }
+      mean /= static_cast<double>(cavity.tets.size());
+      // Θ triangles inside the cavity stay (interfaces are on the shell already).
+      std::vector<Tri> constraints;
+      for (const Tri& f : cavity.interior_faces) {
+        auto it = faces.find(sorted_face(f));
+        if (it != faces.end()) constraints.push_back(surface[it->second]);
+      }
+      CavityOptions co;
+      co.threshold = worst;  // strictly better worst element, or nothing
+      co.measure = options.measure;
+      co.optimize = true;
+      co.node_budget = options.cavity_node_budget;
+      if (options.total_node_budget > 0) {
+        std::int64_t left = std::max<std::int64_t>(1, options.total_node_budget - result.nodes);
+        co.node_budget = co.node_budget > 0 ? std::min(co.node_budget, left) : left;
+      }
+      if (options.time_budget_seconds > 0)
+        co.time_budget_seconds = std::max(1e-6, options.time_budget_seconds - elapsed());
+      std::vector<Index> key;
+      if (remember) {
+        key.reserve(2 + 5 * cavity.tets.size());
+        key.push_back(static_cast<Index>(co.node_budget >> 31));
+        key.push_back(static_cast<Index>(co.node_budget & 0x7fffffff));
+        for (Index c : cavity.tets) {
+          key.push_back(c);
+          key.insert(key.end(), mesh.tets[c].begin(), mesh.tets[c].end());
+        }
+        auto seen = rejected_status.find(key);
+        if (seen != rejected_status.end()) {
+          p.status = seen->second;
+          continue;
+        }
+      }
+      CavityResult r;
+      try {
+        r = fill_cavity(mesh.view(), cavity.shell, constraints, cavity.free_points, co);
+      } catch (const Error& e) {
+        if (e.code() != ErrorCode::invalid_argument) throw;
+        r = CavityResult{};
+        r.status = CavityStatus::infeasible;
+      }
+      p.nodes += r.nodes;
+      ++p.cavities;
+      p.status = r.status;
+      const bool found = r.status == CavityStatus::optimal || r.status == CavityStatus::feasible;
+      // Accept a strictly better worst element whose mean is not worse (so a
+      // refill cannot trade one bad tet for many mediocre ones).
+      if (found && r.min_quality > worst && r.mean_quality >= mean) {
+        p.accepted = true;
+        p.cavity = std::move(cavity);
+        p.fill = std::move(r.tets);
+        return p;
+      }
+      if (remember) p.rejected.emplace_back(std::move(key), r.status);
+    }
+    return p;
+  };
+
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  constexpr std::size_t kBatch = 64;
+  std::vector<CavityBuilder> builders;
+  for (int w = 0; w < threads; ++w) builders.emplace_back(mesh);
+  // Per tet slot: the insertion that last replaced it, for the staleness test.
+  std::uint64_t epoch = 0;
+  std::vector<std::uint64_t> replaced_at(mesh.tets.size(), 0);
+  std::vector<std::uint32_t> near(mesh.points.size(), 0);
+  std::uint32_t near_stamp = 0;
   for (int pass = 0; pass < std::max(1, options.max_passes) && !spent(); ++pass) {
     // Targets, worst first (ties by slot, so the order is deterministic).
     std::vector<std::pair<double, Index>> targets;
@@ -104,101 +218,92 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
       if (mesh.alive(t) && quality[t] <= options.threshold) targets.push_back({quality[t], t});
     std::sort(targets.begin(), targets.end());
     bool improved_any = false;
-    for (const auto& [q0, t] : targets) {
-      if (spent()) break;
-      if (!mesh.alive(t) || quality[t] != q0 || quality[t] > options.threshold) continue;
-      const Tet target = mesh.tets[t];
-      // Level 0: the element and its face neighbours (cheap, like a flip);
-      // level 1: one more layer of face neighbours; level 2, for the worst
-      // elements only: the paper's cavity (every tet sharing a vertex with it),
-      // grown by `grow` layers. Its searches cost milliseconds each, ten to a
-      // hundred times the smaller ones, and most targets need no more.
-      builder.clear();
-      builder.restrict_to_label(mesh.labels[t]);
-      builder.add(t);
-      for (int i = 0; i < 4; ++i) builder.add(mesh.adjacent[t][i]);
-      CavityStatus status = CavityStatus::infeasible;
-      bool accepted = false;
-      const int levels = q0 <= options.star_cavity_threshold ? 3 : 2;
-      for (int level = 0; level < levels && !accepted && !spent(); ++level) {
-        if (level == 1) {
-          builder.grow_layer();
-        } else if (level == 2) {
-          for (Index v : target) builder.add_vertex_star(v);
-          for (int g = 0; g < options.grow; ++g) builder.grow_layer();
+    std::vector<std::pair<double, Index>> pending = targets;
+    while (!pending.empty() && !spent()) {
+      // A batch: targets in order whose vertices' stars meet no batch member's.
+      if (++near_stamp == 0) {
+        std::fill(near.begin(), near.end(), 0);
+        near_stamp = 1;
+      }
+      std::vector<Index> batch;
+      std::vector<std::pair<double, Index>> rest;
+      for (const auto& [q0, t] : pending) {
+        if (!mesh.alive(t) || quality[t] != q0 || quality[t] > options.threshold) continue;
+        bool free = batch.size() < kBatch;
+        for (Index v : mesh.tets[t])
+          for (Index n : mesh.vertex_tets[v])
+            for (Index u : mesh.tets[n]) free = free && near[u] != near_stamp;
+        if (!free) {
+          rest.push_back({q0, t});
+          continue;
         }
-        Cavity cavity = builder.extract_manifold();
-        if (!cavity.nonmanifold_edges.empty()) continue;
-        double worst = 1e300, mean = 0;
-        for (Index c : cavity.tets) {
-          worst = std::min(worst, quality[c]);
-          mean += quality[c];
-        }
-        mean /= static_cast<double>(cavity.tets.size());
-        // Θ triangles inside the cavity stay (interfaces are on the shell already).
-        std::vector<Tri> constraints;
-        for (const Tri& f : cavity.interior_faces) {
-          auto it = faces.find(sorted_face(f));
-          if (it != faces.end()) constraints.push_back(surface[it->second]);
-        }
-        CavityOptions co;
-        co.threshold = worst;  // strictly better worst element, or nothing
-        co.measure = options.measure;
-        co.optimize = true;
-        co.node_budget = options.cavity_node_budget;
-        if (options.total_node_budget > 0) {
-          std::int64_t left = std::max<std::int64_t>(1, options.total_node_budget - result.nodes);
-          co.node_budget = co.node_budget > 0 ? std::min(co.node_budget, left) : left;
-        }
-        if (options.time_budget_seconds > 0)
-          co.time_budget_seconds = std::max(1e-6, options.time_budget_seconds - elapsed());
-        std::vector<Index> key;
-        if (remember) {
-          key.reserve(2 + 5 * cavity.tets.size());
-          key.push_back(static_cast<Index>(co.node_budget >> 31));
-          key.push_back(static_cast<Index>(co.node_budget & 0x7fffffff));
-          for (Index c : cavity.tets) {
-            key.push_back(c);
-            key.insert(key.end(), mesh.tets[c].begin(), mesh.tets[c].end());
+        for (Index v : mesh.tets[t])
+          for (Index n : mesh.vertex_tets[v])
+            for (Index u : mesh.tets[n]) near[u] = near_stamp;
+        batch.push_back(t);
+      }
+      const std::uint64_t planned_at = epoch;
+      std::vector<Plan> plans(batch.size());
+      {
+        const int n = static_cast<int>(batch.size());
+        const int workers = std::max(1, std::min(threads, n));
+        std::atomic<int> next{0};
+        std::vector<std::exception_ptr> errors(workers);
+        auto work = [&](int w) {
+          try {
+            for (int i = next++; i < n; i = next++) plans[i] = plan_target(batch[i], builders[w]);
+          } catch (...) {
+            errors[w] = std::current_exception();
+            next = n;
           }
-          auto seen = rejected_status.find(key);
-          if (seen != rejected_status.end()) {
-            status = seen->second;
+        };
+        std::vector<std::thread> pool;
+        for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+        work(0);
+        for (std::thread& th : pool) th.join();
+        for (const std::exception_ptr& e : errors)
+          if (e) std::rethrow_exception(e);
+      }
+      for (Plan& p : plans) {
+        const Index t = p.target;
+        result.nodes += p.nodes;
+        result.cavities += p.cavities;
+        for (auto& [key, status] : p.rejected) rejected_status.emplace(std::move(key), status);
+        const Tet target = mesh.tets[t];
+        bool accepted = false;
+        if (p.accepted) {
+          bool stale = false;
+          for (Index c : p.cavity.tets) stale = stale || replaced_at[c] > planned_at;
+          for (const internal::FaceRef& o : p.cavity.shell_outside)
+            stale = stale || (o.tet >= 0 && replaced_at[o.tet] > planned_at);
+          if (stale) {  // an earlier refill of this batch changed its tets: plan it again
+            rest.push_back({quality[t], t});
             continue;
           }
-        }
-        CavityResult r;
-        try {
-          r = fill_cavity(mesh.view(), cavity.shell, constraints, cavity.free_points, co);
-        } catch (const Error& e) {
-          if (e.code() != ErrorCode::invalid_argument) throw;
-          r = CavityResult{};
-          r.status = CavityStatus::infeasible;
-        }
-        result.nodes += r.nodes;
-        ++result.cavities;
-        status = r.status;
-        const bool found = r.status == CavityStatus::optimal || r.status == CavityStatus::feasible;
-        // Accept a strictly better worst element whose mean is not worse (so a
-        // refill cannot trade one bad tet for many mediocre ones).
-        if (found && r.min_quality > worst && r.mean_quality >= mean) {
           std::vector<Index> ids;
-          if (internal::replace_cavity(mesh, cavity, r.tets, mesh.labels[t], &ids)) {
+          if (internal::replace_cavity(mesh, p.cavity, p.fill, mesh.labels[t], &ids)) {
             if (quality.size() < mesh.tets.size()) quality.resize(mesh.tets.size());
-            for (Index id : ids) quality[id] = quality_of(mesh, mesh.tets[id], options.measure);
+            if (replaced_at.size() < mesh.tets.size()) replaced_at.resize(mesh.tets.size(), 0);
+            ++epoch;
+            for (Index c : p.cavity.tets) replaced_at[c] = epoch;
+            for (Index id : ids) {
+              quality[id] = quality_of(mesh, mesh.tets[id], options.measure);
+              replaced_at[id] = epoch;
+            }
             accepted = true;
           }
         }
-        if (!accepted && remember) rejected_status.emplace(std::move(key), r.status);
+        if (accepted) {
+          ++result.improved_elements;
+          improved_any = true;
+          last_reason.erase(target);
+        } else {
+          last_reason[target] = p.status == CavityStatus::budget ? UnimprovedReason::budget
+                                                                 : UnimprovedReason::no_better_fill;
+        }
       }
-      if (accepted) {
-        ++result.improved_elements;
-        improved_any = true;
-        last_reason.erase(target);
-      } else {
-        last_reason[target] = status == CavityStatus::budget ? UnimprovedReason::budget
-                                                             : UnimprovedReason::no_better_fill;
-      }
+      std::sort(rest.begin(), rest.end());
+      pending = std::move(rest);
     }
     if (!improved_any) break;
   }

@@ -33,6 +33,9 @@ struct ImproveOptions {
   // reports count them); set it to `threshold` to give it to every target (a
   // little better, and ten or more times slower).
   double star_cavity_threshold = 0.05;
+  // Threads that search the cavities of far-apart elements at once (<= 0:
+  // every core). The output is the same for every thread count.
+  int threads = 0;
   int grow = 0;
 };
 
