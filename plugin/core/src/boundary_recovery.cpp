@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <map>
-#include <thread>
 
+#include "internal/batches.h"
 #include "internal/exact_range.h"
 #include "internal/input_mesh.h"
 #include "internal/winding.h"
@@ -282,22 +282,9 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   // Faces are taken in batches, in queue order, skipping a face whose vertices'
   // stars meet those of a face already in the batch (their cavities would likely
   // overlap); a batch is planned in parallel and inserted in order.
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  constexpr std::size_t kBatch = 64;
-  std::vector<std::uint32_t> in_batch(mesh.points.size(), 0);
-  std::uint32_t batch_stamp = 0;
-  auto take = [&](Index f) {
-    for (Index v : surface[f])
-      for (Index t : mesh.vertex_tets[v])
-        for (Index u : mesh.tets[t])
-          if (in_batch[u] == batch_stamp) return false;
-    for (Index v : surface[f])
-      for (Index t : mesh.vertex_tets[v])
-        for (Index u : mesh.tets[t]) in_batch[u] = batch_stamp;
-    return true;
-  };
+  constexpr int kBatch = 64;
+  const int threads = internal::worker_count(kBatch, options.threads);
+  internal::BatchSeparation separation(mesh);
   std::vector<Index> queue;
   for (Index f = 0; f < F; ++f)
     if (!present[f] && !excluded[f]) queue.push_back(f);
@@ -307,15 +294,12 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
     std::vector<Index> deferred;
     std::vector<Index> pending = faces;
     while (!pending.empty() && !budget.exhausted) {
-      if (in_batch.size() < mesh.points.size()) in_batch.resize(mesh.points.size(), 0);
-      if (++batch_stamp == 0) {
-        std::fill(in_batch.begin(), in_batch.end(), 0);
-        batch_stamp = 1;
-      }
+      separation.start_batch();
       std::vector<Index> batch, rest;
       for (Index f : pending) {
         if (present[f]) progress = true;
-        else if (batch.size() < kBatch && take(f)) batch.push_back(f);
+        else if (static_cast<int>(batch.size()) < kBatch && separation.take(surface[f].data(), 3))
+          batch.push_back(f);
         else rest.push_back(f);
       }
       std::vector<Index> conflicted;

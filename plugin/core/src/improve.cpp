@@ -3,11 +3,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <atomic>
-#include <exception>
 #include <map>
-#include <thread>
 
+#include "internal/batches.h"
 #include "internal/exact_range.h"
 #include "internal/input_mesh.h"
 #include "internal/carving.h"
@@ -200,17 +198,14 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
     return p;
   };
 
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  constexpr std::size_t kBatch = 64;
+  constexpr int kBatch = 64;
+  const int threads = internal::worker_count(kBatch, options.threads);
   std::vector<CavityBuilder> builders;
   for (int w = 0; w < threads; ++w) builders.emplace_back(mesh);
+  internal::BatchSeparation separation(mesh);
   // Per tet slot: the insertion that last replaced it, for the staleness test.
   std::uint64_t epoch = 0;
   std::vector<std::uint64_t> replaced_at(mesh.tets.size(), 0);
-  std::vector<std::uint32_t> near(mesh.points.size(), 0);
-  std::uint32_t near_stamp = 0;
   for (int pass = 0; pass < std::max(1, options.max_passes) && !spent(); ++pass) {
     // Targets, worst first (ties by slot, so the order is deterministic).
     std::vector<std::pair<double, Index>> targets;
@@ -221,49 +216,20 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
     std::vector<std::pair<double, Index>> pending = targets;
     while (!pending.empty() && !spent()) {
       // A batch: targets in order whose vertices' stars meet no batch member's.
-      if (++near_stamp == 0) {
-        std::fill(near.begin(), near.end(), 0);
-        near_stamp = 1;
-      }
+      separation.start_batch();
       std::vector<Index> batch;
       std::vector<std::pair<double, Index>> rest;
       for (const auto& [q0, t] : pending) {
         if (!mesh.alive(t) || quality[t] != q0 || quality[t] > options.threshold) continue;
-        bool free = batch.size() < kBatch;
-        for (Index v : mesh.tets[t])
-          for (Index n : mesh.vertex_tets[v])
-            for (Index u : mesh.tets[n]) free = free && near[u] != near_stamp;
-        if (!free) {
+        if (static_cast<int>(batch.size()) < kBatch && separation.take(mesh.tets[t].data(), 4))
+          batch.push_back(t);
+        else
           rest.push_back({q0, t});
-          continue;
-        }
-        for (Index v : mesh.tets[t])
-          for (Index n : mesh.vertex_tets[v])
-            for (Index u : mesh.tets[n]) near[u] = near_stamp;
-        batch.push_back(t);
       }
       const std::uint64_t planned_at = epoch;
       std::vector<Plan> plans(batch.size());
-      {
-        const int n = static_cast<int>(batch.size());
-        const int workers = std::max(1, std::min(threads, n));
-        std::atomic<int> next{0};
-        std::vector<std::exception_ptr> errors(workers);
-        auto work = [&](int w) {
-          try {
-            for (int i = next++; i < n; i = next++) plans[i] = plan_target(batch[i], builders[w]);
-          } catch (...) {
-            errors[w] = std::current_exception();
-            next = n;
-          }
-        };
-        std::vector<std::thread> pool;
-        for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
-        work(0);
-        for (std::thread& th : pool) th.join();
-        for (const std::exception_ptr& e : errors)
-          if (e) std::rethrow_exception(e);
-      }
+      internal::parallel_for(static_cast<int>(batch.size()), std::min<int>(threads, batch.size()),
+                   [&](int i, int w) { plans[i] = plan_target(batch[i], builders[w]); });
       for (Plan& p : plans) {
         const Index t = p.target;
         result.nodes += p.nodes;

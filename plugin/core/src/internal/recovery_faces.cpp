@@ -1,10 +1,8 @@
 #include "internal/recovery_faces.h"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <thread>
 
+#include "internal/batches.h"
 #include "internal/recovery_contacts.h"
 #include "lastresort/errors.h"
 #include "lastresort/intersections.h"
@@ -431,23 +429,9 @@ std::vector<FaceOutcome> FaceRecoverer::recover_batch(const std::vector<Index>& 
   const int workers = std::max(1, std::min(threads, n));
   while (static_cast<int>(worker_scratch_.size()) < workers) worker_scratch_.emplace_back(mesh_);
   // Planning only reads the mesh, the surface tables and the budget.
-  std::atomic<int> next{0};
-  std::vector<std::exception_ptr> errors(workers);
-  auto work = [&](int w) {
-    try {
-      for (int i = next++; i < n; i = next++)
-        if (!present_[batch[i]]) plans[i] = plan(batch[i], worker_scratch_[w]);
-    } catch (...) {
-      errors[w] = std::current_exception();
-      next = n;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  parallel_for(n, workers, [&](int i, int w) {
+    if (!present_[batch[i]]) plans[i] = plan(batch[i], worker_scratch_[w]);
+  });
 
   std::vector<FaceOutcome> outcomes(batch.size(), FaceOutcome::stopped);
   for (int i = 0; i < n; ++i) {
