@@ -14,23 +14,44 @@ struct Wedge {
   bool used;
 };
 
+// orient3d(a, b, x, y) of a positively oriented tet with these vertices: the
+// parity of the permutation from the tet's own order, without arithmetic.
+int sign_in_order(const Tet& tet, Index a, Index b, Index x, Index y) {
+  const Index order[4] = {a, b, x, y};
+  int position[4];
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      if (tet[j] == order[i]) position[i] = j;
+  int inversions = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) inversions += position[i] > position[j];
+  return inversions % 2 == 0 ? 1 : -1;
+}
+
 // The tet of `ring` (around edge ab) where the fan turns back or passes again
 // through the half-plane it started from, or -1.
-Index fold_around(PointsView points, Index a, Index b, std::vector<Wedge>& ring,
-                  std::vector<Index>& chain, std::vector<Index>& chain_tets) {
+Index fold_around(PointsView points, const std::vector<Tet>& tets, Index a, Index b,
+                  std::vector<Wedge>& ring, std::vector<Index>& chain,
+                  std::vector<Index>& chain_tets) {
   auto p = [&](Index v) { return points[v]; };
-  auto count = [&](Index x) {
-    int c = 0;
-    for (const Wedge& w : ring) c += (w.x == x) + (w.y == x);
-    return c;
-  };
-  // A boundary fan starts at a wedge with an apex no other wedge has.
-  std::size_t start = 0;
+  // A boundary fan starts at the smallest apex that only one wedge has (a
+  // ring at its first wedge's first apex).
+  std::vector<Index>& apices = chain;  // scratch until the walk
+  apices.clear();
+  for (const Wedge& w : ring) apices.push_back(w.x), apices.push_back(w.y);
+  std::sort(apices.begin(), apices.end());
   Index first = ring[0].x;
-  for (std::size_t k = 0; k < ring.size(); ++k) {
-    if (count(ring[k].x) == 1) { start = k, first = ring[k].x; break; }
-    if (count(ring[k].y) == 1) { start = k, first = ring[k].y; break; }
+  for (std::size_t k = 0; k < apices.size();) {
+    std::size_t e = k;
+    while (e < apices.size() && apices[e] == apices[k]) ++e;
+    if (e - k == 1) {
+      first = apices[k];
+      break;
+    }
+    k = e;
   }
+  std::size_t start = 0;
+  while (ring[start].x != first && ring[start].y != first) ++start;
   chain.assign(1, first);
   chain_tets.clear();
   Index at = first;
@@ -50,14 +71,15 @@ Index fold_around(PointsView points, Index a, Index b, std::vector<Wedge>& ring,
   const bool closed = chain.back() == chain.front();
   const std::size_t m = chain.size() - 1;  // wedges
   const Index c0 = chain[0];
-  const int sense = orient3d(p(a), p(b), p(c0), p(chain[1]));
-  if (sense == 0) return -1;  // a flat tet: reported as not positive
+  // The tets are positive (the others are skipped), so each wedge's turning
+  // sense is its vertex order's parity.
+  const int sense = sign_in_order(tets[chain_tets[0]], a, b, c0, chain[1]);
   // side[k] = orient(a, b, c0, c_k): where c_k is relative to c0's plane.
   int previous = sense;  // side of c_1
   for (std::size_t k = 1; k < m; ++k) {
     const Index c = chain[k], d = chain[k + 1];
     // Every wedge turns the same way.
-    if (orient3d(p(a), p(b), p(c), p(d)) != sense) return chain_tets[k];
+    if (sign_in_order(tets[chain_tets[k]], a, b, c, d) != sense) return chain_tets[k];
     if (closed && k + 1 == m) break;  // the last wedge ends at c0
     const int next = orient3d(p(a), p(b), p(c0), p(d));
     // The wedge (c, d) holds c0's half-plane strictly inside: c0 after c and before d.
@@ -114,7 +136,7 @@ std::vector<Index> tets_folding_around_edges(PointsView points, const std::vecto
             if (w != a && w != b) off[m++] = w;
           ring.push_back({around[k].second, off[0], off[1], false});
         }
-        const Index culprit = fold_around(points, a, b, ring, chain, chain_tets);
+        const Index culprit = fold_around(points, tets, a, b, ring, chain, chain_tets);
         if (culprit >= 0) bad.push_back(culprit);
       }
       i = j;

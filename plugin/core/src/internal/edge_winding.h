@@ -12,8 +12,9 @@ namespace lastresort::internal {
 // at most once around it: every positively oriented mesh that does not fold
 // over itself does. Decided exactly (orient3d): the fan turns back, or passes
 // again through the half-plane it started from. Returns the tets where that
-// happens, ascending. `skip[t]` tets are ignored; faces shared by more than two
-// tets must have been reported (and the check not run) before.
+// happens, ascending. `skip[t]` tets are ignored and every other tet must be
+// positively oriented; faces shared by more than two tets must have been
+// reported (and the check not run) before.
 std::vector<Index> tets_folding_around_edges(PointsView points, const std::vector<Tet>& tets,
                                              const std::vector<char>& skip);
 
