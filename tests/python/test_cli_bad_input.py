@@ -499,10 +499,10 @@ def test_a_mesh_folding_over_itself_is_named_by_check(tmp_path, capsys):
     status, stdout, _ = run(capsys, "check", surface_path, mesh_path, "--report", report_path)
     assert status == 1 and "overlapping tets: " in stdout
     problems = json.loads(report_path.read_text())["mesh_problems"]
-    # The validator finds the fan turning more than once around its edge and names
-    # the tet where it passes its first face's half-plane again; the CLI says the same.
+    # The validator names the tets of the boundary faces that cross (fan tets 10
+    # and 2, listed as 5 and 8); the CLI says the same.
     named = lastresort.validate(points, tets).overlapping_tets.tolist()
-    assert len(named) == 1 and problems["overlapping_tets"] == named
+    assert named == [5, 8] and problems["overlapping_tets"] == named
 
 
 @pytest.mark.parametrize("command", ["recover", "improve"])

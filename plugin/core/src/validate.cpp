@@ -10,11 +10,11 @@
 #include <string>
 
 #include "internal/exact_range.h"
-#include "internal/edge_winding.h"
 #include "internal/winding.h"
 #include "internal/mesh_faces.h"
 #include "lastresort/errors.h"
 #include "lastresort/predicates.h"
+#include "lastresort/surface.h"
 
 namespace lastresort {
 
@@ -154,11 +154,15 @@ ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
     return t;
   };
   std::vector<Tri> mesh_boundary;
+  std::vector<Index> boundary_owner;  // the tet of each mesh boundary face
   table.for_each_face([&](const Tri& key, const FaceUse* first, const FaceUse* last) {
     const auto uses = last - first;
     if (uses > 2) report.overshared_faces.push_back(key);
     if (uses == 2 && first[0].odd == first[1].odd) report.misoriented_faces.push_back(key);
-    if (uses == 1) mesh_boundary.push_back(outward_face(tets[first->tet], first->local));
+    if (uses == 1) {
+      mesh_boundary.push_back(outward_face(tets[first->tet], first->local));
+      boundary_owner.push_back(first->tet);
+    }
     if (uses == 2) {
       const Index a = root(first[0].tet), b = root(first[1].tet);
       if (a != b) part[std::max(a, b)] = std::min(a, b);
@@ -186,8 +190,8 @@ ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
   // A conforming mesh covers each point of its union once: the winding number
   // of its boundary is 1 inside. A part lying over another part (sharing no
   // face with it) is inside the other's boundary too and winds 2 or more.
-  // Checked at one interior point per part; a part overlapping itself turns
-  // more than once around one of its edges, which is checked edge by edge.
+  // Checked at one interior point per part; a part overlapping itself has
+  // boundary faces that cross, which are looked for below.
   if (report.overshared_faces.empty() && report.misoriented_faces.empty() &&
       report.out_of_range_tets.empty()) {
     std::vector<Tet> samples;
@@ -204,11 +208,17 @@ ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
     for (std::size_t k = 0; k < samples.size(); ++k)
       if (winding[k] != internal::kUndecidedWinding && winding[k] != 1)
         report.overlapping_tets.push_back(sample_ids[k]);
-    // A part folding over itself turns more than once around some edge.
-    std::vector<char> not_positive = skip;
-    for (Index t : report.non_positive_tets) not_positive[t] = 1;
-    for (Index t : internal::tets_folding_around_edges(points, tets, not_positive))
-      report.overlapping_tets.push_back(t);
+    // Positive tets matched face to face cover each point as often as their
+    // boundary winds around it, so the winding can only exceed 1 past boundary
+    // faces that cross or overlap (a part folding over itself): those are
+    // found exactly, and named by their tets.
+    if (report.non_positive_tets.empty() && !mesh_boundary.empty()) {
+      SurfaceCheckOptions crossing;
+      crossing.allow_interfaces = true;  // only the crossings matter here
+      const SurfaceReport r = check_surface(points, mesh_boundary, crossing);
+      for (const auto& pair : r.intersecting_pairs)
+        for (Index f : pair) report.overlapping_tets.push_back(boundary_owner[f]);
+    }
     std::sort(report.overlapping_tets.begin(), report.overlapping_tets.end());
     report.overlapping_tets.erase(
         std::unique(report.overlapping_tets.begin(), report.overlapping_tets.end()),

@@ -34,8 +34,9 @@ struct ValidationReport {
   // Tets covered twice: for each set of tets connected through shared faces,
   // the first tet with a representable interior point, when the mesh boundary
   // winds around that point other than once (another part of the mesh overlaps
-  // it); and tets where the tets around one of their edges turn back or turn
-  // more than once around it (a part folding over itself).
+  // it); and the tets of mesh boundary faces that cross or overlap (a part
+  // folding over itself: positive tets matched face to face cover a point as
+  // often as the boundary winds around it).
   std::vector<Index> overlapping_tets;
   std::vector<Tri> extra_boundary_faces;    // mesh boundary faces that are not outer Θ triangles
   std::vector<Tri> flipped_boundary_faces;  // on Θ but oriented against it
