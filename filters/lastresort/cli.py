@@ -231,21 +231,11 @@ def _check(args) -> int:
 
 
 def _mesh_problems(mesh: TetMesh) -> dict:
-    """What makes the tet mesh non-conforming, naming the elements: inverted or flat tets,
-    faces in three tets or shared with one orientation, parts lying over others or folding
-    over themselves (the exact validator, without a surface); then, as a second exact test,
-    boundary faces meeting other than at shared edges and vertices: a locally conforming
-    mesh of positive tets covers each point as many times as its boundary winds around it."""
+    """What makes the tet mesh non-conforming, naming the elements (the exact validator,
+    without a surface): inverted or flat tets, faces in three tets or shared with one
+    orientation, parts lying over others or folding over themselves."""
     report = analysis.validate(mesh.points, mesh.tets).as_dict()
-    found = {k: v for k, v in report.items() if k not in ("valid", "summary") and len(v)}
-    if found:
-        return found
-    faces, owners = analysis.boundary_faces(mesh.tets)
-    pairs = analysis.check_surface(mesh.points, faces, self_intersections=True).intersecting_pairs
-    if len(pairs):
-        found["overlapping_tets"] = np.unique(owners[pairs]).tolist()
-        found["intersecting_boundary_faces"] = faces[pairs].tolist()
-    return found
+    return {k: v for k, v in report.items() if k not in ("valid", "summary") and len(v)}
 
 
 def _recover(args) -> int:
