@@ -32,12 +32,23 @@ def check_surface_file(path: Path) -> None:
     vertices) or SurfaceError (faces repeating a vertex) for a .ply/.obj/.off/.stl file
     MeshLab would crash on or misread; other formats are left to MeshLab."""
     suffix = path.suffix.lower()
+    if suffix in (".obj", ".off"):
+        _refuse_odd_whitespace(path)
     check = _PRELOAD_CHECKS.get(suffix)
     raw = check(path) if check is not None else None
     if raw is None and suffix in (".ply", ".stl"):
         raw = _raw_with_meshio(path)
     if raw is not None:
         _refuse_what_meshlab_drops(path, *raw, facets=suffix == ".stl")
+
+
+def _refuse_odd_whitespace(path: Path) -> None:
+    """Vertical tabs and form feeds separate words for Python but not for MeshLab, which
+    then drops the line (found by Hypothesis: an OBJ 'v\x0b0 0 0' came back with a vertex
+    missing and faces pointing past the end)."""
+    for number, line in enumerate(path.read_bytes().splitlines(), start=1):
+        if b"\x0b" in line or b"\x0c" in line:
+            raise _corrupt(path, f"line {number} has a vertical tab or form feed")
 
 
 def _corrupt(path: Path, what: str) -> MeshFileError:

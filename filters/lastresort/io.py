@@ -45,9 +45,15 @@ def read_surface(path):
         raise MeshFileError(f"{path}: cannot read the surface ({exc})", code="parse_error") from None
     mesh = ms.current_mesh()
     triangles = mesh.face_matrix().astype(np.int32)
+    points = np.array(mesh.vertex_matrix(), dtype=np.float64)
     if len(triangles) == 0:
         raise MeshFileError(f"{path}: the surface has no triangles", code="parse_error")
-    return np.array(mesh.vertex_matrix(), dtype=np.float64), triangles
+    # The checks above know the cases found so far; a reader that still returns faces
+    # pointing past its vertices has misread the file: never hand that on.
+    if triangles.min() < 0 or triangles.max() >= len(points):
+        raise MeshFileError(f"{path}: truncated or corrupt: the reader returned faces with "
+                            f"vertex indices outside its {len(points)} vertices", code="parse_error")
+    return points, triangles
 
 
 def write_surface(path, points, triangles, face_quality=None) -> None:

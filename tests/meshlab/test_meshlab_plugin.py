@@ -351,3 +351,16 @@ def test_recovery_with_improve_after(meshlab, sample):
     assert after >= before
     core_worst = min(float(q) for _, q in (l.split() for l in core_tool("quality", d / "both.mesh", 2.0)))
     assert core_worst == pytest.approx(after, rel=1e-3)
+
+
+def test_open_surface_is_a_clear_error(meshlab, sample):
+    """A surface with a hole: the recovery filter refuses it naming the border
+    edges (the faces along them are selected on the layer, tested in the glue
+    tests), instead of recovering a leaky volume."""
+    d = sample["dir"]
+    faces = sample["faces"][3:]  # three faces removed: a hole
+    write_surface_ply(d / "open.ply", sample["points"], faces)
+    script = write_script(d / "open.mlx", mlx(RECOVERY, tet_mesh_file=d / "tets.mesh"))
+    run = run_meshlab(meshlab, [d / "open.ply"], script, [(d / "out.ply", 0)], d)
+    assert run.returncode != 0
+    assert "surface is open (border edges)" in run.stdout and "open_surface" in run.stdout

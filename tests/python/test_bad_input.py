@@ -3,9 +3,8 @@ import numpy as np
 import pytest
 
 import lastresort
-from lastresort.io import read_surface
 from lastresort.cli import main
-from lastresort.io import atomic_output, read_tetmesh, write_tetmesh
+from lastresort.io import atomic_output, read_surface, read_tetmesh, write_tetmesh
 from conftest import cube_mesh
 
 
@@ -345,3 +344,16 @@ def test_writing_where_a_folder_is_in_the_way_is_a_mesh_file_error(tmp_path):
             write_tetmesh(target, lastresort.TetMesh(points, tets))
     assert sorted(p.name for p in tmp_path.iterdir()) == ["file", "taken.vtu"]
     assert list((tmp_path / "taken.vtu").iterdir()) == []
+
+
+def test_whitespace_meshlab_does_not_split_on_is_refused(tmp_path):
+    """Found by Hypothesis in CI: 'v\\x0b0 0 0' is a vertex line for Python but not for
+    MeshLab, whose reader then returned faces pointing past its vertices."""
+    lines = [b"v 0 0 0", b"v 1 0 0", b"v 0 1 0", b"v 0 0 1", b"f 1 3 2", b"f 1 2 4", b"f 1 4 3", b"f 2 3 4"]
+    path = tmp_path / "tab.obj"
+    path.write_bytes(b"\n".join([b"v\x0b0 0 0"] + lines[1:]) + b"\n")
+    with pytest.raises(lastresort.MeshFileError, match="line 1 has a vertical tab"):
+        read_surface(path)
+    path.write_bytes(b"\n".join(lines) + b"\n")  # the same file with a space reads fine
+    points, triangles = read_surface(path)
+    assert len(points) == 4 and len(triangles) == 4
