@@ -9,6 +9,7 @@
 // and, when proven optimal, is at least as good as the subset; the same input
 // twice gives the same result; no crash or hang within the node budget.
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -126,8 +127,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         FUZZ_CHECK(std::find(t.begin(), t.end(), v) != t.end() || !fuzz::in_closed_tet(p, t, p[v]),
                    "cavity vertex %d lies in tet (%d,%d,%d,%d)", v, t[0], t[1], t[2], t[3]);
       const auto [lo, hi] = quality_range(p, t, options.measure);
-      FUZZ_CHECK(hi > options.threshold, "tet quality %g..%g not above the threshold %g", lo, hi,
-                 options.threshold);
+      // A positive tet whose quality rounds to 0 or below counts as the smallest
+      // positive double (cavity_search.h): allowed at thresholds below it.
+      FUZZ_CHECK(hi > options.threshold ||
+                     options.threshold < std::numeric_limits<double>::denorm_min(),
+                 "tet quality %g..%g not above the threshold %g", lo, hi, options.threshold);
       worst_lo = std::min(worst_lo, lo);
       worst_hi = std::min(worst_hi, hi);
     }
