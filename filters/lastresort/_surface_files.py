@@ -187,16 +187,21 @@ def _first_corners(counts, skip: int):
     return starts[:, None] + skip + np.arange(3)
 
 
-def _check_off(path: Path):
-    """OFF checks (see _check_off_slowly), vectorized for the regular files; returns the
-    file's points and face corners."""
+def _scan_or_check_slowly(scan, check_slowly, path: Path):
+    """The vectorized scan for regular files (returns the file's points and face corners);
+    the line-by-line check, which names the problem, for the rest."""
     try:
-        return _scan_off(path)
+        return scan(path)
     except LastResortError:
         raise
     except (_Irregular, IndexError, ValueError):
-        _check_off_slowly(path)  # raises naming the problem, or finds the file fine
+        check_slowly(path)  # raises naming the problem, or finds the file fine
         return _raw_with_meshio(path)
+
+
+def _check_off(path: Path):
+    """OFF checks (see _check_off_slowly)."""
+    return _scan_or_check_slowly(_scan_off, _check_off_slowly, path)
 
 
 def _scan_off(path: Path):
@@ -242,15 +247,8 @@ _OBJ_ODD_SIGN = re.compile(rb"-(?!\d)|(?<![\s/])-")
 
 
 def _check_obj(path: Path):
-    """OBJ checks (see _check_obj_slowly), vectorized for the regular files; returns the
-    file's points and face corners."""
-    try:
-        return _scan_obj(path)
-    except LastResortError:
-        raise
-    except (_Irregular, IndexError, ValueError):
-        _check_obj_slowly(path)  # raises naming the problem, or finds the file fine
-        return _raw_with_meshio(path)
+    """OBJ checks (see _check_obj_slowly)."""
+    return _scan_or_check_slowly(_scan_obj, _check_obj_slowly, path)
 
 
 def _scan_obj(path: Path):
