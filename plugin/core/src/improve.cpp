@@ -203,17 +203,14 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
   std::vector<CavityBuilder> builders;
   for (int w = 0; w < threads; ++w) builders.emplace_back(mesh);
   internal::BatchSeparation separation(mesh);
-  // Per tet slot: the insertion that last replaced it, for the staleness test.
-  std::uint64_t epoch = 0;
-  std::vector<std::uint64_t> replaced_at(mesh.tets.size(), 0);
+  internal::ReplacementClock clock;  // for plans made before an earlier refill of their batch
   for (int pass = 0; pass < std::max(1, options.max_passes) && !spent(); ++pass) {
     // Targets, worst first (ties by slot, so the order is deterministic).
-    std::vector<std::pair<double, Index>> targets;
+    std::vector<std::pair<double, Index>> pending;
     for (Index t = 0; t < static_cast<Index>(mesh.tets.size()); ++t)
-      if (mesh.alive(t) && quality[t] <= options.threshold) targets.push_back({quality[t], t});
-    std::sort(targets.begin(), targets.end());
+      if (mesh.alive(t) && quality[t] <= options.threshold) pending.push_back({quality[t], t});
+    std::sort(pending.begin(), pending.end());
     bool improved_any = false;
-    std::vector<std::pair<double, Index>> pending = targets;
     while (!pending.empty() && !spent()) {
       // A batch: targets in order whose vertices' stars meet no batch member's.
       separation.start_batch();
@@ -226,10 +223,10 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
         else
           rest.push_back({q0, t});
       }
-      const std::uint64_t planned_at = epoch;
+      const std::uint64_t planned_at = clock.now();
       std::vector<Plan> plans(batch.size());
       internal::parallel_for(static_cast<int>(batch.size()), std::min<int>(threads, batch.size()),
-                   [&](int i, int w) { plans[i] = plan_target(batch[i], builders[w]); });
+                             [&](int i, int w) { plans[i] = plan_target(batch[i], builders[w]); });
       for (Plan& p : plans) {
         const Index t = p.target;
         result.nodes += p.nodes;
@@ -238,24 +235,15 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
         const Tet target = mesh.tets[t];
         bool accepted = false;
         if (p.accepted) {
-          bool stale = false;
-          for (Index c : p.cavity.tets) stale = stale || replaced_at[c] > planned_at;
-          for (const internal::FaceRef& o : p.cavity.shell_outside)
-            stale = stale || (o.tet >= 0 && replaced_at[o.tet] > planned_at);
-          if (stale) {  // an earlier refill of this batch changed its tets: plan it again
+          if (clock.changed_since(p.cavity, planned_at)) {  // an earlier refill did: plan again
             rest.push_back({quality[t], t});
             continue;
           }
           std::vector<Index> ids;
           if (internal::replace_cavity(mesh, p.cavity, p.fill, mesh.labels[t], &ids)) {
+            clock.replaced(p.cavity, ids);
             if (quality.size() < mesh.tets.size()) quality.resize(mesh.tets.size());
-            if (replaced_at.size() < mesh.tets.size()) replaced_at.resize(mesh.tets.size(), 0);
-            ++epoch;
-            for (Index c : p.cavity.tets) replaced_at[c] = epoch;
-            for (Index id : ids) {
-              quality[id] = quality_of(mesh, mesh.tets[id], options.measure);
-              replaced_at[id] = epoch;
-            }
+            for (Index id : ids) quality[id] = quality_of(mesh, mesh.tets[id], options.measure);
             accepted = true;
           }
         }

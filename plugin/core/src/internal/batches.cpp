@@ -50,4 +50,22 @@ bool BatchSeparation::take(const Index* vertices, int count) {
   return true;
 }
 
+void ReplacementClock::replaced(const Cavity& cavity, const std::vector<Index>& new_tets) {
+  ++now_;
+  for (const std::vector<Index>* ids : {&cavity.tets, &new_tets})
+    for (Index t : *ids) {
+      if (static_cast<std::size_t>(t) >= at_.size()) at_.resize(static_cast<std::size_t>(t) + 1, 0);
+      at_[t] = now_;
+    }
+}
+
+bool ReplacementClock::changed_since(const Cavity& cavity, std::uint64_t t) const {
+  if (t == now_) return false;
+  for (Index tet : cavity.tets)
+    if (replaced_after(tet, t)) return true;
+  for (const FaceRef& o : cavity.shell_outside)
+    if (replaced_after(o.tet, t)) return true;
+  return false;
+}
+
 }  // namespace lastresort::internal

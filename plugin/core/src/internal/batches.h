@@ -33,4 +33,23 @@ class BatchSeparation {
   std::uint32_t stamp_ = 0;
 };
 
+// When each tet slot was last replaced, counted in insertions: work planned
+// on a cavity at time `t` is stale once any of the cavity's tets, or of the
+// tets across its shell (every tet a cavity's construction read), is replaced
+// after t.
+class ReplacementClock {
+ public:
+  std::uint64_t now() const { return now_; }
+  // One insertion: the cavity's tets gave way to the slots `new_tets`.
+  void replaced(const Cavity& cavity, const std::vector<Index>& new_tets);
+  bool changed_since(const Cavity& cavity, std::uint64_t t) const;
+
+ private:
+  bool replaced_after(Index tet, std::uint64_t t) const {
+    return tet >= 0 && static_cast<std::size_t>(tet) < at_.size() && at_[tet] > t;
+  }
+  std::uint64_t now_ = 0;
+  std::vector<std::uint64_t> at_;
+};
+
 }  // namespace lastresort::internal

@@ -119,20 +119,9 @@ double CavityGeometry::shape_quality(Index a, Index b, Index c, Index d) {
 bool CavityGeometry::empty(Index a, Index b, Index c, Index d) {
   int parity = 0;
   TetInfo* t = info(a, b, c, d, &parity);
-  if (t->empty < 0) {
-    Tet s{a, b, c, d};
-    sort_with_parity(s);
-    if (t->sorted_sign < 0) std::swap(s[0], s[1]);
-    const bool e = empty_of_other_points(s);
-    t = info(a, b, c, d, &parity);  // the table may not have moved, but look again
-    t->empty = e ? 1 : 0;
-  }
+  // The emptiness scan uses the orientation memo only: `t` stays valid.
+  if (t->empty < 0) t->empty = empty_of_other_points(canonical_order(a, b, c, d)) ? 1 : 0;
   return t->empty == 1;
-}
-
-double CavityGeometry::usable_quality(Index a, Index b, Index c, Index d) {
-  const double q = shape_quality(a, b, c, d);
-  return q != kUnusable && empty(a, b, c, d) ? q : kUnusable;
 }
 
 Tet CavityGeometry::canonical_order(Index a, Index b, Index c, Index d) const {

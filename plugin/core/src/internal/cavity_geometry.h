@@ -46,15 +46,11 @@ class CavityGeometry {
   const double* point(Index i) const { return problem_.point(i); }
   Box box_of(const Index* v, int count) const;
 
-  // Quality of the tet (a,b,c,d) when it can be an element of a fill: exactly
-  // positively oriented in this vertex order, no other cavity point in the
-  // closed tet, quality above the threshold. kUnusable otherwise. A positive
-  // tet whose computed quality rounds to 0 or below counts as the smallest
-  // positive double.
-  double usable_quality(Index a, Index b, Index c, Index d);
-  // The two halves of usable_quality, so that a caller can try a cheap
-  // rejection in between: the quality when positively oriented in this order
-  // and above the threshold (kUnusable otherwise), and whether no other cavity
+  // Whether the tet (a,b,c,d) can be an element of a fill, in two halves so that
+  // a caller can try a cheap rejection in between: its quality when exactly
+  // positively oriented in this vertex order and above the threshold
+  // (kUnusable otherwise; a positive tet whose computed quality rounds to 0 or
+  // below counts as the smallest positive double), and whether no other cavity
   // point is in the closed tet (call only when shape_quality is usable).
   double shape_quality(Index a, Index b, Index c, Index d);
   bool empty(Index a, Index b, Index c, Index d);

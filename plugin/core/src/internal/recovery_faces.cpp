@@ -70,7 +70,6 @@ FaceRecoverer::FaceRecoverer(WorkMesh& mesh, const std::vector<Tri>& surface,
       options_(options),
       budget_(budget),
       builder_(mesh),
-      scratch_(mesh),
       remember_failures_(options.time_budget_seconds <= 0) {
   vt_offsets_.assign(mesh.points.size() + 1, 0);
   for (const Tri& t : surface)
@@ -84,6 +83,23 @@ FaceRecoverer::FaceRecoverer(WorkMesh& mesh, const std::vector<Tri>& surface,
 
 bool FaceRecoverer::vertex_in(const Cavity& cavity, Index v) const {
   return std::binary_search(cavity.vertices.begin(), cavity.vertices.end(), v);
+}
+
+std::vector<Index> FaceRecoverer::missing_spanned_by(const Cavity& cavity, Index f) const {
+  std::vector<Index> out;
+  for (Index v : cavity.vertices) {
+    if (v + 1 >= static_cast<Index>(vt_offsets_.size())) continue;
+    for (Index k = vt_offsets_[v]; k < vt_offsets_[v + 1]; ++k) {
+      const Index g = vt_faces_[k];
+      const Tri& t = surface_[g];
+      if (g == f || present_[g] || excluded_[g]) continue;
+      if (std::min({t[0], t[1], t[2]}) != v) continue;  // visit each triangle once
+      if (vertex_in(cavity, t[0]) && vertex_in(cavity, t[1]) && vertex_in(cavity, t[2]))
+        out.push_back(g);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 bool FaceRecoverer::enclose(CavityBuilder& builder, const Tri& tri, Cavity& cavity) const {
@@ -122,20 +138,7 @@ std::vector<Tri> FaceRecoverer::constraints_for(const Cavity& cavity, Index f,
   }
   if (!with_extra_missing) return out;
   // Other missing Θ triangles spanned by cavity vertices and lying inside it.
-  std::vector<Index> candidates;
-  for (Index v : cavity.vertices) {
-    if (v + 1 >= static_cast<Index>(vt_offsets_.size())) continue;
-    for (Index k = vt_offsets_[v]; k < vt_offsets_[v + 1]; ++k) {
-      Index g = vt_faces_[k];
-      const Tri& t = surface_[g];
-      if (g == f || present_[g] || excluded_[g]) continue;
-      if (std::min({t[0], t[1], t[2]}) != v) continue;  // visit each triangle once
-      if (vertex_in(cavity, t[0]) && vertex_in(cavity, t[1]) && vertex_in(cavity, t[2]))
-        candidates.push_back(g);
-    }
-  }
-  std::sort(candidates.begin(), candidates.end());
-  for (Index g : candidates) {
+  for (Index g : missing_spanned_by(cavity, f)) {
     const Tri& t = surface_[g];
     const double* a = mesh_.point(t[0]);
     const double* b = mesh_.point(t[1]);
@@ -224,30 +227,12 @@ bool FaceRecoverer::commit(const Cavity& cavity, const std::vector<Tet>& fill_te
   std::vector<Index> ids;
   if (!replace_cavity(mesh_, cavity, fill_tets, -1, &ids)) return false;
   for (Index t : ids) note(mesh_.tets[t]);
-  // Plans that read these slots before now are stale.
-  ++epoch_;
-  if (replaced_at_.size() < mesh_.tets.size()) replaced_at_.resize(mesh_.tets.size(), 0);
-  for (Index t : cavity.tets) replaced_at_[t] = epoch_;
-  for (Index t : ids) replaced_at_[t] = epoch_;
+  clock_.replaced(cavity, ids);  // plans that read these slots before now are stale
   for (Index g : touched) {
     const Tri& s = surface_[g];
     present_[g] = mesh_.find_face(s[0], s[1], s[2]).tet >= 0;
   }
   return true;
-}
-
-bool FaceRecoverer::replaced_since(Index tet, std::uint64_t epoch) const {
-  return tet >= 0 && static_cast<std::size_t>(tet) < replaced_at_.size() &&
-         replaced_at_[tet] > epoch;
-}
-
-bool FaceRecoverer::stale(const FacePlan& p) const {
-  // Every tet a plan read is in its last (largest) cavity or across its shell.
-  for (Index t : p.cavity.tets)
-    if (replaced_since(t, p.epoch)) return true;
-  for (const FaceRef& o : p.cavity.shell_outside)
-    if (replaced_since(o.tet, p.epoch)) return true;
-  return false;
 }
 
 FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
@@ -258,16 +243,16 @@ FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
     const FailedPlan& old = found->second;
     if (old.plan.face == f && old.plan.have_cavity && old.node_budget == fill_options().node_budget &&
         old.growth == options_.max_growth && old.first_level == first_level_ &&
-        old.last_level == last_level_ && !stale(old.plan)) {
+        old.last_level == last_level_ && !clock_.changed_since(old.plan.cavity, old.plan.epoch)) {
       FacePlan again = old.plan;
       again.nodes = 0, again.cavities = 0, again.remembered = true;
-      again.epoch = epoch_;
+      again.epoch = clock_.now();
       return again;
     }
   }
   FacePlan p;
   p.face = f;
-  p.epoch = epoch_;
+  p.epoch = clock_.now();
   const Tri tri = surface_[f];
   CavityBuilder& builder = scratch.builder;
   builder.clear();
@@ -415,12 +400,6 @@ FaceOutcome FaceRecoverer::apply(FacePlan& p) {
   return last == CavityStatus::infeasible ? FaceOutcome::infeasible : FaceOutcome::budget;
 }
 
-FaceOutcome FaceRecoverer::recover(Index f) {
-  if (present_[f]) return FaceOutcome::recovered;
-  FacePlan p = plan(f, scratch_);
-  return apply(p);
-}
-
 std::vector<FaceOutcome> FaceRecoverer::recover_batch(const std::vector<Index>& batch,
                                                       int threads,
                                                       std::vector<Index>& conflicted) {
@@ -442,12 +421,11 @@ std::vector<FaceOutcome> FaceRecoverer::recover_batch(const std::vector<Index>& 
       continue;
     }
     if (budget_.spent()) continue;  // stopped
-    if (p.epoch < epoch_ && stale(p)) {  // an earlier insertion of this batch changed its tets
+    if (clock_.changed_since(p.cavity, p.epoch)) {  // an earlier insertion of this batch did
       conflicted.push_back(f);
       outcomes[i] = FaceOutcome::budget;
       continue;
     }
-    p.face = f;
     outcomes[i] = apply(p);
   }
   return outcomes;

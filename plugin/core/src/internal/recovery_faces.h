@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "internal/batches.h"
 #include "internal/carving.h"
 #include "internal/recovery_contacts.h"
 #include "lastresort/boundary_recovery.h"
@@ -58,11 +59,9 @@ class FaceRecoverer {
                 std::vector<char>& present, const std::vector<char>& excluded,
                 const RecoveryOptions& options, RecoveryBudget& budget);
 
-  // Tries cavities of growing size around Θ triangle f; on success the mesh has
-  // f (and possibly other Θ triangles) as faces and `present` is updated.
-  FaceOutcome recover(Index f);
-
-  // The same for `batch` (faces in queue order), planned on up to `threads`
+  // Tries cavities of growing size around each Θ triangle of `batch` (faces in
+  // queue order); on success the mesh has it (and possibly other Θ triangles)
+  // as faces and `present` is updated. Planned on up to `threads`
   // threads against the mesh as it is, then inserted one by one in order. A
   // plan whose tets (or the tets across its shell) an earlier insertion of the
   // batch replaced is not used: its face is returned in `conflicted` for a
@@ -97,6 +96,9 @@ class FaceRecoverer {
   FaceOutcome recover_open(Index f);
   std::vector<Tri> constraints_for(const Cavity& cavity, Index f, bool with_extra_missing) const;
   bool vertex_in(const Cavity& cavity, Index v) const;
+  // Missing Θ triangles other than f (and not excluded) with every vertex in the
+  // cavity, ascending.
+  std::vector<Index> missing_spanned_by(const Cavity& cavity, Index f) const;
   // The search alone, on the mesh as it is (counts nothing).
   CavityResult search(const Cavity& cavity, const std::vector<Tri>& constraints,
                       const std::vector<Index>& free_points) const;
@@ -113,14 +115,10 @@ class FaceRecoverer {
   RecoveryOptions options_;
   RecoveryBudget& budget_;
   CavityBuilder builder_;
-  PlanScratch scratch_;  // of the sequential path
   std::vector<PlanScratch> worker_scratch_;  // one per planning thread
-  // Commits so far, and per tet slot the commit that last replaced it: a plan
-  // is stale when a tet it read was replaced after it was made.
-  std::uint64_t epoch_ = 0;
-  std::vector<std::uint64_t> replaced_at_;
-  bool replaced_since(Index tet, std::uint64_t epoch) const;
-  bool stale(const FacePlan& plan) const;
+  // A plan is stale when a tet it read was replaced after it was made (every
+  // tet a plan read is in its last, largest, cavity or across its shell).
+  ReplacementClock clock_;
   // The last failed plan of each face with the limits it ran under: planning
   // again on the same tets with the same limits gives the same failure, and
   // faces waiting for a hard neighbour are retried every pass.

@@ -73,18 +73,7 @@ FaceOutcome FaceRecoverer::recover_open(Index f) {
     for (std::size_t i = 0; i < cavity.shell.size(); ++i)
       if (cavity.shell_outside[i].tet < 0) open_faces.push_back(cavity.shell[i]);
     if (open_faces.empty()) continue;  // closed: the closed path's business
-    std::vector<Index> extra;
-    for (Index v : cavity.vertices) {
-      if (v + 1 >= static_cast<Index>(vt_offsets_.size())) continue;
-      for (Index k = vt_offsets_[v]; k < vt_offsets_[v + 1]; ++k) {
-        Index g = vt_faces_[k];
-        const Tri& t = surface_[g];
-        if (g == f || present_[g] || excluded_[g] || std::min({t[0], t[1], t[2]}) != v) continue;
-        if (vertex_in(cavity, t[0]) && vertex_in(cavity, t[1]) && vertex_in(cavity, t[2]))
-          extra.push_back(g);
-      }
-    }
-    std::sort(extra.begin(), extra.end());
+    const std::vector<Index> extra = missing_spanned_by(cavity, f);
     auto build_shell = [&](bool with_extra, bool with_old, ShellBuilder& shell) {
       for (std::size_t i = 0; i < cavity.shell.size(); ++i)
         if (cavity.shell_outside[i].tet >= 0 &&

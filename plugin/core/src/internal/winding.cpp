@@ -16,13 +16,20 @@ std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
     std::fill(winding.begin(), winding.end(), 0);
     return winding;
   }
+  // The box of the triangles and the tets only: callers pass a few tets and one
+  // shell of a large mesh, and a scan of every point per call added up.
   double lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = points[0][a];
-  for (Index i = 0; i < points.count; ++i)
+  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = points[surface[0][0]][a];
+  auto grow = [&](Index v) {
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], points[i][a]);
-      hi[a] = std::max(hi[a], points[i][a]);
+      lo[a] = std::min(lo[a], points[v][a]);
+      hi[a] = std::max(hi[a], points[v][a]);
     }
+  };
+  for (const Tri& t : surface)
+    for (Index v : t) grow(v);
+  for (const Tet& t : tets)
+    for (Index v : t) grow(v);
   const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1.0});
   const double far_x = hi[0] + extent;
 
