@@ -169,8 +169,9 @@ def test_paper_cavity_threshold_decides_which_elements_get_the_vertex_stars(samp
         result = lastresort.improve_quality(points, tets, surface, materials, threshold=0.3,
                                             star_threshold=star)
         assert result.report["valid"]
-        check_recovered(points, surface, result.tets, {**result.report, "missing_faces_after": 0,
-                                                      "unrecovered": [], "steiner_points": 0})
+        validation = lastresort.validate(points, result.tets, surface, result.materials)
+        assert validation.valid, validation.summary
+        assert len(lastresort.missing_faces(result.tets, surface)) == 0
         after[star] = result.report["quality_after"]
     assert after[-1.0]["slivers"] > 0 and after[0.05]["slivers"] == 0
     assert after[-1.0]["min"] < after[0.05]["min"] <= after[0.3]["min"]
