@@ -329,7 +329,11 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
     // so batches of them keep the threads evenly busy.
     recoverer.set_levels(0, Recoverer::kStarLevel - 1);
     const std::vector<Index> hard = run_phase(queue);
-    recoverer.set_levels(Recoverer::kStarLevel, 1 << 20);
+    // With growth allowed, only the largest cavity: the smaller ones failed in
+    // earlier passes (at this budget or a smaller one), and a larger budget
+    // helps most where there is the most freedom. (On a 320k-triangle surface, two faces' smaller cavities were
+    // searched pass after pass, half of their 14 s, and never filled.)
+    recoverer.set_levels(Recoverer::kStarLevel + pass_growth, 1 << 20);
     run_phase(hard);
     if (!progress && !raise_budget()) break;
     // The next pass takes every face still missing (in index order), including

@@ -306,6 +306,14 @@ FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
       continue;
     }
     if (level < first_level_) continue;  // searched in an earlier phase
+    // A fill takes about as many placements as its cavity has tets (the first
+    // fill is found with little backtracking): a smaller budget is wasted on
+    // it, and the face waits for a pass with a larger one.
+    const std::int64_t node_budget = fill_options().node_budget;
+    if (node_budget > 0 && static_cast<std::int64_t>(cavity.tets.size()) > node_budget) {
+      p.final = false;
+      break;
+    }
     if (over_budget()) {
       p.stopped = true;
       return p;
@@ -318,8 +326,10 @@ FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
                                                        return faces_.count(sorted_face(t)) > 0;
                                                      }));
     CavityResult r = search_counted(cavity, constraints);
-    if ((r.status != CavityStatus::optimal && r.status != CavityStatus::feasible) && extras &&
-        !over_budget())
+    // Without the extra missing triangles only after a proof that they make
+    // the cavity unfillable: when the budget ran out instead, the search
+    // without them ran out too in nearly every case seen, at the same cost.
+    if (r.status == CavityStatus::infeasible && extras && !over_budget())
       r = search_counted(cavity, constraints_for(cavity, f, false));
     p.last = r.status;
     if (r.status == CavityStatus::optimal || r.status == CavityStatus::feasible) {
