@@ -8,6 +8,7 @@
 
 #include "lastresort/errors.h"
 #include "lastresort/predicates.h"
+#include "internal/batches.h"
 #include "internal/exact_range.h"
 #include "internal/vec3.h"
 
@@ -235,27 +236,57 @@ QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
 
   constexpr double kSliverVolumeRatio = 0.05;
   const double kSliverDihedral = 5.0 * kPi / 180.0;
+  // Fixed chunks summed in chunk order: the same figures on any number of
+  // threads (the chunking, not the thread count, decides the rounding).
+  struct Partial {
+    double min = std::numeric_limits<double>::infinity();
+    double max = -std::numeric_limits<double>::infinity();
+    double min_angle = std::numeric_limits<double>::infinity();
+    double max_angle = -std::numeric_limits<double>::infinity();
+    double sum = 0;
+    Index below = 0, slivers = 0;
+    std::vector<Index> histogram;
+  };
+  constexpr std::size_t kChunk = std::size_t{1} << 16;
+  const int chunks = static_cast<int>((tets.size() + kChunk - 1) / kChunk);
+  std::vector<Partial> partials(static_cast<std::size_t>(chunks));
+  internal::parallel_for(chunks, internal::worker_count(chunks, 0), [&](int c, int) {
+    Partial& part = partials[static_cast<std::size_t>(c)];
+    part.histogram.assign(static_cast<std::size_t>(bins), 0);
+    const std::size_t end = std::min(tets.size(), (static_cast<std::size_t>(c) + 1) * kChunk);
+    for (std::size_t k = static_cast<std::size_t>(c) * kChunk; k < end; ++k) {
+      const TetGeometry g = load(points, tets[k]);
+      const double q = quality_of(g, measure);
+      part.min = std::min(part.min, q);
+      part.max = std::max(part.max, q);
+      part.sum += q;
+      if (q <= threshold) ++part.below;
+      const auto [lo, hi] = dihedral_extremes(g);
+      part.min_angle = std::min(part.min_angle, lo);
+      part.max_angle = std::max(part.max_angle, hi);
+      const double vr =
+          measure == QualityMeasure::volume_ratio ? q : quality_of(g, QualityMeasure::volume_ratio);
+      if (vr < kSliverVolumeRatio || lo < kSliverDihedral) ++part.slivers;
+      // NaN (non-finite input) lands in the first bin rather than indexing out of range.
+      const double scaled = std::floor(q * bins);
+      const int bin = scaled >= bins ? bins - 1 : (scaled >= 0 ? static_cast<int>(scaled) : 0);
+      ++part.histogram[static_cast<std::size_t>(bin)];
+    }
+  });
   s.min = std::numeric_limits<double>::infinity();
   s.max = -std::numeric_limits<double>::infinity();
   double min_angle = std::numeric_limits<double>::infinity();
   double max_angle = -std::numeric_limits<double>::infinity();
   double sum = 0;
-  for (const Tet& t : tets) {
-    const TetGeometry g = load(points, t);
-    const double q = quality_of(g, measure);
-    s.min = std::min(s.min, q);
-    s.max = std::max(s.max, q);
-    sum += q;
-    if (q <= threshold) ++s.below_threshold;
-    const auto [lo, hi] = dihedral_extremes(g);
-    min_angle = std::min(min_angle, lo);
-    max_angle = std::max(max_angle, hi);
-    const double vr = measure == QualityMeasure::volume_ratio ? q : quality_of(g, QualityMeasure::volume_ratio);
-    if (vr < kSliverVolumeRatio || lo < kSliverDihedral) ++s.slivers;
-    // NaN (non-finite input) lands in the first bin rather than indexing out of range.
-    const double scaled = std::floor(q * bins);
-    const int bin = scaled >= bins ? bins - 1 : (scaled >= 0 ? static_cast<int>(scaled) : 0);
-    ++s.histogram[static_cast<std::size_t>(bin)];
+  for (const Partial& part : partials) {
+    s.min = std::min(s.min, part.min);
+    s.max = std::max(s.max, part.max);
+    min_angle = std::min(min_angle, part.min_angle);
+    max_angle = std::max(max_angle, part.max_angle);
+    sum += part.sum;
+    s.below_threshold += part.below;
+    s.slivers += part.slivers;
+    for (std::size_t b = 0; b < s.histogram.size(); ++b) s.histogram[b] += part.histogram[b];
   }
   s.mean = sum / static_cast<double>(tets.size());
   s.min_dihedral_deg = min_angle * 180.0 / kPi;
