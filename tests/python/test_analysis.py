@@ -46,3 +46,26 @@ def test_validator_accepts_cube_and_rejects_each_break(cube):
     assert len(report.missing_surface_faces) == 2
     report = lastresort.validate(points, tets, surface[:, ::-1])
     assert not report.valid and len(report.flipped_boundary_faces) == 12
+
+
+def test_quality_stats_of_a_mesh_of_many_chunks_agree_with_the_per_tet_qualities():
+    # Over 65536 tets the statistics are reduced chunk by chunk on several
+    # threads: every figure must still be the one of the whole array.
+    points = np.random.default_rng(3).uniform(0.0, 1.0, (30_000, 3))
+    tets = lastresort.delaunay(points)
+    assert len(tets) > 3 * 65536
+    q = lastresort.tet_quality(points, tets)
+    min_dihedral = lastresort.tet_quality(points, tets, "min_dihedral") * np.degrees(np.arccos(1 / 3))
+    s = lastresort.quality_stats(points, tets, threshold=0.3, bins=7)
+    assert s["count"] == len(tets)
+    assert s["min"] == q.min() and s["max"] == q.max()
+    assert s["mean"] == pytest.approx(q.mean(), rel=1e-12)
+    assert s["below_threshold"] == int(np.count_nonzero(q <= 0.3))
+    assert s["min_dihedral_deg"] == pytest.approx(min_dihedral.min(), rel=1e-9)
+    assert s["slivers"] == int(np.count_nonzero((q < 0.05) | (min_dihedral < 5.0)))
+    expected = np.bincount(np.minimum(np.floor(q * 7), 6).astype(int), minlength=7)
+    assert list(s["histogram"]) == list(expected)
+    again = lastresort.quality_stats(points, tets, threshold=0.3, bins=7)  # deterministic
+    assert {k: v for k, v in again.items() if k != "histogram"} == \
+        {k: v for k, v in s.items() if k != "histogram"}
+    assert list(again["histogram"]) == list(s["histogram"])
