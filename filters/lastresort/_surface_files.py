@@ -187,6 +187,15 @@ def _first_corners(counts, skip: int):
     return starts[:, None] + skip + np.arange(3)
 
 
+def _scannable_bytes(path: Path) -> bytes:
+    """The file's bytes for a vectorized scan; files with NULs go to the slow check
+    (numpy would read "1.5\\0" as 1.5)."""
+    data = path.read_bytes()
+    if b"\0" in data:
+        raise _Irregular()
+    return data
+
+
 def _scan_or_check_slowly(scan, check_slowly, path: Path):
     """The vectorized scan for regular files (returns the file's points and face corners);
     the line-by-line check, which names the problem, for the rest."""
@@ -205,9 +214,7 @@ def _check_off(path: Path):
 
 
 def _scan_off(path: Path):
-    data = path.read_bytes()
-    if b"\0" in data:
-        raise _Irregular()  # numpy would read "1.5\0" as 1.5: leave NULs to the slow check
+    data = _scannable_bytes(path)
     rows = [line for line in data.splitlines() if line.strip() and not line.startswith(b"#")]
     head = rows[0].split()
     keyword, counts = head[0], head[1:]
@@ -252,9 +259,7 @@ def _check_obj(path: Path):
 
 
 def _scan_obj(path: Path):
-    data = path.read_bytes()
-    if b"\0" in data:
-        raise _Irregular()  # numpy would read "1.5\0" as 1.5: leave NULs to the slow check
+    data = _scannable_bytes(path)
     lines = data.splitlines()
     if any(line[:1] in (b" ", b"\t") and line.strip() for line in lines):
         raise _Irregular()  # indented statements: leave them to the line-by-line check
