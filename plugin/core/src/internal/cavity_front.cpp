@@ -223,13 +223,49 @@ bool Front::refresh(double bound, int* failed) {
   const Level& level = levels_.back();
   const int placement = static_cast<int>(placed_.size());
   const Box placed_box = geometry_.box_of(placed_.back().tet.data(), 4);
+  // The planes of the new tet's faces, as signs with the tet on the negative
+  // side: the new faces' own, and the reverse of each face it retired.
+  struct SignedRow {
+    const std::int8_t* row;
+    int sign;
+  };
+  SignedRow tet_planes[4];
+  int plane_count = 0;
+  for (int s = level.first_new_face; s < face_count_; ++s) tet_planes[plane_count++] = {faces_[s].side, 1};
+  for (int r = 0; r < level.retired_count; ++r)
+    tet_planes[plane_count++] = {faces_[level.retired[r]].side, -1};
   for (int s = 0; s < level.first_new_face; ++s) {
     FrontFace& f = faces_[s];
     if (!f.active || f.reach.disjoint(placed_box)) continue;
+    // A plane of the new tet with f's vertices on its closed outer side
+    // separates each candidate whose apex is there too: the candidate's open
+    // interior and its faces through the apex lie strictly beyond the plane,
+    // so no new face meets it or overlaps one of its faces — unless one of
+    // those faces lies in the plane (the apex and two of f's vertices on it).
+    SignedRow separating[4];
+    int zeros[4];
+    int separating_count = 0;
+    for (int k = 0; k < plane_count; ++k) {
+      const SignedRow& pl = tet_planes[k];
+      int z = 0;
+      bool outer = true;
+      for (Index v : f.v) {
+        const int o = pl.sign * pl.row[v];
+        outer = outer && o >= 0;
+        z += o == 0;
+      }
+      if (outer) zeros[separating_count] = z, separating[separating_count++] = pl;
+    }
     bool killed = false;
     for (std::size_t i = 0; i < f.candidates.size(); ++i) {
       Candidate& c = f.candidates[i];
       if (!c.alive) continue;
+      bool separated = false;
+      for (int k = 0; k < separating_count && !separated; ++k) {
+        const int o = separating[k].sign * separating[k].row[c.apex];
+        separated = o > 0 || (o == 0 && zeros[k] < 2);
+      }
+      if (separated) continue;
       TetProbe probe{Tet{f.v[0], f.v[1], f.v[2], c.apex},
                      with_point(f.box, geometry_.point(c.apex)), f.side};
       if (probe.box.disjoint(placed_box)) continue;
