@@ -178,6 +178,10 @@ void Front::build_candidates(int slot, double bound) {
       f.blocked_by_all = true;
     } else if (blocker > 0) {
       f.blockers.push_back(blocker);
+    } else {
+      // Blocked by a face of the initial front, which only the tets of a fill
+      // close: no fill has this tet.
+      geometry_.mark_unfillable(a, b, c, apex);
     }
   }
   std::sort(f.blockers.begin(), f.blockers.end());

@@ -87,7 +87,7 @@ bool CavityGeometry::empty_of_other_points(const Tet& t) {
 }
 
 CavityGeometry::TetInfo CavityGeometry::compute(const Tet& s) {
-  TetInfo info{0, -1, kUnusable};
+  TetInfo info{0, -1, false, kUnusable};
   info.sorted_sign = static_cast<std::int8_t>(orient_(s[0], s[1], s[2], s[3]));
   if (info.sorted_sign == 0) return info;
   const Tet c = info.sorted_sign > 0 ? s : Tet{s[1], s[0], s[2], s[3]};
@@ -113,7 +113,12 @@ CavityGeometry::TetInfo* CavityGeometry::info(Index a, Index b, Index c, Index d
 double CavityGeometry::shape_quality(Index a, Index b, Index c, Index d) {
   int parity = 0;
   const TetInfo* t = info(a, b, c, d, &parity);
-  return t->sorted_sign * parity > 0 ? t->quality : kUnusable;
+  return t->sorted_sign * parity > 0 && !t->unfillable ? t->quality : kUnusable;
+}
+
+void CavityGeometry::mark_unfillable(Index a, Index b, Index c, Index d) {
+  int parity = 0;
+  info(a, b, c, d, &parity)->unfillable = true;
 }
 
 bool CavityGeometry::empty(Index a, Index b, Index c, Index d) {

@@ -54,6 +54,10 @@ class CavityGeometry {
   // point is in the closed tet (call only when shape_quality is usable).
   double shape_quality(Index a, Index b, Index c, Index d);
   bool empty(Index a, Index b, Index c, Index d);
+  // Records that the tet can be in no fill whatever the front (it meets a
+  // shell or constraint triangle the wrong way): shape_quality is kUnusable
+  // from now on, so the search never tests it again.
+  void mark_unfillable(Index a, Index b, Index c, Index d);
 
   // The positively oriented vertex order the quality was computed in (sorted
   // ids, first two swapped when needed), so tet_quality of the output tet
@@ -99,6 +103,7 @@ class CavityGeometry {
   struct TetInfo {
     std::int8_t sorted_sign;  // orient3d of the sorted vertex order
     std::int8_t empty;        // no other cavity point in the closed tet: 1, 0, or -1 unknown
+    bool unfillable;          // see mark_unfillable
     double quality;           // kUnusable when flat or too poor
   };
   TetInfo compute(const Tet& sorted_ids);
