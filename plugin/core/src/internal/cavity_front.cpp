@@ -89,14 +89,26 @@ bool Front::start(double bound) {
     const auto& v = faces_[s].v;
     faces_[s].two_sided = active_.count(oriented_key(v[0], v[2], v[1])) > 0;
   }
-  // Constraint sides first: they are the faces most often left without a
-  // candidate, and one such face proves the cavity unfillable without the rest.
-  for (int pass = 0; pass < 2; ++pass)
-    for (int s = 0; s < face_count_; ++s) {
-      if (faces_[s].two_sided != (pass == 0)) continue;
-      build_candidates(s, bound);
-      if (!has_candidate_above(faces_[s], bound)) return false;
-    }
+  // One face without a candidate proves the cavity unfillable, so the faces
+  // likeliest to have none are built first: constraint sides, then the faces
+  // with the fewest apexes of quality above the bound (counted without the
+  // conflict tests, which cost most; the qualities are memoized for the build).
+  // Most searches that improve quality end here, at a face with none at all.
+  std::vector<std::pair<int, int>> order;  // (sort key, slot)
+  order.reserve(face_count_);
+  for (int s = 0; s < face_count_; ++s) {
+    const FrontFace& f = faces_[s];
+    int usable = 0;
+    for (Index apex = 0; apex < problem_.size(); ++apex)
+      usable += f.side[apex] > 0 && geometry_.shape_quality(f.v[0], f.v[1], f.v[2], apex) > bound;
+    if (usable == 0) return false;
+    order.push_back({f.two_sided ? 0 : usable, s});
+  }
+  std::sort(order.begin(), order.end());
+  for (const auto& [key, s] : order) {
+    build_candidates(s, bound);
+    if (!has_candidate_above(faces_[s], bound)) return false;
+  }
   return true;
 }
 
@@ -140,7 +152,7 @@ void Front::build_candidates(int slot, double bound) {
   std::vector<ActiveFace>& ahead = ahead_scratch_;
   ahead.clear();
   for (const ActiveFace& h : active_list_) {
-    if (h.slot == slot) continue;
+    if (h.slot == slot || geometry_.inert(faces_[h.slot].side)) continue;
     const auto& hv = faces_[h.slot].v;
     if (f.side[hv[0]] > 0 || f.side[hv[1]] > 0 || f.side[hv[2]] > 0) ahead.push_back(h);
   }

@@ -40,7 +40,7 @@ CavityGeometry::CavityGeometry(const CavityProblem& problem, QualityMeasure meas
       measure_(measure),
       threshold_(threshold),
       orient_(problem.xyz.data(), problem.size()),
-      side_rows_(problem.size()) {
+      side_rows_(problem.size() + 1) {  // the signs, then the inert flag
   for (Index i = 0; i < problem.size(); ++i) by_x_.push_back({point(i)[0], i});
   std::sort(by_x_.begin(), by_x_.end());
 }
@@ -219,8 +219,13 @@ const std::int8_t* CavityGeometry::sides(Index a, Index b, Index c) {
   // the triangle's own vertices are 0 without arithmetic.
   std::int8_t* row = side_rows_.allocate();
   const OrientCache::Plane plane = orient_.plane(a, b, c);
-  for (Index p = 0; p < problem_.size(); ++p)
-    row[p] = static_cast<std::int8_t>(orient_.side(plane, p));
+  int below = 0, in_plane = 0;
+  for (Index p = 0; p < problem_.size(); ++p) {
+    const int s = orient_.side(plane, p);
+    row[p] = static_cast<std::int8_t>(s);
+    below += s < 0, in_plane += s == 0;
+  }
+  row[problem_.size()] = below == 0 && in_plane == 3;
   sides_.insert(key, row);
   return row;
 }

@@ -95,6 +95,11 @@ class CavityGeometry {
   // orient3d(a, b, c, p) for every cavity point p, computed once per oriented
   // triangle; the pointer stays valid for the lifetime of this object.
   const std::int8_t* sides(Index a, Index b, Index c);
+  // Whether the triangle of a sides() row has no cavity point strictly on its
+  // negative side and none but its own vertices in its plane: then it can
+  // block no tet on cavity points (a blocked tet has a vertex strictly below
+  // the triangle's plane, or a face in that plane other than the triangle).
+  bool inert(const std::int8_t* sides_row) const { return sides_row[problem_.size()] != 0; }
   int orient(Index a, Index b, Index c, Index d) { return orient_(a, b, c, d); }
 
   std::int64_t cached_tets() const { return static_cast<std::int64_t>(tets_.size()); }
