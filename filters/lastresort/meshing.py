@@ -46,6 +46,10 @@ class CavityFill:
     status : "optimal" (worst then mean quality proven best), "feasible" (a fill,
         budget ended before optimality was proven), "infeasible" (proven: no fill
         above the threshold with these vertices), "budget" (no fill found in budget).
+    dead_faces : (k, 3) int array, k <= 1. When "infeasible" was proven before any
+        tet was placed: a cavity face that no valid tet can take, oriented outward
+        from the side that cannot be filled (a shell triangle as given). Growing
+        the cavity across it is the cheapest next try.
     """
 
     status: str
@@ -53,6 +57,7 @@ class CavityFill:
     min_quality: float
     mean_quality: float
     nodes: int
+    dead_faces: np.ndarray
 
     @property
     def filled(self) -> bool:

@@ -32,6 +32,7 @@ void bind_cavity(nb::module_& m) {
     d["min_quality"] = result.min_quality;
     d["mean_quality"] = result.mean_quality;
     d["nodes"] = result.nodes;
+    d["dead_faces"] = to_numpy(std::move(result.dead_faces));
     return d;
   });
 }

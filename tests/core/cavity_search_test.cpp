@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "cavity_test_check.h"
 #include "cavity_test_shapes.h"
 #include "lastresort/cavity_search.h"
 #include "lastresort/errors.h"
+#include "lastresort/intersections.h"
 #include "lastresort/predicates.h"
 #include "lastresort/quality.h"
 
@@ -139,6 +141,39 @@ TEST(CavitySearch, SchonhardtPrismIsProvenInfeasibleQuickly) {
   o.fail_first = false;
   o.transposition_table = false;
   EXPECT_EQ(fill(c, o).status, CavityStatus::infeasible);
+}
+
+// The proof at the root names a shell face that no tet can take; checked here
+// by brute force: every other vertex, as the apex on the face's inner side,
+// gives a flat or inverted tet or one that a shell triangle passes into.
+TEST(CavitySearch, SchonhardtPrismNamesAShellFaceNoTetCanTake) {
+  const Cavity c = cavity_test::twisted_prism(M_PI / 6);
+  const CavityResult r = fill(c);
+  ASSERT_EQ(r.status, CavityStatus::infeasible);
+  ASSERT_EQ(r.dead_faces.size(), 1u);
+  const Tri d = r.dead_faces[0];
+  auto same_rotation = [&](const Tri& s) {
+    for (int k = 0; k < 3; ++k)
+      if (s[k] == d[0] && s[(k + 1) % 3] == d[1] && s[(k + 2) % 3] == d[2]) return true;
+    return false;
+  };
+  ASSERT_TRUE(std::any_of(c.shell.begin(), c.shell.end(), same_rotation));
+  auto p = [&](Index i) { return c.points[i].data(); };
+  for (Index apex = 0; apex < static_cast<Index>(c.points.size()); ++apex) {
+    if (apex == d[0] || apex == d[1] || apex == d[2]) continue;
+    // Inward: the shell face reversed, then the apex.
+    if (orient3d(p(d[0]), p(d[2]), p(d[1]), p(apex)) <= 0) continue;
+    bool crossed = false;
+    for (const Tri& s : c.shell)
+      crossed = crossed || triangle_meets_open_tet(p(s[0]), p(s[1]), p(s[2]), p(d[0]), p(d[2]),
+                                                   p(d[1]), p(apex));
+    EXPECT_TRUE(crossed) << "apex " << apex << " makes a valid tet on the dead face";
+  }
+  // A fillable cavity names none.
+  Cavity centred = c;
+  centred.free_points = {6};
+  centred.points.push_back({0, 0, 0.5});
+  EXPECT_TRUE(fill(centred).dead_faces.empty());
 }
 
 TEST(CavitySearch, SchonhardtPrismWithCentreIsFillable) {

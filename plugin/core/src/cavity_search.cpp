@@ -81,7 +81,8 @@ class Search {
 
   CavityResult run() {
     CavityResult result;
-    if (front_.start(bound_)) {
+    int dead = -1;
+    if (front_.start(bound_, &dead)) {
       // No fill beats the worst face's best tet: reaching it proves optimality.
       for (int s = 0; s < front_.face_slots(); ++s)
         root_upper_bound_ = std::min(root_upper_bound_, front_.face(s).candidates.front().quality);
@@ -96,6 +97,12 @@ class Search {
       result.mean_quality = best_mean_;
     } else {
       result.status = budget_hit_ ? CavityStatus::budget : CavityStatus::infeasible;
+      if (dead >= 0) {
+        // Front faces face the unfilled side: a shell triangle is its reverse.
+        const auto& v = front_.face(dead).v;
+        result.dead_faces.push_back(
+            {problem_.global[v[0]], problem_.global[v[2]], problem_.global[v[1]]});
+      }
     }
     return result;
   }

@@ -54,6 +54,12 @@ struct CavityResult {
   double min_quality = 0;
   double mean_quality = 0;
   std::int64_t nodes = 0;  // tets placed during the search
+  // When `infeasible` was proven before any tet was placed: a face of the
+  // cavity that no valid tet can take, oriented outward from the side that
+  // cannot be filled (a shell triangle as given; a constraint triangle with
+  // the failed side behind it). Growing the cavity across it is the cheapest
+  // next try. Empty otherwise.
+  std::vector<Tri> dead_faces;
 };
 
 // Fills the cavity bounded by `shell` (closed, triangles oriented outward, over

@@ -83,7 +83,7 @@ void Front::reactivate(int slot) {
   active_list_.insert(it, {faces_[slot].box, slot});
 }
 
-bool Front::start(double bound) {
+bool Front::start(double bound, int* failed) {
   for (const auto& v : problem_.faces) add_face(v, 0);
   for (int s = 0; s < face_count_; ++s) {
     const auto& v = faces_[s].v;
@@ -101,13 +101,19 @@ bool Front::start(double bound) {
     int usable = 0;
     for (Index apex = 0; apex < problem_.size(); ++apex)
       usable += f.side[apex] > 0 && geometry_.shape_quality(f.v[0], f.v[1], f.v[2], apex) > bound;
-    if (usable == 0) return false;
+    if (usable == 0) {
+      *failed = s;
+      return false;
+    }
     order.push_back({f.two_sided ? 0 : usable, s});
   }
   std::sort(order.begin(), order.end());
   for (const auto& [key, s] : order) {
     build_candidates(s, bound);
-    if (!has_candidate_above(faces_[s], bound)) return false;
+    if (!has_candidate_above(faces_[s], bound)) {
+      *failed = s;
+      return false;
+    }
   }
   return true;
 }

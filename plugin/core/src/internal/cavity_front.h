@@ -49,8 +49,8 @@ class Front {
   Front(const CavityProblem& problem, CavityGeometry& geometry);
 
   // Builds the initial front with candidates of quality above `bound`; false
-  // when some face has none (then no fill exists).
-  bool start(double bound);
+  // when some face has none (then no fill exists), its slot in `failed`.
+  bool start(double bound, int* failed);
 
   // Places the tet (face, apex): retires each of its faces whose reverse is
   // active and activates the others. Only the face set and hash change here;

@@ -235,6 +235,33 @@ bool FaceRecoverer::commit(const Cavity& cavity, const std::vector<Tet>& fill_te
   return true;
 }
 
+bool FaceRecoverer::grow_across(CavityBuilder& builder, const Cavity& cavity,
+                                const std::vector<Tri>& dead_faces) const {
+  bool added = false;
+  for (const Tri& d : dead_faces) {
+    bool on_shell = false;
+    for (std::size_t i = 0; i < cavity.shell.size() && !on_shell; ++i)
+      if (sorted_face(cavity.shell[i]) == sorted_face(d)) {
+        on_shell = true;
+        const Index across = cavity.shell_outside[i].tet;
+        if (across >= 0 && !builder.contains(across)) builder.add(across), added = true;
+      }
+    if (on_shell) continue;
+    // A constraint side that no tet can take: grow on that side only (behind
+    // d), across every shell face with a vertex strictly there.
+    const double *a = mesh_.point(d[0]), *b = mesh_.point(d[1]), *c = mesh_.point(d[2]);
+    for (std::size_t i = 0; i < cavity.shell.size(); ++i) {
+      const Index across = cavity.shell_outside[i].tet;
+      if (across < 0 || builder.contains(across)) continue;
+      const Tri& s = cavity.shell[i];
+      if (orient3d(a, b, c, mesh_.point(s[0])) < 0 || orient3d(a, b, c, mesh_.point(s[1])) < 0 ||
+          orient3d(a, b, c, mesh_.point(s[2])) < 0)
+        builder.add(across), added = true;
+    }
+  }
+  return added;
+}
+
 FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
   const auto found = remember_failures_
                          ? failed_.find(2 * static_cast<std::size_t>(f) + (first_level_ > 0))
@@ -319,24 +346,33 @@ FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
       return p;
     }
     p.have_cavity = true;
-    std::vector<Tri> constraints = constraints_for(cavity, f, true);
-    const bool extras = constraints.size() > 1 + static_cast<std::size_t>(std::count_if(
-                                                     cavity.interior_faces.begin(),
-                                                     cavity.interior_faces.end(), [&](const Tri& t) {
-                                                       return faces_.count(sorted_face(t)) > 0;
-                                                     }));
-    CavityResult r = search_counted(cavity, constraints);
-    // Without the extra missing triangles only after a proof that they make
-    // the cavity unfillable: when the budget ran out instead, the search
-    // without them ran out too in nearly every case seen, at the same cost.
-    if (r.status == CavityStatus::infeasible && extras && !over_budget())
-      r = search_counted(cavity, constraints_for(cavity, f, false));
-    p.last = r.status;
-    if (r.status == CavityStatus::optimal || r.status == CavityStatus::feasible) {
-      p.found = true;
-      p.fill = std::move(r.tets);
-      p.cavity = std::move(cavity);
-      return p;
+    // A proof found before any placement names a face no tet can take: the
+    // cavity then grows by the tet across it alone, a few times, before the
+    // next level adds a whole layer (whose searches cost far more).
+    bool grown = true;
+    for (int step = 0; grown; ++step) {
+      std::vector<Tri> constraints = constraints_for(cavity, f, true);
+      const bool extras = constraints.size() > 1 + static_cast<std::size_t>(std::count_if(
+                                                       cavity.interior_faces.begin(),
+                                                       cavity.interior_faces.end(), [&](const Tri& t) {
+                                                         return faces_.count(sorted_face(t)) > 0;
+                                                       }));
+      CavityResult r = search_counted(cavity, constraints);
+      // Without the extra missing triangles only after a proof that they make
+      // the cavity unfillable: when the budget ran out instead, the search
+      // without them ran out too in nearly every case seen, at the same cost.
+      if (r.status == CavityStatus::infeasible && extras && !over_budget())
+        r = search_counted(cavity, constraints_for(cavity, f, false));
+      p.last = r.status;
+      if (r.status == CavityStatus::optimal || r.status == CavityStatus::feasible) {
+        p.found = true;
+        p.fill = std::move(r.tets);
+        p.cavity = std::move(cavity);
+        return p;
+      }
+      grown = step < kTargetedSteps && r.status == CavityStatus::infeasible && !over_budget() &&
+              grow_across(builder, cavity, r.dead_faces) && enclose(builder, tri, cavity) &&
+              (node_budget <= 0 || static_cast<std::int64_t>(cavity.tets.size()) <= node_budget);
     }
     // Carved path: a triangle against the mesh boundary needs an open cavity;
     // growing the closed one cannot help.

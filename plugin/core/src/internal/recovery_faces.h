@@ -82,11 +82,17 @@ class FaceRecoverer {
   // to `last` fail comes back `deferred`, without fallbacks.
   void set_levels(int first, int last) { first_level_ = first, last_level_ = last; }
   static constexpr int kStarLevel = 3;
+  // Growth by the tet across a face proven dead, per level, before the next.
+  static constexpr int kTargetedSteps = 4;
 
  private:
   // Adds the tets across shell faces that the triangle crosses until it lies in
   // the closed cavity; returns false when it would have to leave the mesh.
   bool enclose(CavityBuilder& builder, const Tri& tri, Cavity& cavity) const;
+  // Adds to the builder the tets across those of the cavity's shell faces that
+  // are in `dead_faces`; false when there is none to add.
+  bool grow_across(CavityBuilder& builder, const Cavity& cavity,
+                   const std::vector<Tri>& dead_faces) const;
   // Like enclose, but crossing the mesh boundary is allowed (the open cavity case).
   void enclose_open(CavityBuilder& builder, const Tri& tri, Cavity& cavity);
   FacePlan plan(Index f, PlanScratch& scratch) const;
