@@ -78,6 +78,14 @@ def run(capsys, *args):
     return status, out.out, out.err
 
 
+def check_lists_and_recover_refuses(capsys, folder, surface, tetmesh, listed, *needles):
+    """``check`` exits 1 with ``listed`` in its report; ``recover`` refuses the same input
+    naming ``needles`` (see ``refused``)."""
+    status, stdout, _ = run(capsys, "check", surface, tetmesh)
+    assert status == 1 and listed in stdout, stdout
+    refused(capsys, folder, ["recover", surface, tetmesh, "-o", folder / "o.mesh"], *needles)
+
+
 def command_args(command, surface, tetmesh, out):
     if command == "check":
         return ["check", surface, tetmesh]
@@ -271,10 +279,9 @@ def test_zero_area_triangle_is_named(tmp_path, capsys):
     surface_path = write_surface_file(tmp_path / "needle.obj", points, surface)
     raw = tmp_path / "raw.mesh"
     assert run(capsys, "tetrahedralize", surface_path, "-o", raw)[0] == 0  # only points are used
-    status, stdout, _ = run(capsys, "check", surface_path, raw)
-    assert status == 1 and f"1 degenerate triangles: {last}" in stdout
-    refused(capsys, tmp_path, ["recover", surface_path, raw, "-o", tmp_path / "o.mesh"],
-            "degenerate triangles", f"offending faces: [{last}]")
+    check_lists_and_recover_refuses(
+        capsys, tmp_path, surface_path, raw, f"1 degenerate triangles: {last}",
+        "degenerate triangles", f"offending faces: [{last}]")
 
 
 @pytest.mark.parametrize("suffix", (".ply", ".obj", ".off"))
@@ -294,10 +301,9 @@ def test_duplicate_triangle_is_named(tmp_path, capsys):
     points, tets, surface = cube_mesh()
     surface = np.concatenate([surface, surface[3:4, [1, 2, 0]]])
     surface_path, mesh_path = cube_files(tmp_path, ".off", ".mesh", surface=surface)
-    status, stdout, _ = run(capsys, "check", surface_path, mesh_path)
-    assert status == 1 and "1 duplicate triangles: 12" in stdout
-    refused(capsys, tmp_path, ["recover", surface_path, mesh_path, "-o", tmp_path / "o.mesh"],
-            "duplicate triangles", "offending faces: [12]")
+    check_lists_and_recover_refuses(
+        capsys, tmp_path, surface_path, mesh_path, "1 duplicate triangles: 12",
+        "duplicate triangles", "offending faces: [12]")
 
 
 def test_open_surface_names_its_border_edges(tmp_path, capsys):
@@ -305,10 +311,9 @@ def test_open_surface_names_its_border_edges(tmp_path, capsys):
     border = sorted(sorted(map(int, e)) for e in zip(surface[0], np.roll(surface[0], -1)))
     surface_path, mesh_path = cube_files(tmp_path, ".ply", ".vtu", surface=surface[1:])
     named = ", ".join(str(e) for e in border)
-    status, stdout, _ = run(capsys, "check", surface_path, mesh_path)
-    assert status == 1 and f"3 border edges: {named}" in stdout
-    refused(capsys, tmp_path, ["recover", surface_path, mesh_path, "-o", tmp_path / "o.mesh"],
-            "open", f"offending edges: {named}")
+    check_lists_and_recover_refuses(
+        capsys, tmp_path, surface_path, mesh_path, f"3 border edges: {named}",
+        "open", f"offending edges: {named}")
     # improve keeps the given triangles as faces; the result cannot validate against an open
     # surface: exit 1, the output written, and the reason named.
     status, _, err = run(capsys, "improve", mesh_path, "--surface", surface_path,
@@ -340,10 +345,9 @@ def test_inconsistent_orientation_is_reported_not_fixed(tmp_path, capsys):
     edges = sorted(sorted(map(int, e)) for e in zip(flipped[4], np.roll(flipped[4], -1)))
     surface_path, mesh_path = cube_files(tmp_path, ".obj", ".vtk", surface=flipped)
     named = ", ".join(str(e) for e in edges)
-    status, stdout, _ = run(capsys, "check", surface_path, mesh_path)
-    assert status == 1 and f"3 misoriented edges: {named}" in stdout
-    refused(capsys, tmp_path, ["recover", surface_path, mesh_path, "-o", tmp_path / "o.mesh"],
-            "not consistently oriented", f"offending edges: {named}")
+    check_lists_and_recover_refuses(
+        capsys, tmp_path, surface_path, mesh_path, f"3 misoriented edges: {named}",
+        "not consistently oriented", f"offending edges: {named}")
 
 
 def test_inward_oriented_surface_is_fixed_or_refused(tmp_path, capsys):
@@ -430,10 +434,9 @@ def test_inverted_tet_is_named(tmp_path, capsys):
     points, tets, surface = cube_mesh()
     tets[2, [0, 1]] = tets[2, [1, 0]]
     surface_path, mesh_path = cube_files(tmp_path, ".ply", ".mesh", tets=tets)
-    status, stdout, _ = run(capsys, "check", surface_path, mesh_path)
-    assert status == 1 and "1 non positive tets: 2" in stdout
-    refused(capsys, tmp_path, ["recover", surface_path, mesh_path, "-o", tmp_path / "o.mesh"],
-            "not positively oriented", "offending tets: [2]")
+    check_lists_and_recover_refuses(
+        capsys, tmp_path, surface_path, mesh_path, "1 non positive tets: 2",
+        "not positively oriented", "offending tets: [2]")
     # An inverted tet also makes its faces shared with one orientation: improve refuses it.
     refused(capsys, tmp_path, ["improve", mesh_path, "-o", tmp_path / "o.mesh"], "offending tets: ")
 
@@ -443,10 +446,9 @@ def test_zero_volume_tet_is_named(tmp_path, capsys):
     points = np.concatenate([points, [[0.5, 0.0, 0.0]]])
     tets = np.concatenate([tets, [[0, 1, 8, 4]]])  # flat: 0, 1 and 8 are collinear
     surface_path, mesh_path = cube_files(tmp_path, ".ply", ".vtu", points=points, tets=tets)
-    status, stdout, _ = run(capsys, "check", surface_path, mesh_path)
-    assert status == 1 and "1 non positive tets: 6" in stdout
-    refused(capsys, tmp_path, ["recover", surface_path, mesh_path, "-o", tmp_path / "o.mesh"],
-            "not positively oriented", "offending tets: [6]")
+    check_lists_and_recover_refuses(
+        capsys, tmp_path, surface_path, mesh_path, "1 non positive tets: 6",
+        "not positively oriented", "offending tets: [6]")
 
 
 def test_improve_refuses_a_zero_volume_tet(tmp_path, capsys):

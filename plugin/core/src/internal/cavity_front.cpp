@@ -253,7 +253,8 @@ bool Front::refresh(double bound, int* failed) {
   };
   SignedRow tet_planes[4];
   int plane_count = 0;
-  for (int s = level.first_new_face; s < face_count_; ++s) tet_planes[plane_count++] = {faces_[s].side, 1};
+  for (int s = level.first_new_face; s < face_count_; ++s)
+    tet_planes[plane_count++] = {faces_[s].side, 1};
   for (int r = 0; r < level.retired_count; ++r)
     tet_planes[plane_count++] = {faces_[level.retired[r]].side, -1};
   for (int s = 0; s < level.first_new_face; ++s) {

@@ -239,9 +239,10 @@ bool FaceRecoverer::grow_across(CavityBuilder& builder, const Cavity& cavity,
                                 const std::vector<Tri>& dead_faces) const {
   bool added = false;
   for (const Tri& d : dead_faces) {
+    const Tri key = sorted_face(d);
     bool on_shell = false;
     for (std::size_t i = 0; i < cavity.shell.size() && !on_shell; ++i)
-      if (sorted_face(cavity.shell[i]) == sorted_face(d)) {
+      if (sorted_face(cavity.shell[i]) == key) {
         on_shell = true;
         const Index across = cavity.shell_outside[i].tet;
         if (across >= 0 && !builder.contains(across)) builder.add(across), added = true;
@@ -347,8 +348,9 @@ FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
     }
     p.have_cavity = true;
     // A proof found before any placement names a face no tet can take: the
-    // cavity then grows by the tet across it alone, a few times, before the
-    // next level adds a whole layer (whose searches cost far more).
+    // cavity then grows on that side alone (grow_across), a few times, before
+    // the next level adds a whole layer (whose searches cost far more). The
+    // growth stays in the builder: later levels start from the larger set.
     bool grown = true;
     for (int step = 0; grown; ++step) {
       std::vector<Tri> constraints = constraints_for(cavity, f, true);

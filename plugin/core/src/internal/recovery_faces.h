@@ -89,8 +89,10 @@ class FaceRecoverer {
   // Adds the tets across shell faces that the triangle crosses until it lies in
   // the closed cavity; returns false when it would have to leave the mesh.
   bool enclose(CavityBuilder& builder, const Tri& tri, Cavity& cavity) const;
-  // Adds to the builder the tets across those of the cavity's shell faces that
-  // are in `dead_faces`; false when there is none to add.
+  // Grows the builder on the side of each dead face (fill_cavity's
+  // dead_faces): a dead shell face by the tet across it; a dead constraint side
+  // by the tets across every shell face with a vertex strictly behind it
+  // (exact orientation). False when there is none to add.
   bool grow_across(CavityBuilder& builder, const Cavity& cavity,
                    const std::vector<Tri>& dead_faces) const;
   // Like enclose, but crossing the mesh boundary is allowed (the open cavity case).
