@@ -58,12 +58,12 @@ std::vector<std::array<Index, 4>> face_adjacency(const std::vector<Tet>& tets) {
   std::size_t bad_faces = 0;
   table.for_each_face([&](const Tri& key, const FaceUse* first, const FaceUse* last) {
     const auto uses = last - first;
-    if (uses == 2 && first[0].odd != first[1].odd) {
-      adjacency[first[0].tet][first[0].local] = first[1].tet;
-      adjacency[first[1].tet][first[1].local] = first[0].tet;
+    if (uses == 2 && first[0].odd() != first[1].odd()) {
+      adjacency[first[0].tet()][first[0].local()] = first[1].tet();
+      adjacency[first[1].tet()][first[1].local()] = first[0].tet();
     } else if (uses >= 2) {
       if (bad_faces++ == 0) first_bad = key;
-      for (const FaceUse* u = first; u != last; ++u) offending.push_back(u->tet);
+      for (const FaceUse* u = first; u != last; ++u) offending.push_back(u->tet());
     }
   });
   if (!offending.empty()) {
@@ -85,9 +85,9 @@ std::vector<BoundaryFace> boundary_faces(const std::vector<Tet>& tets) {
   std::vector<BoundaryFace> faces;
   table.for_each_face([&](const Tri&, const FaceUse* first, const FaceUse* last) {
     if (last - first != 1) return;
-    const Tet& t = tets[first->tet];
-    const auto& f = kTetFaces[first->local];
-    faces.push_back({first->tet, first->local, {t[f[0]], t[f[1]], t[f[2]]}});
+    const Tet& t = tets[first->tet()];
+    const auto& f = kTetFaces[first->local()];
+    faces.push_back({first->tet(), first->local(), {t[f[0]], t[f[1]], t[f[2]]}});
   });
   std::sort(faces.begin(), faces.end(), [](const BoundaryFace& x, const BoundaryFace& y) {
     return x.tet != y.tet ? x.tet < y.tet : x.local_face < y.local_face;
@@ -178,7 +178,7 @@ ConformityReport check_conformity(const std::vector<Tet>& tets, Index point_coun
     const auto uses = last - first;
     if (uses > 2)
       report.overshared_faces.push_back(key);
-    else if (uses == 2 && first[0].odd == first[1].odd)
+    else if (uses == 2 && first[0].odd() == first[1].odd())
       report.misoriented_faces.push_back(key);
   });
   return report;

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "internal/batches.h"
 #include "internal/exact_range.h"
 #include "internal/winding.h"
 #include "internal/mesh_faces.h"
@@ -122,25 +123,49 @@ ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
   // Tets that cannot take part in face matching: out of range, or a repeated
   // vertex (no proper faces). Flat and inverted tets with distinct vertices do
   // take part, so that one bad tet does not also show up as boundary faces.
+  // Each tet's verdict, computed on every core in fixed chunks (orient3d is most
+  // of it), then listed in tet order.
+  enum Verdict : char { kPositive = 0, kOutOfRange = 1, kNotPositive = 2, kRepeated = 3 };
+  std::vector<char> verdict(tets.size());
+  constexpr std::size_t kChunk = std::size_t{1} << 16;
+  const int chunks = static_cast<int>((tets.size() + kChunk - 1) / kChunk);
+  internal::parallel_for(chunks, internal::worker_count(chunks, 0), [&](int chunk, int) {
+    const std::size_t end = std::min(tets.size(), (static_cast<std::size_t>(chunk) + 1) * kChunk);
+    for (std::size_t t = static_cast<std::size_t>(chunk) * kChunk; t < end; ++t) {
+      const Tet& v = tets[t];
+      if (std::any_of(v.begin(), v.end(), [&](Index i) { return i < 0 || i >= points.count; })) {
+        verdict[t] = kOutOfRange;
+        continue;
+      }
+      if (v[0] == v[1] || v[0] == v[2] || v[0] == v[3] || v[1] == v[2] || v[1] == v[3] ||
+          v[2] == v[3]) {
+        verdict[t] = kRepeated;
+        continue;
+      }
+      const double *a = points[v[0]], *b = points[v[1]], *c = points[v[2]], *d = points[v[3]];
+      // Non-finite coordinates have no orientation: report the tet rather than guess.
+      const bool finite = finite_point(a) && finite_point(b) && finite_point(c) && finite_point(d);
+      verdict[t] = finite && orient3d(a, b, c, d) > 0 ? kPositive : kNotPositive;
+    }
+  });
   std::vector<char> skip(tets.size(), 0);
   std::vector<char> used(static_cast<std::size_t>(points.count), 0);
   for (std::size_t t = 0; t < tets.size(); ++t) {
-    const Tet& v = tets[t];
-    if (std::any_of(v.begin(), v.end(), [&](Index i) { return i < 0 || i >= points.count; })) {
+    if (verdict[t] == kPositive) {
+      for (Index i : tets[t]) used[i] = 1;
+      continue;
+    }
+    if (verdict[t] == kOutOfRange) {
       report.out_of_range_tets.push_back(static_cast<Index>(t));
       skip[t] = 1;
       continue;
     }
-    for (Index i : v) used[i] = 1;
-    const bool repeated = v[0] == v[1] || v[0] == v[2] || v[0] == v[3] || v[1] == v[2] ||
-                          v[1] == v[3] || v[2] == v[3];
-    skip[t] = repeated;
-    const double *a = points[v[0]], *b = points[v[1]], *c = points[v[2]], *d = points[v[3]];
-    // Non-finite coordinates have no orientation: report the tet rather than guess.
-    const bool finite = finite_point(a) && finite_point(b) && finite_point(c) && finite_point(d);
-    if (repeated || !finite || orient3d(a, b, c, d) <= 0)
-      report.non_positive_tets.push_back(static_cast<Index>(t));
+    for (Index i : tets[t]) used[i] = 1;
+    // Flat and inverted tets with distinct vertices do take part in face matching.
+    skip[t] = verdict[t] == kRepeated;
+    report.non_positive_tets.push_back(static_cast<Index>(t));
   }
+  verdict = {};
 
   const internal::FaceTable table = internal::build_face_table(tets, points.count, skip);
   const bool with_surface = !surface.empty();
@@ -158,13 +183,13 @@ ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
   table.for_each_face([&](const Tri& key, const FaceUse* first, const FaceUse* last) {
     const auto uses = last - first;
     if (uses > 2) report.overshared_faces.push_back(key);
-    if (uses == 2 && first[0].odd == first[1].odd) report.misoriented_faces.push_back(key);
+    if (uses == 2 && first[0].odd() == first[1].odd()) report.misoriented_faces.push_back(key);
     if (uses == 1) {
-      mesh_boundary.push_back(outward_face(tets[first->tet], first->local));
-      boundary_owner.push_back(first->tet);
+      mesh_boundary.push_back(outward_face(tets[first->tet()], first->local()));
+      boundary_owner.push_back(first->tet());
     }
     if (uses == 2) {
-      const Index a = root(first[0].tet), b = root(first[1].tet);
+      const Index a = root(first[0].tet()), b = root(first[1].tet());
       if (a != b) part[std::max(a, b)] = std::min(a, b);
     }
     if (!with_surface) return;
@@ -174,15 +199,15 @@ ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
     bool same_orientation = false;
     for (; end < theta.size() && theta[end].key == key; ++end) {
       present[theta[end].index] = 1;
-      if (uses == 1 && theta[end].odd == first->odd) same_orientation = true;
+      if (uses == 1 && theta[end].odd == first->odd()) same_orientation = true;
     }
     const bool on_surface = end > next;
     if (uses == 1) {
-      const Tri face = outward_face(tets[first->tet], first->local);
+      const Tri face = outward_face(tets[first->tet()], first->local());
       if (!on_surface) report.extra_boundary_faces.push_back(face);
       else if (!same_orientation) report.flipped_boundary_faces.push_back(face);
     } else if (uses == 2 && on_surface && !materials.empty() &&
-               materials[first[0].tet] == materials[first[1].tet]) {
+               materials[first[0].tet()] == materials[first[1].tet()]) {
       for (std::size_t k = next; k < end; ++k) report.material_mismatch_faces.push_back(theta[k].index);
     }
   });

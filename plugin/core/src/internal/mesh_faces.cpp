@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "internal/batches.h"
 #include "lastresort/errors.h"
 
 namespace lastresort::internal {
@@ -54,7 +55,11 @@ Index VertexIds::to_local(Index v) const {
 }
 
 FaceTable build_face_table(const std::vector<Tet>& input, Index vertex_bound,
-                           const std::vector<char>& skip) {
+                           const std::vector<char>& skip, int threads) {
+  if (input.size() > kMaxTableTets)
+    throw Error(ErrorCode::invalid_argument,
+                "face table: " + std::to_string(input.size()) + " tets, more than the " +
+                    std::to_string(kMaxTableTets) + " supported");
   FaceTable table;
   std::vector<Tet> local;
   const std::vector<Tet>& tets = compact_if_sparse(input, skip, vertex_bound, table.ids, local);
@@ -81,17 +86,24 @@ FaceTable build_face_table(const std::vector<Tet>& input, Index vertex_bound,
       const auto& f = kTetFaces[i];
       Index a = v[f[0]], b = v[f[1]], c = v[f[2]];
       const bool odd = sort_triple(a, b, c);
-      table.uses[fill[a]++] = {pack_pair(b, c), static_cast<Index>(t), static_cast<std::uint8_t>(i),
-                               static_cast<std::uint8_t>(odd)};
+      table.uses[fill[a]++] = FaceUse(b, c, static_cast<Index>(t), i, odd);
     }
   }
-  for (Index a = 0; a < vertex_bound; ++a)
-    std::sort(table.uses.begin() + table.offsets[a], table.uses.begin() + table.offsets[a + 1],
-              [](const FaceUse& x, const FaceUse& y) {
-                if (x.bc != y.bc) return x.bc < y.bc;
-                if (x.tet != y.tet) return x.tet < y.tet;
-                return x.local < y.local;
-              });
+  fill = {};
+  // Each bucket is sorted on its own, so any split over threads gives the same table.
+  constexpr Index kVerticesPerChunk = 1 << 14;
+  const int chunks = static_cast<int>((vertex_bound + kVerticesPerChunk - 1) / kVerticesPerChunk);
+  parallel_for(chunks, worker_count(chunks, threads), [&](int chunk, int) {
+    const Index first = static_cast<Index>(chunk) * kVerticesPerChunk;
+    const Index last = std::min(vertex_bound, first + kVerticesPerChunk);
+    for (Index a = first; a < last; ++a)
+      std::sort(table.uses.begin() + table.offsets[a], table.uses.begin() + table.offsets[a + 1],
+                [](const FaceUse& x, const FaceUse& y) {
+                  if (x.b != y.b) return x.b < y.b;
+                  if (x.c != y.c) return x.c < y.c;
+                  return x.code < y.code;
+                });
+  });
   return table;
 }
 
@@ -100,12 +112,14 @@ std::pair<const FaceUse*, const FaceUse*> FaceTable::find(const Tri& global_key)
   const Index b = ids.to_local(global_key[1]), c = ids.to_local(global_key[2]);
   if (a < 0 || static_cast<std::size_t>(a) + 1 >= offsets.size() || b < 0 || c < 0)
     return {nullptr, nullptr};
-  const std::uint64_t bc = pack_pair(b, c);
+  const FaceUse key(b, c, 0, 0, false);
   const FaceUse* first = uses.data() + offsets[a];
   const FaceUse* last = uses.data() + offsets[a + 1];
-  const FaceUse* lo = std::lower_bound(first, last, bc, [](const FaceUse& u, std::uint64_t k) { return u.bc < k; });
+  const FaceUse* lo = std::lower_bound(first, last, key, [](const FaceUse& u, const FaceUse& k) {
+    return u.b != k.b ? u.b < k.b : u.c < k.c;
+  });
   const FaceUse* hi = lo;
-  while (hi != last && hi->bc == bc) ++hi;
+  while (hi != last && hi->same_face(key)) ++hi;
   return {lo, hi};
 }
 

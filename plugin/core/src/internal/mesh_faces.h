@@ -17,20 +17,27 @@
 
 namespace lastresort::internal {
 
-// One use of a face by a tet.
+// One use of a face by a tet, in 12 bytes (the tables of a 10-million-tet mesh
+// hold 40 million of these): the two larger sorted vertices, and the tet, the
+// local face index (opposite vertex `local`) and whether the tet's outward face
+// is an odd permutation of the sorted triple, packed as tet << 3 | local << 1 | odd.
 struct FaceUse {
-  std::uint64_t bc;   // the two larger sorted vertices, b << 32 | c
-  Index tet;
-  std::uint8_t local; // local face index in the tet (opposite vertex `local`)
-  std::uint8_t odd;   // 1 when the tet's outward face is an odd permutation of the sorted triple
+  std::uint32_t b, c;
+  std::uint32_t code;
+  FaceUse() {}  // left uninitialized: tables fill every entry
+  FaceUse(Index b_, Index c_, Index tet, int local, bool odd_)
+      : b(static_cast<std::uint32_t>(b_)),
+        c(static_cast<std::uint32_t>(c_)),
+        code(static_cast<std::uint32_t>(tet) << 3 | static_cast<std::uint32_t>(local) << 1 |
+             static_cast<std::uint32_t>(odd_)) {}
+  Index tet() const { return static_cast<Index>(code >> 3); }
+  int local() const { return static_cast<int>(code >> 1 & 3u); }
+  bool odd() const { return (code & 1u) != 0; }
+  bool same_face(const FaceUse& o) const { return b == o.b && c == o.c; }
 };
 
-inline Index high_vertex(std::uint64_t bc) { return static_cast<Index>(bc >> 32); }
-inline Index low_vertex(std::uint64_t bc) { return static_cast<Index>(bc & 0xffffffffu); }
-inline std::uint64_t pack_pair(Index b, Index c) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(b)) << 32) |
-         static_cast<std::uint32_t>(c);
-}
+// Tets a face table can index (the packed code above).
+inline constexpr std::size_t kMaxTableTets = std::size_t{1} << 29;
 
 // Sorts three indices ascending; returns true when that took an odd number of swaps.
 // Inline: it runs once per face of every table.
@@ -55,7 +62,7 @@ struct VertexIds {
 
 struct FaceTable {
   // Uses of the faces whose smallest (local) vertex is a: uses[offsets[a] .. offsets[a+1]),
-  // sorted by (bc, tet, local).
+  // sorted by (b, c, tet, local).
   std::vector<std::size_t> offsets;
   std::vector<FaceUse> uses;
   VertexIds ids;
@@ -73,8 +80,9 @@ struct FaceTable {
       const FaceUse* end = uses.data() + offsets[a + 1];
       while (it != end) {
         const FaceUse* run = it;
-        while (run != end && run->bc == it->bc) ++run;
-        f(Tri{ids.to_global(a), ids.to_global(high_vertex(it->bc)), ids.to_global(low_vertex(it->bc))},
+        while (run != end && run->same_face(*it)) ++run;
+        f(Tri{ids.to_global(a), ids.to_global(static_cast<Index>(it->b)),
+              ids.to_global(static_cast<Index>(it->c))},
           it, run);
         it = run;
       }
@@ -84,9 +92,11 @@ struct FaceTable {
 
 // Face table of the tets t with !skip[t] (skip empty: all tets). Every vertex
 // index of an included tet must be in [0, vertex_bound) and the tet's vertices
-// distinct; callers check that first.
+// distinct; callers check that first. At most kMaxTableTets tets (else Error).
+// The buckets are sorted on up to `threads` threads (<= 0: every core); the
+// table is the same for any count.
 FaceTable build_face_table(const std::vector<Tet>& tets, Index vertex_bound,
-                           const std::vector<char>& skip = {});
+                           const std::vector<char>& skip = {}, int threads = 0);
 
 // Distinct edges: the larger vertices of the edges whose smaller vertex is a are
 // others[offsets[a] .. offsets[a+1]), ascending.
