@@ -3,9 +3,11 @@ and without interior points: time, time per missing face and peak memory per tet
 
     python bench/scaling.py [--sizes 4 5 6 7] [--json out.json]
 
-Each case runs in a fresh process so that its peak resident memory (ru_maxrss) is
-its own; the baseline (interpreter, numpy, inputs loaded) is measured in the same
-process just before the core runs, and bytes per tet = (peak - baseline) / tets.
+Each case runs in a fresh process. Just before the core runs, the process's peak
+resident memory is reset to its current size (Linux: /proc/self/clear_refs), so that
+memory freed while the inputs were made cannot hide the core's own; the baseline is
+that size (interpreter, numpy, inputs loaded), the peak is read after recovery, and
+bytes per tet = (peak - baseline) / output tets.
 """
 from __future__ import annotations
 
@@ -27,6 +29,8 @@ from inputs import folded_surface
 points, triangles = folded_surface({size})
 if {interior}:
     points = np.concatenate([points, auto_interior_points(points, triangles, seed=1)])
+with open("/proc/self/clear_refs", "w") as f:
+    f.write("5")  # peak RSS := current RSS
 baseline = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
 start = time.perf_counter()
 tets = lastresort.delaunay(points)

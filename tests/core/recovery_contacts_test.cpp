@@ -29,7 +29,7 @@ WorkMesh grid_mesh() {
   xyz[3 * 4 + 2] = 0.25;   // the bottom centre lifted
   xyz[3 * 10 + 0] = 1.125;  // a top edge midpoint shifted
   PointsView view{xyz.data(), static_cast<Index>(xyz.size() / 3)};
-  return WorkMesh(view, {}, {});
+  return WorkMesh(view, {}, {}, {});
 }
 
 std::vector<Tri> all_triangles(Index n) {

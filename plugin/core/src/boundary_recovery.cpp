@@ -141,20 +141,28 @@ std::vector<Index> inward_faces(const WorkMesh& mesh, const std::vector<Tri>& su
     while (part[f] != f) f = part[f] = part[part[f]];
     return f;
   };
-  std::vector<std::pair<Edge, Index>> edges;
-  for (Index f = 0; f < F; ++f)
-    for (int i = 0; i < 3; ++i) {
-      Index a = surface[f][i], b = surface[f][(i + 1) % 3];
-      edges.push_back({{std::min(a, b), std::max(a, b)}, f});
-    }
-  std::sort(edges.begin(), edges.end());
-  for (std::size_t i = 1; i < edges.size(); ++i)
-    if (edges[i].first == edges[i - 1].first) {
-      const Index a = root(edges[i].second), b = root(edges[i - 1].second);
-      if (a != b) part[std::max(a, b)] = std::min(a, b);
-    }
-  std::vector<std::vector<Index>> members(F);
-  for (Index f = 0; f < F; ++f) members[root(f)].push_back(f);
+  {
+    std::vector<std::pair<Edge, Index>> edges;
+    edges.reserve(3 * static_cast<std::size_t>(F));
+    for (Index f = 0; f < F; ++f)
+      for (int i = 0; i < 3; ++i) {
+        Index a = surface[f][i], b = surface[f][(i + 1) % 3];
+        edges.push_back({{std::min(a, b), std::max(a, b)}, f});
+      }
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t i = 1; i < edges.size(); ++i)
+      if (edges[i].first == edges[i - 1].first) {
+        const Index a = root(edges[i].second), b = root(edges[i - 1].second);
+        if (a != b) part[std::max(a, b)] = std::min(a, b);
+      }
+  }
+  // The faces of each part, ascending, parts in order of their smallest face:
+  // a stable sort of the faces by part root.
+  std::vector<Index> part_of(F), by_part(F);
+  for (Index f = 0; f < F; ++f) part_of[f] = root(f), by_part[f] = f;
+  part = {};
+  std::stable_sort(by_part.begin(), by_part.end(),
+                   [&](Index x, Index y) { return part_of[x] < part_of[y]; });
   auto real = [&](Index t) {
     if (t < 0) return false;
     for (Index v : mesh.tets[t])
@@ -162,29 +170,50 @@ std::vector<Index> inward_faces(const WorkMesh& mesh, const std::vector<Tri>& su
     return true;
   };
   std::vector<Index> inward;
-  for (Index r = 0; r < F; ++r) {
-    if (members[r].empty()) continue;
-    std::vector<Tri> shell;
-    for (Index f : members[r]) shell.push_back(surface[f]);
+  std::vector<Tri> shell;
+  for (std::size_t begin = 0; begin < by_part.size();) {
+    std::size_t end = begin;
+    while (end < by_part.size() && part_of[by_part[end]] == part_of[by_part[begin]]) ++end;
+    // The tets beside the first few of the part's triangles present in the
+    // mesh, in face order; all their windings come from one call.
     constexpr int kTries = 4;
-    int tries = 0, verdict = 0;  // +1 outward, -1 inward
-    for (Index f : members[r]) {
-      if (verdict != 0 || tries == kTries) break;
-      const Tri& s = surface[f];
+    std::vector<Tet> beside;
+    std::vector<int> tried_of;  // which try each tet of `beside` belongs to
+    int tries = 0;
+    for (std::size_t k = begin; k < end && tries < kTries; ++k) {
+      const Tri& s = surface[by_part[k]];
       const internal::FaceRef ref = mesh.find_face(s[0], s[1], s[2]);
       if (ref.tet < 0) continue;
-      ++tries;
-      std::vector<Tet> beside;
       for (Index t : {ref.tet, mesh.adjacent[ref.tet][ref.local]})
-        if (real(t)) beside.push_back(mesh.tets[t]);
-      for (int w : internal::tet_windings(mesh.view(), beside, shell)) {
-        if (w == internal::kUndecidedWinding) continue;
-        if (w > 0) verdict = verdict < 0 ? 2 : 1;
-        if (w < 0) verdict = verdict > 0 ? 2 : -1;
-      }
-      if (verdict == 2) verdict = 0;  // contradictory (interfaces): keep looking
+        if (real(t)) {
+          beside.push_back(mesh.tets[t]);
+          tried_of.push_back(tries);
+        }
+      ++tries;
     }
-    if (verdict < 0) inward.insert(inward.end(), members[r].begin(), members[r].end());
+    int verdict = 0;  // +1 outward, -1 inward
+    if (!beside.empty()) {
+      shell.clear();
+      for (std::size_t k = begin; k < end; ++k) shell.push_back(surface[by_part[k]]);
+      const std::vector<int> windings = internal::tet_windings(mesh.view(), beside, shell);
+      // Try by try: the first try whose tets agree decides; contradictory tries
+      // (interfaces) are passed over.
+      for (std::size_t i = 0; i < beside.size() && verdict == 0;) {
+        std::size_t j = i;
+        int v = 0;
+        for (; j < beside.size() && tried_of[j] == tried_of[i]; ++j) {
+          const int w = windings[j];
+          if (w == internal::kUndecidedWinding) continue;
+          if (w > 0) v = v < 0 ? 2 : 1;
+          if (w < 0) v = v > 0 ? 2 : -1;
+        }
+        verdict = v == 2 ? 0 : v;
+        i = j;
+      }
+    }
+    if (verdict < 0)
+      for (std::size_t k = begin; k < end; ++k) inward.push_back(by_part[k]);
+    begin = end;
   }
   std::sort(inward.begin(), inward.end());
   return inward;
@@ -205,10 +234,11 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   // Inverted, flat, non-conforming or overlapping input tets would be carried
   // along silently: name them. (After the surface check, which names
   // non-finite vertices.)
-  internal::require_conforming_mesh(points, tets, "recover_boundary");
+  std::vector<std::array<Index, 4>> adjacency;
+  internal::require_conforming_mesh(points, tets, "recover_boundary", &adjacency);
   const Index F = static_cast<Index>(given_surface.size());
 
-  WorkMesh mesh(points, tets, materials);
+  WorkMesh mesh(points, tets, materials, std::move(adjacency));
   check_vertices_used(mesh, given_surface);
   const FaceIndex faces = internal::index_faces(given_surface);  // unoriented keys
 
@@ -351,22 +381,25 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   internal::Regions regions = internal::flood_regions(mesh, surface, first_ghost,
                                                       result.path_used == RecoveryPath::hull);
 
+  // The live slots, in slot order (the output order).
   std::vector<Index> slots;
-  std::vector<Tet> live = mesh.live_tets(&slots);
+  slots.reserve(static_cast<std::size_t>(mesh.live_count()));
+  for (Index t = 0; t < static_cast<Index>(mesh.tets.size()); ++t)
+    if (mesh.alive(t)) slots.push_back(t);
   // Leaky regions (Θ not fully recovered): keep the tets inside Θ by exact ray
   // casting, never a tet using a ghost point.
-  std::vector<char> keep(live.size(), 0);
+  std::vector<char> keep(slots.size(), 0);
   {
     std::vector<Tet> leaky_tets;
     std::vector<std::size_t> leaky_pos;
-    for (std::size_t k = 0; k < live.size(); ++k) {
+    for (std::size_t k = 0; k < slots.size(); ++k) {
       Index r = regions.of_slot[slots[k]];
       keep[k] = !regions.exterior[r];
       if (!regions.leaky[r]) continue;
       bool ghost = false;
-      for (Index v : live[k]) ghost |= v >= first_ghost && v < first_steiner;
+      for (Index v : mesh.tets[slots[k]]) ghost |= v >= first_ghost && v < first_steiner;
       if (ghost) continue;
-      leaky_tets.push_back(live[k]);
+      leaky_tets.push_back(mesh.tets[slots[k]]);
       leaky_pos.push_back(k);
     }
     if (!leaky_tets.empty()) {
@@ -374,6 +407,9 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
       for (std::size_t i = 0; i < leaky_pos.size(); ++i) keep[leaky_pos[i]] = inside[i];
     }
   }
+  // The output needs only the tets, labels and points from here on: free the
+  // rest before the output is built and validated (the peak of a large run).
+  mesh.release_topology();
   // Region labels: majority input material (ties: smallest), or 1, 2, ... in order.
   std::vector<std::map<Index, Index>> votes(regions.count);
   Index max_label = 0;
@@ -411,14 +447,22 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
     result.points.push_back({std::ldexp(s[0], e), std::ldexp(s[1], e), std::ldexp(s[2], e)});
   }
   auto remap = [&](Index v) { return v >= first_steiner ? points.count + (v - first_steiner) : v; };
-  for (std::size_t k = 0; k < live.size(); ++k) {
-    Index r = regions.of_slot[slots[k]];
+  const auto kept = static_cast<std::size_t>(std::count(keep.begin(), keep.end(), 1));
+  result.tets.reserve(kept);
+  result.materials.reserve(kept);
+  for (std::size_t k = 0; k < slots.size(); ++k) {
     if (!keep[k]) continue;
-    const Tet& t = live[k];
+    const Tet& t = mesh.tets[slots[k]];
     result.tets.push_back({remap(t[0]), remap(t[1]), remap(t[2]), remap(t[3])});
-    result.materials.push_back(region_label[r]);
+    result.materials.push_back(region_label[regions.of_slot[slots[k]]]);
   }
   result.steiner_points = static_cast<Index>(mesh.points.size()) - first_steiner;
+  // The validation below reads only the result.
+  slots = {};
+  keep = {};
+  regions = {};
+  mesh.tets = {};
+  mesh.labels = {};
 
   // Whatever is missing from the output, with why.
   // The validator's face table also gives the missing triangles (the same ones

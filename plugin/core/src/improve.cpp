@@ -66,9 +66,10 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
   check_input(points, tets, surface, materials);
   const internal::ExactRangePoints in_range(points, "improve_quality");
   points = in_range.view();
-  internal::require_conforming_mesh(points, tets, "improve_quality");
+  std::vector<std::array<Index, 4>> adjacency;
+  internal::require_conforming_mesh(points, tets, "improve_quality", &adjacency);
   ImproveResult result;
-  WorkMesh mesh(points, tets, materials);  // labels: materials, or -1 everywhere
+  WorkMesh mesh(points, tets, materials, std::move(adjacency));  // labels: materials, or -1 everywhere
   const internal::FaceIndex faces = internal::index_faces(surface);
 
   std::vector<double> quality(mesh.tets.size());

@@ -185,6 +185,9 @@ std::vector<std::array<Index, 2>> find_intersections(PointsView points,
                                                      const std::vector<char>& solid) {
   std::vector<Index> ids;
   std::vector<internal::Box> boxes;
+  const auto count = static_cast<std::size_t>(std::count(solid.begin(), solid.end(), 1));
+  ids.reserve(count);
+  boxes.reserve(count);
   for (std::size_t f = 0; f < surface.size(); ++f) {
     if (!solid[f]) continue;
     const Tri& t = surface[f];

@@ -11,6 +11,7 @@
 
 #include "internal/batches.h"
 #include "internal/exact_range.h"
+#include "internal/input_mesh.h"
 #include "internal/winding.h"
 #include "internal/mesh_faces.h"
 #include "lastresort/errors.h"
@@ -109,6 +110,13 @@ std::string ValidationReport::summary() const {
 
 ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
                           const std::vector<Tri>& surface, const std::vector<Index>& materials) {
+  return internal::validate_with_adjacency(points, tets, surface, materials, nullptr);
+}
+
+ValidationReport internal::validate_with_adjacency(PointsView points, const std::vector<Tet>& tets,
+                                                   const std::vector<Tri>& surface,
+                                                   const std::vector<Index>& materials,
+                                                   std::vector<std::array<Index, 4>>* adjacency) {
   if (points.count < 0 || (points.count > 0 && points.data == nullptr))
     throw Error(ErrorCode::invalid_argument, "validate: invalid point array");
   const internal::ExactRangePoints in_range(points, "validate");
@@ -180,8 +188,13 @@ ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
   };
   std::vector<Tri> mesh_boundary;
   std::vector<Index> boundary_owner;  // the tet of each mesh boundary face
+  if (adjacency) adjacency->assign(tets.size(), {-1, -1, -1, -1});
   table.for_each_face([&](const Tri& key, const FaceUse* first, const FaceUse* last) {
     const auto uses = last - first;
+    if (adjacency && uses == 2 && first[0].odd() != first[1].odd()) {
+      (*adjacency)[first[0].tet()][first[0].local()] = first[1].tet();
+      (*adjacency)[first[1].tet()][first[1].local()] = first[0].tet();
+    }
     if (uses > 2) report.overshared_faces.push_back(key);
     if (uses == 2 && first[0].odd() == first[1].odd()) report.misoriented_faces.push_back(key);
     if (uses == 1) {

@@ -4,6 +4,16 @@
 #include <numeric>
 
 namespace lastresort::internal {
+namespace {
+
+// Nodes build() makes for n items: a leaf, or a node and the trees of the two
+// halves. Exact, so the node array is allocated once (two sizes per depth).
+std::size_t node_count(Index n, Index leaf_size) {
+  if (n <= leaf_size) return 1;
+  return 1 + node_count(n / 2, leaf_size) + node_count(n - n / 2, leaf_size);
+}
+
+}  // namespace
 
 void Box::expand(const Box& other) {
   for (int k = 0; k < 3; ++k) {
@@ -17,7 +27,7 @@ BoxTree::BoxTree(std::vector<Box> boxes) : boxes_(std::move(boxes)) {
   if (n == 0) return;
   order_.resize(n);
   std::iota(order_.begin(), order_.end(), 0);
-  nodes_.reserve(2 * static_cast<std::size_t>(n / kLeafSize + 1));
+  nodes_.reserve(node_count(n, kLeafSize));
   build();
 }
 

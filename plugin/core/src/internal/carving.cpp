@@ -1,6 +1,7 @@
 #include "internal/carving.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "lastresort/errors.h"
 #include "lastresort/tet_mesh.h"
@@ -34,12 +35,20 @@ FaceIndex index_faces(const std::vector<Tri>& surface) {
 }
 
 WorkMesh::WorkMesh(PointsView input_points, const std::vector<Tet>& input_tets,
-                   const std::vector<Index>& input_labels)
+                   const std::vector<Index>& input_labels,
+                   std::vector<std::array<Index, 4>> adjacency)
     : points(static_cast<std::size_t>(input_points.count)),
-      tets(input_tets),
-      adjacent(face_adjacency(input_tets)),
-      labels(input_labels.empty() ? std::vector<Index>(input_tets.size(), -1) : input_labels),
+      adjacent(std::move(adjacency)),
       vertex_tets(static_cast<std::size_t>(input_points.count)) {
+  const std::size_t capacity = work_mesh_capacity(input_tets.size());
+  tets.reserve(capacity);
+  tets.assign(input_tets.begin(), input_tets.end());
+  adjacent.reserve(capacity);
+  labels.reserve(capacity);
+  if (input_labels.empty())
+    labels.assign(input_tets.size(), -1);
+  else
+    labels.assign(input_labels.begin(), input_labels.end());
   for (Index i = 0; i < input_points.count; ++i)
     points[i] = {input_points[i][0], input_points[i][1], input_points[i][2]};
   std::vector<Index> star_sizes(vertex_tets.size(), 0);
@@ -49,6 +58,12 @@ WorkMesh::WorkMesh(PointsView input_points, const std::vector<Tet>& input_tets,
   for (Index t = 0; t < static_cast<Index>(tets.size()); ++t)
     for (Index v : tets[t]) vertex_tets[v].push_back(t);
   live_ = static_cast<Index>(tets.size());
+}
+
+void WorkMesh::release_topology() {
+  adjacent = {};
+  vertex_tets = {};
+  free_ = {};
 }
 
 Index WorkMesh::add_point(const Point& p) {

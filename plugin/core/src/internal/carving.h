@@ -31,12 +31,19 @@ struct FaceRef {
   int local = -1;
 };
 
+// Slots reserved for a WorkMesh made from `tets` tets: room for the hull's
+// ghost tets and for refills larger than their cavities, so the arrays rarely
+// reallocate (each reallocation briefly holds the old and the doubled array).
+inline std::size_t work_mesh_capacity(std::size_t tets) { return tets + tets / 16 + 1024; }
+
 // A tet mesh under local modification. Removed tets are kept in the array as
 // dead slots (vertex 0 == -1) and reused through a free list, so tet ids stay
 // stable and every update is local.
 class WorkMesh {
  public:
-  WorkMesh(PointsView points, const std::vector<Tet>& tets, const std::vector<Index>& labels);
+  // `adjacency` as require_conforming_mesh returns it (the mesh already validated).
+  WorkMesh(PointsView points, const std::vector<Tet>& tets, const std::vector<Index>& labels,
+           std::vector<std::array<Index, 4>> adjacency);
 
   std::vector<Point> points;                  // input points, then any appended (ghost/Steiner)
   std::vector<Tet> tets;                      // positively oriented; dead slots have [0] == -1
@@ -54,6 +61,10 @@ class WorkMesh {
   FaceRef find_face(Index a, Index b, Index c) const;
   // All live tets in slot order (the deterministic output order).
   std::vector<Tet> live_tets(std::vector<Index>* slot_ids = nullptr) const;
+
+  // Frees the adjacency and the vertex stars once only the tets, labels and
+  // points are still read (the output stage); nothing may modify the mesh after.
+  void release_topology();
 
   // Low-level: used by replace_cavity.
   Index add_tet(const Tet& t, Index label);

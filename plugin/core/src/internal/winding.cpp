@@ -43,28 +43,46 @@ std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
     int c = static_cast<int>((v - base) / size);
     return std::clamp(c, 0, G - 1);
   };
-  std::vector<std::vector<Index>> grid(static_cast<std::size_t>(G) * G);
+  // Stored compactly (cells' triangle lists back to back, each ascending): the
+  // grid of a large shell holds millions of entries.
   std::vector<double> tri_xmax(F);
-  for (Index f = 0; f < F; ++f) {
-    double ylo = 1e300, yhi = -1e300, zlo = 1e300, zhi = -1e300, xmax = -1e300;
+  auto cell_range = [&](Index f, int range[4]) {
+    double ylo = 1e300, yhi = -1e300, zlo = 1e300, zhi = -1e300;
     for (Index v : surface[f]) {
       ylo = std::min(ylo, points[v][1]);
       yhi = std::max(yhi, points[v][1]);
       zlo = std::min(zlo, points[v][2]);
       zhi = std::max(zhi, points[v][2]);
-      xmax = std::max(xmax, points[v][0]);
     }
-    tri_xmax[f] = xmax;
     // Widen by one cell either side so that rounding in `cell` never loses a triangle.
-    int y0 = std::max(0, cell(ylo, lo[1], cy) - 1), y1 = std::min(G - 1, cell(yhi, lo[1], cy) + 1);
-    int z0 = std::max(0, cell(zlo, lo[2], cz) - 1), z1 = std::min(G - 1, cell(zhi, lo[2], cz) + 1);
-    for (int y = y0; y <= y1; ++y)
-      for (int z = z0; z <= z1; ++z) grid[static_cast<std::size_t>(y) * G + z].push_back(f);
+    range[0] = std::max(0, cell(ylo, lo[1], cy) - 1), range[1] = std::min(G - 1, cell(yhi, lo[1], cy) + 1);
+    range[2] = std::max(0, cell(zlo, lo[2], cz) - 1), range[3] = std::min(G - 1, cell(zhi, lo[2], cz) + 1);
+  };
+  std::vector<std::size_t> cell_start(static_cast<std::size_t>(G) * G + 1, 0);
+  for (Index f = 0; f < F; ++f) {
+    int r[4];
+    cell_range(f, r);
+    for (int y = r[0]; y <= r[1]; ++y)
+      for (int z = r[2]; z <= r[3]; ++z) ++cell_start[static_cast<std::size_t>(y) * G + z + 1];
+    double xmax = -1e300;
+    for (Index v : surface[f]) xmax = std::max(xmax, points[v][0]);
+    tri_xmax[f] = xmax;
+  }
+  for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
+  std::vector<Index> cell_faces(cell_start.back());
+  {
+    std::vector<std::size_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (Index f = 0; f < F; ++f) {
+      int r[4];
+      cell_range(f, r);
+      for (int y = r[0]; y <= r[1]; ++y)
+        for (int z = r[2]; z <= r[3]; ++z) cell_faces[fill[static_cast<std::size_t>(y) * G + z]++] = f;
+    }
   }
 
-  // Signed crossing count along p→q over `candidates` (all triangles when null);
+  // Signed crossing count along p→q over the triangles [first, last) (all when null);
   // false when the ray touches Θ degenerately.
-  auto cast = [&](const double* p, const double* q, const std::vector<Index>* candidates,
+  auto cast = [&](const double* p, const double* q, const Index* first, const Index* last,
                   int& sum) {
     sum = 0;
     auto test = [&](Index f) {
@@ -75,9 +93,9 @@ std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
         sum += orient3d(points[t[0]], points[t[1]], points[t[2]], q) > 0 ? 1 : -1;
       return true;
     };
-    if (candidates) {
-      for (Index f : *candidates)
-        if (tri_xmax[f] >= p[0] && !test(f)) return false;
+    if (first) {
+      for (const Index* it = first; it != last; ++it)
+        if (tri_xmax[*it] >= p[0] && !test(*it)) return false;
     } else {
       for (Index f = 0; f < F; ++f)
         if (!test(f)) return false;
@@ -102,12 +120,12 @@ std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
         continue;
       int sum = 0;
       double q[3] = {far_x, p[1], p[2]};
-      const auto& cands = grid[static_cast<std::size_t>(cell(p[1], lo[1], cy)) * G +
-                               cell(p[2], lo[2], cz)];
-      bool ok = cast(p, q, &cands, sum);
+      const std::size_t c =
+          static_cast<std::size_t>(cell(p[1], lo[1], cy)) * G + cell(p[2], lo[2], cz);
+      bool ok = cast(p, q, cell_faces.data() + cell_start[c], cell_faces.data() + cell_start[c + 1], sum);
       for (int d = 0; d < 3 && !ok; ++d) {
         double q2[3] = {far_x, p[1] + kTilt[d][0] * extent, p[2] + kTilt[d][1] * extent};
-        ok = cast(p, q2, nullptr, sum);
+        ok = cast(p, q2, nullptr, nullptr, sum);
       }
       if (!ok) continue;
       winding[t] = sum;
