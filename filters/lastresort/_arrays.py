@@ -23,7 +23,10 @@ def as_points(points, name: str = "points") -> np.ndarray:
         raise InputError(f"{name} must be an (n, 3) array of numbers: {exc}") from None
     if array.ndim != 2 or array.shape[1] != 3:
         raise InputError(f"{name} must have shape (n, 3), got {array.shape}")
-    bad = np.flatnonzero(~np.isfinite(array).all(axis=1))
+    # min and max propagate NaN and reach ±inf: an allocation-free check first,
+    # the per-row scan only to name the offending points.
+    finite = array.size == 0 or (np.isfinite(array.min()) and np.isfinite(array.max()))
+    bad = np.empty(0, dtype=int) if finite else np.flatnonzero(~np.isfinite(array).all(axis=1))
     if bad.size:
         raise InputError(f"{name} has non-finite coordinates at {_few(bad)}", code="non_finite",
                          element_kind="vertex", elements=[(int(i),) for i in bad])
@@ -53,13 +56,14 @@ def as_indices(array, columns: int | None, name: str, bound: int | None = None,
         want = "(m,)" if columns is None else f"(m, {columns})"
         raise InputError(f"{name} must have shape {want}, got {raw.shape}")
     upper = _INT32_MAX if bound is None else bound
+    bad = np.empty(0, dtype=int)
     if raw.size:
         rows = raw.reshape(len(raw), -1)
         if rows.dtype.kind == "f":  # float16 cannot hold the bound: compare in float64
             rows = rows.astype(np.float64)
-        bad = np.flatnonzero(((rows < 0) | (rows >= upper)).any(axis=1))
-    else:
-        bad = np.empty(0, dtype=int)
+        # The range first (no temporaries); the per-row scan only to name the rows.
+        if rows.min() < 0 or rows.max() >= upper:
+            bad = np.flatnonzero(((rows < 0) | (rows >= upper)).any(axis=1))
     if bad.size:
         raise InputError(f"{name} has indices out of range [0, {upper}) in rows {_few(bad)}",
                          element_kind=kind, elements=[(int(i),) for i in bad])

@@ -8,7 +8,6 @@ import numpy as np
 
 from . import _core
 from ._arrays import as_indices, as_materials, as_points, as_surface, as_tets
-from .analysis import quality_stats
 
 __all__ = ["delaunay", "CavityFill", "fill_cavity", "RecoveryResult", "recover_boundary", "carve",
            "ImproveResult", "improve_quality"]
@@ -178,8 +177,8 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         "valid": out["valid"],
         "unrecovered": [{"face": list(u["vertices"]), "index": u["face"], "reason": u["reason"],
                          "intersecting_faces": u["intersecting_faces"]} for u in out["unrecovered"]],
-        "quality_before": _summary(quality_stats(points, tets, measure, threshold)),
-        "quality_after": _summary(quality_stats(new_points, new_tets, measure, threshold)),
+        "quality_before": _summary(_stats(points, tets, measure, threshold)),
+        "quality_after": _summary(_stats(new_points, new_tets, measure, threshold)),
         "reversed_faces": out["reversed_faces"].tolist(),
         "cavities": out["cavities"],
         "nodes": out["nodes"],
@@ -266,8 +265,8 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
                                 int(cavity_budget), int(max_passes), int(total_budget),
                                 float(time_budget), int(grow), float(star_threshold),
                                 int(threads))
-    before = quality_stats(points, tets, measure, threshold)
-    after = quality_stats(points, out["tets"], measure, threshold)
+    before = _stats(points, tets, measure, threshold)
+    after = _stats(points, out["tets"], measure, threshold)
     report = {
         "improved_elements": out["improved_elements"],
         "unimproved": [{"tet": list(u["tet"]), "quality": u["quality"], "reason": u["reason"]}
@@ -282,6 +281,11 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     }
     new_materials = out["materials"] if len(out["materials"]) else np.zeros(len(out["tets"]), np.int32)
     return ImproveResult(out["tets"], new_materials, report)
+
+
+def _stats(points: np.ndarray, tets: np.ndarray, measure: str, threshold: float) -> dict:
+    """quality_stats of arrays already checked (or made by the core): no second check."""
+    return _core.quality_stats(points, tets, measure, float(threshold), 10)
 
 
 def _summary(stats: dict) -> dict:

@@ -248,6 +248,7 @@ QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
     std::vector<Index> histogram;
   };
   constexpr std::size_t kChunk = std::size_t{1} << 16;
+  constexpr std::size_t kPrefetchDistance = 8;
   const int chunks = static_cast<int>((tets.size() + kChunk - 1) / kChunk);
   std::vector<Partial> partials(static_cast<std::size_t>(chunks));
   internal::parallel_for(chunks, internal::worker_count(chunks, 0), [&](int c, int) {
@@ -255,6 +256,10 @@ QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
     part.histogram.assign(static_cast<std::size_t>(bins), 0);
     const std::size_t end = std::min(tets.size(), (static_cast<std::size_t>(c) + 1) * kChunk);
     for (std::size_t k = static_cast<std::size_t>(c) * kChunk; k < end; ++k) {
+      // The points of a large mesh's tets are scattered in memory: fetch those
+      // of a tet a few iterations ahead (misses cost more than the arithmetic).
+      if (k + kPrefetchDistance < end)
+        for (Index v : tets[k + kPrefetchDistance]) __builtin_prefetch(points[v]);
       const TetGeometry g = load(points, tets[k]);
       const double q = quality_of(g, measure);
       part.min = std::min(part.min, q);
