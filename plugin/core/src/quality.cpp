@@ -109,12 +109,20 @@ std::array<double, 6> dihedral_angles(const TetGeometry& g) {
   return angles;
 }
 
-// The smallest and largest of dihedral_angles(g), with two atan2 instead of
-// six: the angle atan2(y, x) with y > 0 falls as x / y grows, so the extreme
-// edges are picked by comparing x·y' with x'·y, and only their angles are
-// evaluated (by the same formula). Normals that are zero or non-finite take
-// the plain path.
-std::array<double, 2> dihedral_extremes(const TetGeometry& g) {
+// The smallest and largest of dihedral_angles(g) without evaluating them: the
+// angle atan2(y, x) of an edge (y > 0) falls as x / y grows, so the extreme
+// edges are picked by comparing x·y' with x'·y, and each is given as (x, y)
+// (angle = atan2(y, x)) and as its cotangent x / y, which orders angles across
+// tets. Normals that are zero or non-finite give `plain`: then lo and hi hold
+// the angles themselves.
+struct DihedralExtremes {
+  bool plain;
+  double lo, hi;              // when plain
+  double x_lo, y_lo, x_hi, y_hi;  // otherwise
+  double cot_lo, cot_hi;
+};
+
+DihedralExtremes dihedral_extremes(const TetGeometry& g) {
   Vec3 n[4];
   for (int k = 0; k < 4; ++k) {
     const auto& f = kTetFaces[k];
@@ -122,24 +130,27 @@ std::array<double, 2> dihedral_extremes(const TetGeometry& g) {
   }
   double x[6], y[6];
   int e = 0;
-  bool plain = false;
+  DihedralExtremes d{};
   for (int k = 0; k < 4; ++k)
     for (int l = k + 1; l < 4; ++l, ++e) {
       y[e] = internal::norm(internal::cross(n[k], n[l]));
       x[e] = -internal::dot(n[k], n[l]);
-      plain = plain || !(y[e] > 0) || !std::isfinite(y[e]) || !std::isfinite(x[e]);
+      d.plain = d.plain || !(y[e] > 0) || !std::isfinite(y[e]) || !std::isfinite(x[e]);
     }
-  if (plain) {
+  if (d.plain) {
     const auto angles = dihedral_angles(g);
     const auto [lo, hi] = std::minmax_element(angles.begin(), angles.end());
-    return {*lo, *hi};
+    d.lo = *lo, d.hi = *hi;
+    return d;
   }
   int smallest = 0, largest = 0;
   for (int i = 1; i < 6; ++i) {
     if (x[i] * y[smallest] > x[smallest] * y[i]) smallest = i;
     if (x[i] * y[largest] < x[largest] * y[i]) largest = i;
   }
-  return {std::atan2(y[smallest], x[smallest]), std::atan2(y[largest], x[largest])};
+  d.x_lo = x[smallest], d.y_lo = y[smallest], d.cot_lo = x[smallest] / y[smallest];
+  d.x_hi = x[largest], d.y_hi = y[largest], d.cot_hi = x[largest] / y[largest];
+  return d;
 }
 
 double min_dihedral(const TetGeometry& g) {
@@ -236,6 +247,7 @@ QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
 
   constexpr double kSliverVolumeRatio = 0.05;
   const double kSliverDihedral = 5.0 * kPi / 180.0;
+  const double kSliverCotangent = 1.0 / std::tan(kSliverDihedral);  // angle < 5° ⇔ cot > this
   // Fixed chunks summed in chunk order: the same figures on any number of
   // threads (the chunking, not the thread count, decides the rounding).
   struct Partial {
@@ -246,6 +258,9 @@ QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
     double sum = 0;
     Index below = 0, slivers = 0;
     std::vector<Index> histogram;
+    // The smallest and largest angles of the non-plain tets, as (x, y) and cotangent.
+    double cot_smallest = -std::numeric_limits<double>::infinity(), x_lo = 0, y_lo = 0;
+    double cot_largest = std::numeric_limits<double>::infinity(), x_hi = 0, y_hi = 0;
   };
   constexpr std::size_t kChunk = std::size_t{1} << 16;
   constexpr std::size_t kPrefetchDistance = 8;
@@ -266,17 +281,30 @@ QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
       part.max = std::max(part.max, q);
       part.sum += q;
       if (q <= threshold) ++part.below;
-      const auto [lo, hi] = dihedral_extremes(g);
-      part.min_angle = std::min(part.min_angle, lo);
-      part.max_angle = std::max(part.max_angle, hi);
+      // Angles are compared by cotangent and evaluated once per chunk.
+      const DihedralExtremes d = dihedral_extremes(g);
+      bool sharp;  // smallest angle below the sliver bound
+      if (d.plain) {
+        part.min_angle = std::min(part.min_angle, d.lo);
+        part.max_angle = std::max(part.max_angle, d.hi);
+        sharp = d.lo < kSliverDihedral;
+      } else {
+        if (d.cot_lo > part.cot_smallest) part.cot_smallest = d.cot_lo, part.x_lo = d.x_lo, part.y_lo = d.y_lo;
+        if (d.cot_hi < part.cot_largest) part.cot_largest = d.cot_hi, part.x_hi = d.x_hi, part.y_hi = d.y_hi;
+        sharp = d.cot_lo > kSliverCotangent;
+      }
       const double vr =
           measure == QualityMeasure::volume_ratio ? q : quality_of(g, QualityMeasure::volume_ratio);
-      if (vr < kSliverVolumeRatio || lo < kSliverDihedral) ++part.slivers;
+      if (vr < kSliverVolumeRatio || sharp) ++part.slivers;
       // NaN (non-finite input) lands in the first bin rather than indexing out of range.
       const double scaled = std::floor(q * bins);
       const int bin = scaled >= bins ? bins - 1 : (scaled >= 0 ? static_cast<int>(scaled) : 0);
       ++part.histogram[static_cast<std::size_t>(bin)];
     }
+    if (part.cot_smallest > -std::numeric_limits<double>::infinity())
+      part.min_angle = std::min(part.min_angle, std::atan2(part.y_lo, part.x_lo));
+    if (part.cot_largest < std::numeric_limits<double>::infinity())
+      part.max_angle = std::max(part.max_angle, std::atan2(part.y_hi, part.x_hi));
   });
   s.min = std::numeric_limits<double>::infinity();
   s.max = -std::numeric_limits<double>::infinity();
