@@ -141,6 +141,10 @@ ValidationReport internal::validate_with_adjacency(PointsView points, const std:
     const std::size_t end = std::min(tets.size(), (static_cast<std::size_t>(chunk) + 1) * kChunk);
     for (std::size_t t = static_cast<std::size_t>(chunk) * kChunk; t < end; ++t) {
       const Tet& v = tets[t];
+      // The points of a large mesh's tets are scattered: fetch a few tets ahead.
+      if (t + 8 < end)
+        for (Index i : tets[t + 8])
+          if (i >= 0 && i < points.count) __builtin_prefetch(points[i]);
       if (std::any_of(v.begin(), v.end(), [&](Index i) { return i < 0 || i >= points.count; })) {
         verdict[t] = kOutOfRange;
         continue;

@@ -46,6 +46,25 @@ const std::vector<Tet>& compact_if_sparse(const std::vector<Tet>& tets, const st
   return local;
 }
 
+// Sorts a bucket by (b, c, tet, local); buckets are small (about 24 uses in a
+// Delaunay mesh), so an insertion sort on the packed pair does most of them.
+void sort_bucket(FaceUse* first, FaceUse* last) {
+  auto less = [](const FaceUse& x, const FaceUse& y) {
+    const std::uint64_t kx = std::uint64_t{x.b} << 32 | x.c, ky = std::uint64_t{y.b} << 32 | y.c;
+    return kx != ky ? kx < ky : x.code < y.code;
+  };
+  if (last - first > 32) {
+    std::sort(first, last, less);
+    return;
+  }
+  for (FaceUse* i = first + 1; i < last; ++i) {
+    const FaceUse item = *i;
+    FaceUse* j = i;
+    for (; j > first && less(item, j[-1]); --j) *j = j[-1];
+    *j = item;
+  }
+}
+
 }  // namespace
 
 Index VertexIds::to_local(Index v) const {
@@ -63,33 +82,61 @@ FaceTable build_face_table(const std::vector<Tet>& input, Index vertex_bound,
   FaceTable table;
   std::vector<Tet> local;
   const std::vector<Tet>& tets = compact_if_sparse(input, skip, vertex_bound, table.ids, local);
-  table.offsets.assign(static_cast<std::size_t>(vertex_bound) + 1, 0);
+  const std::size_t V = static_cast<std::size_t>(vertex_bound);
   auto included = [&](std::size_t t) { return skip.empty() || !skip[t]; };
-  for (std::size_t t = 0; t < tets.size(); ++t) {
-    if (!included(t)) continue;
-    const Tet& v = tets[t];
-    // Smallest vertex of each face: the smallest of the tet, except for the face opposite it.
-    const int lowest = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin());
-    Index second = -1;
-    for (int i = 0; i < 4; ++i)
-      if (i != lowest && (second < 0 || v[i] < second)) second = v[i];
-    table.offsets[v[lowest]] += 3;
-    table.offsets[second] += 1;
-  }
-  counts_to_offsets(table.offsets);
-  table.uses.resize(table.offsets.back());
-  std::vector<std::size_t> fill(table.offsets.begin(), table.offsets.end() - 1);
-  for (std::size_t t = 0; t < tets.size(); ++t) {
-    if (!included(t)) continue;
-    const Tet& v = tets[t];
-    for (int i = 0; i < 4; ++i) {
-      const auto& f = kTetFaces[i];
-      Index a = v[f[0]], b = v[f[1]], c = v[f[2]];
-      const bool odd = sort_triple(a, b, c);
-      table.uses[fill[a]++] = FaceUse(b, c, static_cast<Index>(t), i, odd);
+  // The tets in one range per worker, each counted and scattered on its own:
+  // the order inside a bucket then depends on the split, but the buckets are
+  // sorted by a total order afterwards, so the table does not.
+  constexpr std::size_t kTetsPerWorker = std::size_t{1} << 16;
+  const int workers = worker_count(static_cast<int>(std::min<std::size_t>(
+                                       tets.size() / kTetsPerWorker + 1, 64)),
+                                   threads);
+  const std::size_t per_range = (tets.size() + workers - 1) / workers;
+  // cursor[w * V + a]: worker w's uses of bucket a, then its write position there.
+  std::vector<std::uint32_t> cursor(static_cast<std::size_t>(workers) * V, 0);
+  parallel_for(workers, workers, [&](int w, int) {
+    std::uint32_t* count = cursor.data() + static_cast<std::size_t>(w) * V;
+    const std::size_t end = std::min(tets.size(), (static_cast<std::size_t>(w) + 1) * per_range);
+    for (std::size_t t = static_cast<std::size_t>(w) * per_range; t < end; ++t) {
+      if (!included(t)) continue;
+      const Tet& v = tets[t];
+      // Smallest vertex of each face: the smallest of the tet, except for the face opposite it.
+      const int lowest = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin());
+      Index second = -1;
+      for (int i = 0; i < 4; ++i)
+        if (i != lowest && (second < 0 || v[i] < second)) second = v[i];
+      count[v[lowest]] += 3;
+      count[second] += 1;
+    }
+  });
+  table.offsets.assign(V + 1, 0);
+  std::size_t total = 0;
+  for (std::size_t a = 0; a < V; ++a) {
+    table.offsets[a] = total;
+    for (int w = 0; w < workers; ++w) {
+      std::uint32_t& c = cursor[static_cast<std::size_t>(w) * V + a];
+      const std::uint32_t count = c;
+      c = static_cast<std::uint32_t>(total - table.offsets[a]);  // relative: fits 32 bits
+      total += count;
     }
   }
-  fill = {};
+  table.offsets[V] = total;
+  table.uses.resize(total);
+  parallel_for(workers, workers, [&](int w, int) {
+    std::uint32_t* fill = cursor.data() + static_cast<std::size_t>(w) * V;
+    const std::size_t end = std::min(tets.size(), (static_cast<std::size_t>(w) + 1) * per_range);
+    for (std::size_t t = static_cast<std::size_t>(w) * per_range; t < end; ++t) {
+      if (!included(t)) continue;
+      const Tet& v = tets[t];
+      for (int i = 0; i < 4; ++i) {
+        const auto& f = kTetFaces[i];
+        Index a = v[f[0]], b = v[f[1]], c = v[f[2]];
+        const bool odd = sort_triple(a, b, c);
+        table.uses[table.offsets[a] + fill[a]++] = FaceUse(b, c, static_cast<Index>(t), i, odd);
+      }
+    }
+  });
+  cursor = {};
   // Each bucket is sorted on its own, so any split over threads gives the same table.
   constexpr Index kVerticesPerChunk = 1 << 14;
   const int chunks = static_cast<int>((vertex_bound + kVerticesPerChunk - 1) / kVerticesPerChunk);
@@ -97,12 +144,7 @@ FaceTable build_face_table(const std::vector<Tet>& input, Index vertex_bound,
     const Index first = static_cast<Index>(chunk) * kVerticesPerChunk;
     const Index last = std::min(vertex_bound, first + kVerticesPerChunk);
     for (Index a = first; a < last; ++a)
-      std::sort(table.uses.begin() + table.offsets[a], table.uses.begin() + table.offsets[a + 1],
-                [](const FaceUse& x, const FaceUse& y) {
-                  if (x.b != y.b) return x.b < y.b;
-                  if (x.c != y.c) return x.c < y.c;
-                  return x.code < y.code;
-                });
+      sort_bucket(table.uses.data() + table.offsets[a], table.uses.data() + table.offsets[a + 1]);
   });
   return table;
 }
