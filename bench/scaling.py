@@ -1,13 +1,15 @@
 """Scaling series: folded surfaces of about 5k, 20k, 80k and 320k triangles, each with
 and without interior points: time, time per missing face and peak memory per tet.
 
-    python bench/scaling.py [--sizes 4 5 6 7] [--json out.json]
+    python bench/scaling.py [--sizes 4 5 6 7] [--repeat 3] [--json out.json]
 
 Each case runs in a fresh process. Just before the core runs, the process's peak
-resident memory is reset to its current size (Linux: /proc/self/clear_refs), so that
-memory freed while the inputs were made cannot hide the core's own; the baseline is
-that size (interpreter, numpy, inputs loaded), the peak is read after recovery, and
-bytes per tet = (peak - baseline) / output tets.
+resident memory (VmHWM) is reset to its current size (Linux: /proc/self/clear_refs),
+so that memory freed while the inputs were made cannot hide the core's own; the
+baseline is that size (VmRSS: interpreter, numpy, inputs loaded), the peak is VmHWM
+after recovery, and bytes per tet = (peak - baseline) / tets, printed per output tet
+and per tet of the Delaunay mesh recovery starts from. (getrusage's ru_maxrss is
+not used: it keeps the peaks of exited threads, which clear_refs does not reset.)
 """
 from __future__ import annotations
 
@@ -20,7 +22,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 
 CASE = r"""
-import json, resource, sys, time
+import json, sys, time
 sys.path.insert(0, {here!r})
 import numpy as np
 import lastresort
@@ -29,9 +31,14 @@ from inputs import folded_surface
 points, triangles = folded_surface({size})
 if {interior}:
     points = np.concatenate([points, auto_interior_points(points, triangles, seed=1)])
+def status_bytes(field):
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith(field + ":"):
+                return int(line.split()[1]) * 1024
 with open("/proc/self/clear_refs", "w") as f:
-    f.write("5")  # peak RSS := current RSS
-baseline = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+    f.write("5")  # VmHWM := VmRSS
+baseline = status_bytes("VmRSS")
 start = time.perf_counter()
 tets = lastresort.delaunay(points)
 delaunay_s = time.perf_counter() - start
@@ -39,43 +46,52 @@ missing = len(lastresort.missing_faces(tets, triangles))
 start = time.perf_counter()
 new_tets, materials, report = lastresort.recover_boundary(points, tets, triangles)
 recovery_s = time.perf_counter() - start
-peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+peak = status_bytes("VmHWM")
+# Times: the best of {repeat} runs (the first also pays one-off costs such as
+# fresh pages and thread start-up, which would flatter the ratio of small to large).
+for _ in range({repeat} - 1):
+    start = time.perf_counter()
+    lastresort.recover_boundary(points, tets, triangles)
+    recovery_s = min(recovery_s, time.perf_counter() - start)
 print(json.dumps(dict(triangles=len(triangles), points=len(points), delaunay_tets=len(tets),
     tets=len(new_tets), missing=missing, left=report["missing_faces_after"],
     steiner=report["steiner_points"], valid=report["valid"], delaunay_seconds=delaunay_s,
     recovery_seconds=recovery_s, us_per_missing_face=1e6 * recovery_s / max(missing, 1),
-    peak_bytes=peak - baseline, bytes_per_tet=(peak - baseline) / max(len(tets), 1))))
+    peak_bytes=peak - baseline, bytes_per_tet=(peak - baseline) / max(len(new_tets), 1),
+    bytes_per_input_tet=(peak - baseline) / max(len(tets), 1))))
 """
 
 
-def run_case(size: int, interior: bool) -> dict:
-    code = CASE.format(here=str(HERE), size=size, interior=interior)
+def run_case(size: int, interior: bool, repeat: int) -> dict:
+    code = CASE.format(here=str(HERE), size=size, interior=interior, repeat=repeat)
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     row = json.loads(out.stdout.strip().splitlines()[-1])
     row["interior_points"] = interior
     return row
 
 
-def series(sizes) -> list[dict]:
+def series(sizes, repeat: int = 3) -> list[dict]:
     rows = []
     print(f"{'triangles':>9} {'interior':>8} {'points':>8} {'tets':>9} {'missing':>7} {'left':>4} "
-          f"{'valid':>5} {'Delaunay s':>10} {'recovery s':>10} {'us/face':>8} {'B/tet':>6}")
+          f"{'valid':>5} {'Delaunay s':>10} {'recovery s':>10} {'us/face':>8} {'B/tet':>6} {'B/in-tet':>8}")
     for size in sizes:
         for interior in (False, True):
-            r = run_case(size, interior)
+            r = run_case(size, interior, repeat)
             rows.append(r)
             print(f"{r['triangles']:>9} {str(interior):>8} {r['points']:>8} {r['tets']:>9} "
                   f"{r['missing']:>7} {r['left']:>4} {str(r['valid']):>5} {r['delaunay_seconds']:>10.3f} "
-                  f"{r['recovery_seconds']:>10.3f} {r['us_per_missing_face']:>8.1f} {r['bytes_per_tet']:>6.0f}")
+                  f"{r['recovery_seconds']:>10.3f} {r['us_per_missing_face']:>8.1f} {r['bytes_per_tet']:>6.0f} "
+                  f"{r['bytes_per_input_tet']:>8.0f}")
     return rows
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[4, 5, 6, 7])
+    parser.add_argument("--repeat", type=int, default=3, help="recovery runs per case (best time)")
     parser.add_argument("--json")
     args = parser.parse_args()
-    rows = series(args.sizes)
+    rows = series(args.sizes, args.repeat)
     if args.json:
         Path(args.json).write_text(json.dumps(rows, indent=2))
 

@@ -219,69 +219,29 @@ std::vector<Index> inward_faces(const WorkMesh& mesh, const std::vector<Tri>& su
   return inward;
 }
 
-}  // namespace
+// Algorithm 2 over the missing faces of Θ (present[f] == 0, not excluded):
+// the outcome of each face, and the search effort.
+struct QueueRun {
+  std::vector<internal::FaceOutcome> outcome;
+  std::int64_t nodes = 0;
+  Index cavities = 0;
+};
 
-RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>& tets,
-                                const std::vector<Tri>& given_surface,
-                                const std::vector<Index>& materials,
-                                const RecoveryOptions& options) {
-  // Decisions are made on coordinates in the predicates' exact range; the output
-  // carries the caller's own coordinates (Steiner points scaled back exactly).
-  const internal::ExactRangePoints in_range(caller_points, "recover_boundary");
-  const PointsView points = in_range.view();
-  check_tets(points, tets, materials);
-  const auto intersecting = check_theta(points, given_surface);
-  // Inverted, flat, non-conforming or overlapping input tets would be carried
-  // along silently: name them. (After the surface check, which names
-  // non-finite vertices.)
-  std::vector<std::array<Index, 4>> adjacency;
-  internal::require_conforming_mesh(points, tets, "recover_boundary", &adjacency);
-  const Index F = static_cast<Index>(given_surface.size());
-
-  WorkMesh mesh(points, tets, materials, std::move(adjacency));
-  check_vertices_used(mesh, given_surface);
-  const FaceIndex faces = internal::index_faces(given_surface);  // unoriented keys
-
-  RecoveryResult result;
-  result.path_used = options.path;
-  // One boundary topology serves the convexity test and the ghost pyramids.
-  internal::BoundaryTopology boundary;
-  if (options.path != RecoveryPath::carved) boundary = internal::boundary_topology(mesh);
-  if (options.path == RecoveryPath::automatic)
-    result.path_used =
-        internal::boundary_is_convex(mesh, boundary) ? RecoveryPath::hull : RecoveryPath::carved;
-  const Index first_ghost = static_cast<Index>(mesh.points.size());
-  if (result.path_used == RecoveryPath::hull) internal::add_hull_pyramids(mesh, boundary);
-  const Index first_steiner = static_cast<Index>(mesh.points.size());
-  // Θ as recovered: shells given inward are reversed (orientation decides
-  // which side is inside, for the regions and the validator).
-  result.reversed_faces = inward_faces(mesh, given_surface, first_ghost);
-  std::vector<Tri> surface = given_surface;
-  for (Index f : result.reversed_faces) std::swap(surface[f][1], surface[f][2]);
-
-  // Self-intersecting triangles are left out; each remembers its partners.
-  std::vector<char> excluded(F, 0);
-  std::vector<std::vector<Index>> partners(F);
-  for (const auto& p : intersecting) {
-    excluded[p[0]] = excluded[p[1]] = 1;
-    partners[p[0]].push_back(p[1]);
-    partners[p[1]].push_back(p[0]);
-  }
-
-  std::vector<char> present(F, 0);
-  for (Index f = 0; f < F; ++f)
-    present[f] = mesh.find_face(surface[f][0], surface[f][1], surface[f][2]).tet >= 0;
-  result.missing_faces_before =
-      static_cast<Index>(std::count(present.begin(), present.end(), 0));
-
+QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
+                              std::vector<char>& present, const std::vector<char>& excluded,
+                              const RecoveryOptions& options, bool open_cavities) {
+  const Index F = static_cast<Index>(surface.size());
   // Algorithm 2's queue: a face that fails waits at the back; stop when a whole
   // pass at the full per-cavity budget recovers nothing or a run budget ends.
   internal::RecoveryBudget budget;
   budget.total_nodes = options.total_node_budget;
   budget.seconds = options.time_budget_seconds;
+  const FaceIndex faces = internal::index_faces(surface);  // unoriented keys
   internal::FaceRecoverer recoverer(mesh, surface, faces, present, excluded, options, budget);
-  recoverer.enable_open_cavities(result.path_used == RecoveryPath::carved);
-  std::vector<internal::FaceOutcome> outcome(F, internal::FaceOutcome::budget);
+  recoverer.enable_open_cavities(open_cavities);
+  QueueRun run;
+  std::vector<internal::FaceOutcome>& outcome = run.outcome;
+  outcome.assign(F, internal::FaceOutcome::budget);
   // Cheap searches first: most cavities fill within a few hundred nodes, and a
   // hard one must not spend the whole per-cavity budget before its cavity can
   // grow (on a 20k-triangle surface that was 90% of the run). Likewise the
@@ -372,8 +332,71 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
     for (Index f = 0; f < F; ++f)
       if (!present[f] && !excluded[f]) queue.push_back(f);
   }
-  result.nodes = budget.nodes_used;
-  result.cavities = budget.cavities;
+  run.nodes = budget.nodes_used;
+  run.cavities = budget.cavities;
+  return run;
+}
+
+}  // namespace
+
+RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>& tets,
+                                const std::vector<Tri>& given_surface,
+                                const std::vector<Index>& materials,
+                                const RecoveryOptions& options) {
+  // Decisions are made on coordinates in the predicates' exact range; the output
+  // carries the caller's own coordinates (Steiner points scaled back exactly).
+  const internal::ExactRangePoints in_range(caller_points, "recover_boundary");
+  const PointsView points = in_range.view();
+  check_tets(points, tets, materials);
+  const auto intersecting = check_theta(points, given_surface);
+  // Inverted, flat, non-conforming or overlapping input tets would be carried
+  // along silently: name them. (After the surface check, which names
+  // non-finite vertices.)
+  std::vector<std::array<Index, 4>> adjacency;
+  internal::require_conforming_mesh(points, tets, "recover_boundary", &adjacency);
+  const Index F = static_cast<Index>(given_surface.size());
+
+  WorkMesh mesh(points, tets, materials, std::move(adjacency));
+  check_vertices_used(mesh, given_surface);
+
+  RecoveryResult result;
+  result.path_used = options.path;
+  // One boundary topology serves the convexity test and the ghost pyramids.
+  internal::BoundaryTopology boundary;
+  if (options.path != RecoveryPath::carved) boundary = internal::boundary_topology(mesh);
+  if (options.path == RecoveryPath::automatic)
+    result.path_used =
+        internal::boundary_is_convex(mesh, boundary) ? RecoveryPath::hull : RecoveryPath::carved;
+  const Index first_ghost = static_cast<Index>(mesh.points.size());
+  if (result.path_used == RecoveryPath::hull) internal::add_hull_pyramids(mesh, boundary);
+  const Index first_steiner = static_cast<Index>(mesh.points.size());
+  // Θ as recovered: shells given inward are reversed (orientation decides
+  // which side is inside, for the regions and the validator).
+  result.reversed_faces = inward_faces(mesh, given_surface, first_ghost);
+  std::vector<Tri> surface = given_surface;
+  for (Index f : result.reversed_faces) std::swap(surface[f][1], surface[f][2]);
+
+  // Self-intersecting triangles are left out; each remembers its partners.
+  std::vector<char> excluded(F, 0);
+  std::map<Index, std::vector<Index>> partners;  // only the intersecting triangles
+  for (const auto& p : intersecting) {
+    excluded[p[0]] = excluded[p[1]] = 1;
+    partners[p[0]].push_back(p[1]);
+    partners[p[1]].push_back(p[0]);
+  }
+
+  std::vector<char> present(F, 0);
+  for (Index f = 0; f < F; ++f)
+    present[f] = mesh.find_face(surface[f][0], surface[f][1], surface[f][2]).tet >= 0;
+  result.missing_faces_before =
+      static_cast<Index>(std::count(present.begin(), present.end(), 0));
+
+  // Every queued face's outcome; the queue's working state is freed on return.
+  const QueueRun run = recover_queued_faces(mesh, surface, present, excluded, options,
+                                            result.path_used == RecoveryPath::carved);
+  const std::vector<internal::FaceOutcome>& outcome = run.outcome;
+  result.nodes = run.nodes;
+  result.cavities = run.cavities;
 
   // Regions separated by Θ; drop the exterior and the ghost cones.
   // A carved mesh may reach its boundary through faces not yet on Θ, so there
@@ -463,6 +486,7 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   regions = {};
   mesh.tets = {};
   mesh.labels = {};
+  internal::return_free_memory();
 
   // Whatever is missing from the output, with why.
   // The validator's face table also gives the missing triangles (the same ones

@@ -179,7 +179,7 @@ ValidationReport internal::validate_with_adjacency(PointsView points, const std:
   }
   verdict = {};
 
-  const internal::FaceTable table = internal::build_face_table(tets, points.count, skip);
+  internal::FaceTable table = internal::build_face_table(tets, points.count, skip);
   const bool with_surface = !surface.empty();
   std::vector<char> present(surface.size(), 0);
   std::size_t next = 0;  // first Θ key not below the current face key
@@ -229,6 +229,7 @@ ValidationReport internal::validate_with_adjacency(PointsView points, const std:
     }
   });
 
+  table = {};  // the largest structure here: free it before the overlap tests
   // A conforming mesh covers each point of its union once: the winding number
   // of its boundary is 1 inside. A part lying over another part (sharing no
   // face with it) is inside the other's boundary too and winds 2 or more.

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <utility>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "lastresort/errors.h"
 #include "lastresort/tet_mesh.h"
 
@@ -58,6 +62,12 @@ WorkMesh::WorkMesh(PointsView input_points, const std::vector<Tet>& input_tets,
   for (Index t = 0; t < static_cast<Index>(tets.size()); ++t)
     for (Index v : tets[t]) vertex_tets[v].push_back(t);
   live_ = static_cast<Index>(tets.size());
+}
+
+void return_free_memory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
 }
 
 void WorkMesh::release_topology() {

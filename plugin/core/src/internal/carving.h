@@ -36,6 +36,11 @@ struct FaceRef {
 // reallocate (each reallocation briefly holds the old and the doubled array).
 inline std::size_t work_mesh_capacity(std::size_t tets) { return tets + tets / 16 + 1024; }
 
+// Hands memory freed by large phases back to the system where the allocator
+// keeps it (glibc keeps freed blocks below its mmap threshold, up to 32 MB,
+// in the heap), so that the next phase's allocations do not raise the peak.
+void return_free_memory();
+
 // A tet mesh under local modification. Removed tets are kept in the array as
 // dead slots (vertex 0 == -1) and reused through a free list, so tet ids stay
 // stable and every update is local.
