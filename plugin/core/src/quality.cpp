@@ -8,7 +8,7 @@
 
 #include "lastresort/errors.h"
 #include "lastresort/predicates.h"
-#include "internal/batches.h"
+#include "internal/parallel.h"
 #include "internal/exact_range.h"
 #include "internal/vec3.h"
 

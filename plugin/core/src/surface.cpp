@@ -8,6 +8,7 @@
 #include <string>
 
 #include "internal/exact_range.h"
+#include "internal/parallel.h"
 #include "internal/bvh.h"
 #include "lastresort/errors.h"
 #include "lastresort/intersections.h"
@@ -195,11 +196,19 @@ std::vector<std::array<Index, 2>> find_intersections(PointsView points,
     boxes.push_back(internal::Box::of_points(points[t[0]], points[t[1]], points[t[2]]));
   }
   const internal::BoxTree tree(std::move(boxes));
-  std::vector<std::array<Index, 2>> pairs;
-  tree.for_each_overlapping_pair([&](Index i, Index j) {
-    const Index s = ids[i], t = ids[j];  // ids ascend with items, so s < t
-    if (improper_contact(points, surface[s], surface[t])) pairs.push_back({s, t});
+  // Parts of the pair search on every core; the pairs are sorted at the end,
+  // so the answer does not depend on the split.
+  const std::vector<std::array<Index, 2>> tasks = tree.pair_tasks(count > 20000 ? 256 : 1);
+  std::vector<std::vector<std::array<Index, 2>>> found(tasks.size());
+  const int n = static_cast<int>(tasks.size());
+  internal::parallel_for(n, internal::worker_count(n, 0), [&](int k, int) {
+    tree.for_each_overlapping_pair(tasks[k], [&](Index i, Index j) {
+      const Index s = ids[i], t = ids[j];  // ids ascend with items, so s < t
+      if (improper_contact(points, surface[s], surface[t])) found[k].push_back({s, t});
+    });
   });
+  std::vector<std::array<Index, 2>> pairs;
+  for (const auto& part : found) pairs.insert(pairs.end(), part.begin(), part.end());
   std::sort(pairs.begin(), pairs.end());
   return pairs;
 }

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "internal/batches.h"
+#include "internal/parallel.h"
 #include "internal/exact_range.h"
 #include "internal/input_mesh.h"
 #include "internal/winding.h"

@@ -3,20 +3,12 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 #include "internal/carving.h"
+#include "internal/parallel.h"
 
 namespace lastresort::internal {
-
-// Threads to use for `n` items when `requested` (<= 0: every core) are allowed.
-int worker_count(int n, int requested);
-
-// Runs body(i, worker) for every i in [0, n) on `workers` threads (worker in
-// [0, workers); the caller's thread is worker 0). Rethrows the first exception
-// (in worker order) once every thread has stopped.
-void parallel_for(int n, int workers, const std::function<void(int, int)>& body);
 
 // Builds one batch at a time: take() accepts an element (its vertices) when no
 // vertex of the tets around its vertices is one of an element taken before

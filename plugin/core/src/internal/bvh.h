@@ -44,7 +44,17 @@ class BoxTree {
 
   // Calls f(i, j) with i < j once for every pair of items whose boxes overlap.
   template <class F>
-  void for_each_overlapping_pair(F&& f) const;
+  void for_each_overlapping_pair(F&& f) const {
+    if (!nodes_.empty()) for_each_overlapping_pair({0, 0}, f);
+  }
+
+  // The same pairs split into independent parts, for threads: each task is a
+  // pair of nodes (a, a: pairs within a's subtree), and every overlapping pair
+  // is reported by exactly one task. About `wanted` tasks (fewer for small trees).
+  std::vector<std::array<Index, 2>> pair_tasks(int wanted) const;
+  // The pairs of one task.
+  template <class F>
+  void for_each_overlapping_pair(const std::array<Index, 2>& task, F&& f) const;
 
   // Calls f(i) for every item whose box overlaps `query`.
   template <class F>
@@ -68,13 +78,12 @@ class BoxTree {
 };
 
 template <class F>
-void BoxTree::for_each_overlapping_pair(F&& f) const {
-  if (nodes_.empty()) return;
+void BoxTree::for_each_overlapping_pair(const std::array<Index, 2>& task, F&& f) const {
   auto report = [&](Index i, Index j) {
     if (boxes_overlap(boxes_[i], boxes_[j])) i < j ? f(i, j) : f(j, i);
   };
   // Explicit stack of node pairs; (a, a) means pairs within the subtree of a.
-  std::vector<std::array<Index, 2>> stack = {{0, 0}};
+  std::vector<std::array<Index, 2>> stack = {task};
   while (!stack.empty()) {
     const auto [a, b] = stack.back();
     stack.pop_back();

@@ -5,7 +5,7 @@
 #include <string>
 #include <utility>
 
-#include "internal/batches.h"
+#include "internal/parallel.h"
 #include "lastresort/errors.h"
 
 namespace lastresort::internal {
