@@ -287,6 +287,17 @@ TEST(Surface, BoxTreeFindsExactlyTheOverlappingPairs) {
   });
   std::sort(tree_pairs.begin(), tree_pairs.end());
   EXPECT_EQ(tree_pairs, brute);
+  // Split into tasks (for threads), the same pairs come out, each once.
+  for (int wanted : {1, 7, 64, 100000}) {
+    const auto tasks = tree.pair_tasks(wanted);
+    EXPECT_FALSE(tasks.empty());
+    if (wanted > 1) EXPECT_GT(tasks.size(), 1u);
+    std::vector<std::array<Index, 2>> split;
+    for (const auto& task : tasks)
+      tree.for_each_overlapping_pair(task, [&](Index i, Index j) { split.push_back({i, j}); });
+    std::sort(split.begin(), split.end());
+    EXPECT_EQ(split, brute) << wanted << " tasks wanted";
+  }
   std::vector<Index> hits;
   tree.for_each_overlapping(boxes[3], [&](Index i) { hits.push_back(i); });
   std::sort(hits.begin(), hits.end());
