@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <limits>
+#include <random>
+#include <tuple>
 
+#include "internal/mesh_faces.h"
 #include "lastresort/errors.h"
 #include "meshcore_fixtures.h"
 
@@ -234,4 +237,41 @@ TEST(TetMesh, FewTetsWithHugeVertexIdsUseCompactTables) {
   std::swap(bad[3][0], bad[3][1]);
   const auto r = check_conformity(bad, std::numeric_limits<Index>::max());
   EXPECT_EQ(r.misoriented_faces, (std::vector<Tri>{{1 + shift, 4 + shift, 7 + shift}}));
+}
+
+TEST(TetMesh, FaceTableIsTheSameOnAnyNumberOfThreads) {
+  // 162,000 tets: enough for the table to be counted, filled and sorted by
+  // several workers. Tets are shuffled so that buckets fill out of order.
+  auto m = meshcore_fixtures::kuhn_grid(30);
+  std::mt19937 rng(7);
+  std::shuffle(m.tets.begin(), m.tets.end(), rng);
+  const Index V = static_cast<Index>(m.points.size());
+  const internal::FaceTable one = internal::build_face_table(m.tets, V, {}, 1);
+  for (int threads : {2, 3, 8}) {
+    const internal::FaceTable many = internal::build_face_table(m.tets, V, {}, threads);
+    ASSERT_EQ(many.offsets, one.offsets) << threads;
+    ASSERT_EQ(many.uses.size(), one.uses.size());
+    for (std::size_t k = 0; k < one.uses.size(); ++k) {
+      ASSERT_EQ(many.uses[k].b, one.uses[k].b);
+      ASSERT_EQ(many.uses[k].c, one.uses[k].c);
+      ASSERT_EQ(many.uses[k].code, one.uses[k].code);
+    }
+  }
+  // Sorted by (b, c, tet, local) within each bucket; the packed fields round-trip.
+  for (std::size_t a = 0; a + 1 < one.offsets.size(); ++a)
+    for (std::size_t k = one.offsets[a] + 1; k < one.offsets[a + 1]; ++k) {
+      const auto& x = one.uses[k - 1];
+      const auto& y = one.uses[k];
+      const auto kx = std::make_tuple(x.b, x.c, x.tet(), x.local());
+      const auto ky = std::make_tuple(y.b, y.c, y.tet(), y.local());
+      ASSERT_LT(kx, ky);
+      const Tet& t = m.tets[y.tet()];
+      Index f0 = t[kTetFaces[y.local()][0]], f1 = t[kTetFaces[y.local()][1]],
+            f2 = t[kTetFaces[y.local()][2]];
+      const bool odd = internal::sort_triple(f0, f1, f2);
+      ASSERT_EQ(f0, static_cast<Index>(a));
+      ASSERT_EQ(static_cast<std::uint32_t>(f1), y.b);
+      ASSERT_EQ(static_cast<std::uint32_t>(f2), y.c);
+      ASSERT_EQ(odd, y.odd());
+    }
 }
