@@ -265,8 +265,21 @@ inline int orient2d_coords(double ax, double ay, double bx, double by, double cx
 
 }  // namespace
 
-internal::PredicateCounter internal::g_orient3d_calls, internal::g_orient3d_exact,
-    internal::g_insphere_calls, internal::g_insphere_exact;
+thread_local internal::PredicateCounts internal::t_predicate_counts
+    __attribute__((tls_model("initial-exec"))) = {0, 0, 0, 0};
+
+namespace {
+// Totals of the threads that finished (flushed), relaxed: diagnostics only.
+std::atomic<long long> g_finished_counts[4];
+}  // namespace
+
+void internal::flush_predicate_counts() {
+  PredicateCounts& c = t_predicate_counts;
+  const long long values[4] = {c.orient3d_calls, c.orient3d_exact, c.insphere_calls,
+                               c.insphere_exact};
+  for (int k = 0; k < 4; ++k) g_finished_counts[k].fetch_add(values[k], std::memory_order_relaxed);
+  c = {0, 0, 0, 0};
+}
 
 int orient3d(const double* a, const double* b, const double* c, const double* d) {
   return internal::orient3d_inline(a, b, c, d);
@@ -366,8 +379,10 @@ int insphere_sos(const double* a, const double* b, const double* c, const double
 }
 
 PredicateCounters predicate_counters() {
-  return {internal::g_orient3d_calls.get(), internal::g_orient3d_exact.get(),
-          internal::g_insphere_calls.get(), internal::g_insphere_exact.get()};
+  const internal::PredicateCounts& c = internal::t_predicate_counts;
+  auto total = [](int k) { return g_finished_counts[k].load(std::memory_order_relaxed); };
+  return {total(0) + c.orient3d_calls, total(1) + c.orient3d_exact, total(2) + c.insphere_calls,
+          total(3) + c.insphere_exact};
 }
 
 }  // namespace lastresort

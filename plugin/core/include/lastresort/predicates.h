@@ -70,9 +70,11 @@ int insphere_sos(const double* a, const double* b, const double* c, const double
 
 // How often the exact fallback ran since the process started (for benchmarks
 // that check the filter almost never fails). Counts orient3d and insphere
-// calls, including those made inside insphere_sos and the intersection tests.
-// Relaxed, lock-free increments: with several threads some counts may be
-// lost. Diagnostic only.
+// calls, including those made inside insphere_sos and the intersection tests:
+// the calling thread's, plus those of the library's worker threads, which are
+// added when they finish (so after any call that used several threads).
+// Calls made on other threads of the program count for those threads only.
+// Diagnostic only.
 struct PredicateCounters {
   long long orient3d_calls, orient3d_exact, insphere_calls, insphere_exact;
 };

@@ -1,5 +1,7 @@
 #include "internal/parallel.h"
 
+#include "internal/predicates_inline.h"
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -25,7 +27,11 @@ void parallel_for(int n, int workers, const std::function<void(int, int)>& body)
     }
   };
   std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  for (int w = 1; w < workers; ++w)
+    pool.emplace_back([&work](int worker) {
+      work(worker);
+      flush_predicate_counts();  // before join returns: the totals are complete
+    }, w);
   work(0);
   for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& e : errors)

@@ -30,15 +30,18 @@ inline constexpr double kOrient2dBound = (3.0 + 16.0 * kEps) * kEps;
 inline constexpr double kOrient3dBound = (7.0 + 56.0 * kEps) * kEps;
 inline constexpr double kInsphereBound = (16.0 + 224.0 * kEps) * kEps;
 
-// Relaxed load+store instead of fetch_add: a plain increment (no locked
-// instruction) that is race-free; concurrent increments may be lost, which a
-// diagnostic counter tolerates.
-struct PredicateCounter {
-  std::atomic<long long> value{0};
-  void bump() { value.store(value.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed); }
-  long long get() const { return value.load(std::memory_order_relaxed); }
+// Per-thread counts of predicate calls and exact fallbacks (diagnostics). A
+// counter shared by threads costs a cache-line transfer between cores on every
+// call (it was most of orient3d's time in two-thread runs); these are plain
+// thread-local increments. A trivial type with the initial-exec model: no
+// guard and no lookup call on access. The library's worker threads add theirs
+// to the process totals when they finish (flush_predicate_counts).
+struct PredicateCounts {
+  long long orient3d_calls, orient3d_exact, insphere_calls, insphere_exact;
 };
-extern PredicateCounter g_orient3d_calls, g_orient3d_exact, g_insphere_calls, g_insphere_exact;
+extern thread_local PredicateCounts t_predicate_counts __attribute__((tls_model("initial-exec")));
+// Adds this thread's counts to the process totals and clears them.
+void flush_predicate_counts();
 
 // Exact signs (out of line, slow): orient3d, and D = the 5x5 lifted
 // determinant det[(p, |p|^2, 1)] for p = a..e (insphere = -sign(D)).
@@ -126,19 +129,19 @@ inline int insphere_det_filter(const double* a, const double* b, const double* c
 }
 
 inline int orient3d_inline(const double* a, const double* b, const double* c, const double* d) {
-  g_orient3d_calls.bump();
+  ++t_predicate_counts.orient3d_calls;
   const int s = orient3d_filter(a, b, c, d);
   if (LASTRESORT_LIKELY(s != 0)) return s;
-  g_orient3d_exact.bump();
+  ++t_predicate_counts.orient3d_exact;
   return orient3d_exact(a, b, c, d);
 }
 
 inline int insphere_inline(const double* a, const double* b, const double* c, const double* d,
                            const double* e) {
-  g_insphere_calls.bump();
+  ++t_predicate_counts.insphere_calls;
   const int s = insphere_det_filter(a, b, c, d, e);
   if (LASTRESORT_LIKELY(s != 0)) return -s;
-  g_insphere_exact.bump();
+  ++t_predicate_counts.insphere_exact;
   return -insphere_det_exact(a, b, c, d, e);
 }
 
