@@ -4,7 +4,6 @@
 // in the same predicate_counters), with only the rare exact fallback out of line.
 #pragma once
 
-#include <atomic>
 #include <cmath>
 
 // The error bounds assume IEEE rounding of every operation as written.
