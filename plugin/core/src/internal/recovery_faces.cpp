@@ -269,8 +269,11 @@ FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
                          : failed_.end();
   if (found != failed_.end()) {
     const FailedPlan& old = found->second;
+    // The growth limit shapes only the levels from the vertex stars on: a
+    // failure of the smaller levels stands whatever it is.
+    const bool same_growth = old.growth == options_.max_growth || last_level_ < kStarLevel;
     if (old.plan.face == f && old.plan.have_cavity && old.node_budget == fill_options().node_budget &&
-        old.growth == options_.max_growth && old.first_level == first_level_ &&
+        same_growth && old.first_level == first_level_ &&
         old.last_level == last_level_ && !clock_.changed_since(old.plan.cavity, old.plan.epoch)) {
       FacePlan again = old.plan;
       again.nodes = 0, again.cavities = 0, again.remembered = true;
