@@ -1,10 +1,12 @@
 """Boundary recovery: lastresort (Delaunay + LAST RESORT recovery) against TetGen -pYQ, same surfaces, one run.
 
-    python bench/recovery.py [--sizes 4 5 6] [--json out.json]
+    python bench/recovery.py [--sizes 4 5 6] [--repeat 3] [--json out.json]
 
 For each surface: wall time of each (ours in total and recovery alone), the
 ratio TetGen/ours (> 2 meets the target "at most half of TetGen's time"),
 Steiner points added, faces recovered, validity and quality (volume ratio).
+Each tool runs --repeat times on the same input and its best time is kept
+(the first run of a process also pays one-off costs); Gmsh, far slower, once.
 """
 from __future__ import annotations
 
@@ -18,27 +20,31 @@ from inputs import standard_inputs
 from peers import gmsh_recover, tetgen_recover
 
 
-def ours(points, triangles):
+def ours(points, triangles, repeat: int = 1):
     import lastresort
 
-    start = time.perf_counter()
-    tets = lastresort.delaunay(points)
-    middle = time.perf_counter()
-    missing_before = len(lastresort.missing_faces(tets, triangles))
-    new_tets, materials, report = lastresort.recover_boundary(points, tets, triangles)
-    end = time.perf_counter()
+    best, best_recovery = float("inf"), float("inf")
+    for _ in range(repeat):
+        start = time.perf_counter()
+        tets = lastresort.delaunay(points)
+        middle = time.perf_counter()
+        new_tets, materials, report = lastresort.recover_boundary(points, tets, triangles)
+        end = time.perf_counter()
+        best, best_recovery = min(best, end - start), min(best_recovery, end - middle)
+    missing_before = report["missing_faces_before"]
     valid = lastresort.validate(points, new_tets, triangles).valid
     q = lastresort.tet_quality(points, new_tets)
-    return {"seconds": end - start, "recovery_seconds": end - middle, "missing_before": missing_before,
+    return {"seconds": best, "recovery_seconds": best_recovery, "missing_before": missing_before,
             "missing_after": report["missing_faces_after"], "steiner": report["steiner_points"],
             "valid": bool(valid), "tets": int(len(new_tets)), "min_quality": float(q.min()),
             "mean_quality": float(q.mean())}
 
 
-def _guarded(peer, points, triangles) -> dict:
+def _guarded(peer, points, triangles, repeat: int = 1) -> dict:
     """A peer that refuses the input (e.g. self-intersections) is recorded, not fatal."""
     try:
-        return peer(points, triangles)
+        runs = [peer(points, triangles) for _ in range(repeat)]
+        return min(runs, key=lambda r: r["seconds"])
     except Exception as exc:  # noqa: BLE001 - peers raise RuntimeError, ValueError, gmsh's Exception
         nan = float("nan")
         return {"seconds": nan, "steiner": -1, "min_quality": nan, "mean_quality": nan, "error": str(exc)}
@@ -48,6 +54,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[4, 5],
                         help="folded surfaces at 20*4^s triangles")
+    parser.add_argument("--repeat", type=int, default=3, help="runs of ours and TetGen (best time)")
     parser.add_argument("--json")
     args = parser.parse_args()
     rows = []
@@ -56,8 +63,8 @@ def main() -> None:
               f"{'Steiner':>7} {'qmin':>6} {'qmean':>6} | {'TetGen/ours':>11} | Gmsh")
     print(header)
     for name, points, triangles in standard_inputs(args.sizes):
-        a = ours(points, triangles)
-        b = _guarded(tetgen_recover, points, triangles)
+        a = ours(points, triangles, args.repeat)
+        b = _guarded(tetgen_recover, points, triangles, args.repeat)
         c = _guarded(gmsh_recover, points, triangles)
         per_face = 1e6 * a["recovery_seconds"] / max(a["missing_before"], 1)
         print(f"{name:>16} {len(triangles):>7} {a['missing_before']:>7} | {a['seconds']:>7.3f} "

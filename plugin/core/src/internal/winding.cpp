@@ -44,8 +44,12 @@ std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
     return std::clamp(c, 0, G - 1);
   };
   // Stored compactly (cells' triangle lists back to back, each ascending): the
-  // grid of a large shell holds millions of entries.
-  std::vector<double> tri_xmax(F);
+  // grid of a large shell holds millions of entries. For a few tets (the
+  // callers' usual case: a handful of samples against a whole shell) one scan
+  // of the triangles per ray is cheaper than building it; both test the
+  // triangles whose closed (y, z) box holds the ray, the only ones it can meet.
+  const bool use_grid = tets.size() > 8;
+  std::vector<double> tri_xmax(use_grid ? F : 0);
   auto cell_range = [&](Index f, int range[4]) {
     double ylo = 1e300, yhi = -1e300, zlo = 1e300, zhi = -1e300;
     for (Index v : surface[f]) {
@@ -58,8 +62,8 @@ std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
     range[0] = std::max(0, cell(ylo, lo[1], cy) - 1), range[1] = std::min(G - 1, cell(yhi, lo[1], cy) + 1);
     range[2] = std::max(0, cell(zlo, lo[2], cz) - 1), range[3] = std::min(G - 1, cell(zhi, lo[2], cz) + 1);
   };
-  std::vector<std::size_t> cell_start(static_cast<std::size_t>(G) * G + 1, 0);
-  for (Index f = 0; f < F; ++f) {
+  std::vector<std::size_t> cell_start(use_grid ? static_cast<std::size_t>(G) * G + 1 : 1, 0);
+  for (Index f = 0; f < F && use_grid; ++f) {
     int r[4];
     cell_range(f, r);
     for (int y = r[0]; y <= r[1]; ++y)
@@ -72,7 +76,7 @@ std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
   std::vector<Index> cell_faces(cell_start.back());
   {
     std::vector<std::size_t> fill(cell_start.begin(), cell_start.end() - 1);
-    for (Index f = 0; f < F; ++f) {
+    for (Index f = 0; f < F && use_grid; ++f) {
       int r[4];
       cell_range(f, r);
       for (int y = r[0]; y <= r[1]; ++y)
@@ -103,6 +107,23 @@ std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
     return true;
   };
 
+  // The axis ray p→q without the grid: every triangle whose closed (y, z) box
+  // holds (p_y, p_z) and which reaches x >= p_x.
+  auto cast_axis_scan = [&](const double* p, const double* q, int& sum) {
+    sum = 0;
+    for (Index f = 0; f < F; ++f) {
+      const Tri& t = surface[f];
+      const double *u = points[t[0]], *v = points[t[1]], *w = points[t[2]];
+      if (std::max({u[0], v[0], w[0]}) < p[0]) continue;
+      if (std::min({u[1], v[1], w[1]}) > p[1] || std::max({u[1], v[1], w[1]}) < p[1]) continue;
+      if (std::min({u[2], v[2], w[2]}) > p[2] || std::max({u[2], v[2], w[2]}) < p[2]) continue;
+      const Contact c = segment_triangle(p, q, u, v, w);
+      if (c == Contact::touching) return false;
+      if (c == Contact::crossing) sum += orient3d(u, v, w, q) > 0 ? 1 : -1;
+    }
+    return true;
+  };
+
   static const double kWeights[5][4] = {
       {1, 1, 1, 1}, {2, 1, 1, 1}, {1, 2, 1, 1}, {1, 1, 2, 1}, {1, 1, 1, 2}};
   static const double kTilt[3][2] = {{0.3131, 0.1737}, {-0.2719, 0.4123}, {0.1171, -0.3607}};
@@ -120,9 +141,14 @@ std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
         continue;
       int sum = 0;
       double q[3] = {far_x, p[1], p[2]};
-      const std::size_t c =
-          static_cast<std::size_t>(cell(p[1], lo[1], cy)) * G + cell(p[2], lo[2], cz);
-      bool ok = cast(p, q, cell_faces.data() + cell_start[c], cell_faces.data() + cell_start[c + 1], sum);
+      bool ok;
+      if (use_grid) {
+        const std::size_t c =
+            static_cast<std::size_t>(cell(p[1], lo[1], cy)) * G + cell(p[2], lo[2], cz);
+        ok = cast(p, q, cell_faces.data() + cell_start[c], cell_faces.data() + cell_start[c + 1], sum);
+      } else {
+        ok = cast_axis_scan(p, q, sum);
+      }
       for (int d = 0; d < 3 && !ok; ++d) {
         double q2[3] = {far_x, p[1] + kTilt[d][0] * extent, p[2] + kTilt[d][1] * extent};
         ok = cast(p, q2, nullptr, nullptr, sum);
