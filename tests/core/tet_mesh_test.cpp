@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "internal/mesh_faces.h"
+#include "internal/winding.h"
 #include "lastresort/errors.h"
 #include "meshcore_fixtures.h"
 
@@ -274,4 +275,34 @@ TEST(TetMesh, FaceTableIsTheSameOnAnyNumberOfThreads) {
       ASSERT_EQ(static_cast<std::uint32_t>(f2), y.c);
       ASSERT_EQ(odd, y.odd());
     }
+}
+
+TEST(TetMesh, WindingNumbersAreTheSameWithAndWithoutTheGrid) {
+  // Two nested cube surfaces over a 4³ Kuhn grid: the grid's own boundary and
+  // that of its central 2³ block. Tets of the block wind twice, the others once.
+  // Many tets at once use the (y, z) grid; one at a time, a scan per ray.
+  const auto m = meshcore_fixtures::kuhn_grid(4);
+  std::vector<Tet> inner;
+  for (const Tet& t : m.tets)
+    if (std::all_of(t.begin(), t.end(), [&](Index v) {
+          for (int k = 0; k < 3; ++k)
+            if (m.points[v][k] < 1 || m.points[v][k] > 3) return false;
+          return true;
+        }))
+      inner.push_back(t);
+  ASSERT_EQ(inner.size(), 48u);
+  std::vector<Tri> shells;
+  for (const auto& f : boundary_faces(m.tets)) shells.push_back(f.vertices);
+  for (const auto& f : boundary_faces(inner)) shells.push_back(f.vertices);
+  const std::vector<int> together = internal::tet_windings(view(m.points), m.tets, shells);
+  ASSERT_EQ(together.size(), m.tets.size());
+  int twice = 0;
+  for (std::size_t t = 0; t < m.tets.size(); ++t) {
+    const std::vector<int> alone = internal::tet_windings(view(m.points), {m.tets[t]}, shells);
+    ASSERT_EQ(alone.size(), 1u);
+    EXPECT_EQ(alone[0], together[t]) << "tet " << t;
+    EXPECT_TRUE(together[t] == 1 || together[t] == 2) << together[t];
+    twice += together[t] == 2;
+  }
+  EXPECT_EQ(twice, 48);
 }
