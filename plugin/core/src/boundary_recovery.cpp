@@ -249,8 +249,11 @@ QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
   // times its points per node, and on an 80k-triangle surface one face's grown
   // cavities (200+ points) took half the run, while the neighbours recovered
   // meanwhile often leave it a small cavity. A pass that recovers nothing
-  // first allows one more layer, up to max_growth, then raises the budget
-  // tenfold, up to cavity_node_budget.
+  // first raises the budget once, to 5000 nodes (on a 320k-triangle surface
+  // the last two faces then filled small cavities, where the layers grown
+  // first had cost 0.7 s of searches that failed), then allows one more
+  // layer, up to max_growth, then raises the budget tenfold, up to
+  // cavity_node_budget.
   const std::int64_t full_budget = options.cavity_node_budget;
   constexpr std::int64_t kFirstPassNodes = 500;
   std::int64_t pass_budget =
@@ -258,6 +261,12 @@ QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
   int pass_growth = 0;
   recoverer.set_max_growth(pass_growth);
   auto raise_budget = [&]() {
+    constexpr std::int64_t kSecondPassNodes = 10 * kFirstPassNodes;
+    if (pass_budget > 0 && pass_budget < kSecondPassNodes && pass_budget != full_budget) {
+      pass_budget = full_budget > 0 ? std::min(kSecondPassNodes, full_budget) : kSecondPassNodes;
+      recoverer.set_cavity_node_budget(pass_budget);
+      return true;
+    }
     if (pass_growth < options.max_growth) {
       recoverer.set_max_growth(++pass_growth);
       return true;
