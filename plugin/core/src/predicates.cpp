@@ -265,9 +265,6 @@ inline int orient2d_coords(double ax, double ay, double bx, double by, double cx
 
 }  // namespace
 
-thread_local internal::PredicateCounts internal::t_predicate_counts
-    __attribute__((tls_model("initial-exec"))) = {0, 0, 0, 0};
-
 namespace {
 // Totals of the threads that finished (flushed), relaxed: diagnostics only.
 std::atomic<long long> g_finished_counts[4];

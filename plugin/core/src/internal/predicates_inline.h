@@ -38,7 +38,11 @@ inline constexpr double kInsphereBound = (16.0 + 224.0 * kEps) * kEps;
 struct PredicateCounts {
   long long orient3d_calls, orient3d_exact, insphere_calls, insphere_exact;
 };
-extern thread_local PredicateCounts t_predicate_counts __attribute__((tls_model("initial-exec")));
+// Defined here (an inline variable, constant-initialized): every file then
+// knows it needs no dynamic initialization and accesses it directly, with no
+// per-access wrapper call.
+inline thread_local PredicateCounts t_predicate_counts
+    __attribute__((tls_model("initial-exec"))) = {0, 0, 0, 0};
 // Adds this thread's counts to the process totals and clears them.
 void flush_predicate_counts();
 
