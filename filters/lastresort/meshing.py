@@ -1,6 +1,7 @@
 """Making and repairing tet meshes: Delaunay, the LAST RESORT cavity fill, boundary recovery."""
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -161,10 +162,15 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
     tets = as_tets(tets, len(points))
     surface = as_surface(surface, len(points))
     material_ids = as_materials(materials, len(tets))
-    out = _core.recover_boundary(points, tets, surface, material_ids, path, float(threshold),
-                                 measure, int(cavity_budget), int(max_growth), int(total_budget),
-                                 float(time_budget), bool(allow_steiner), bool(optimize),
-                                 int(threads))
+    # The input's quality statistics on another thread while the recovery runs
+    # (both release the GIL): many of the recovery's phases leave a core idle.
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        quality_before = pool.submit(_stats, points, tets, measure, threshold)
+        out = _core.recover_boundary(points, tets, surface, material_ids, path, float(threshold),
+                                     measure, int(cavity_budget), int(max_growth), int(total_budget),
+                                     float(time_budget), bool(allow_steiner), bool(optimize),
+                                     int(threads))
+        quality_before = quality_before.result()
     new_points = out.pop("points")
     new_tets = out.pop("tets")
     new_materials = out.pop("materials")
@@ -177,7 +183,7 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         "valid": out["valid"],
         "unrecovered": [{"face": list(u["vertices"]), "index": u["face"], "reason": u["reason"],
                          "intersecting_faces": u["intersecting_faces"]} for u in out["unrecovered"]],
-        "quality_before": _summary(_stats(points, tets, measure, threshold)),
+        "quality_before": _summary(quality_before),
         "quality_after": _summary(_stats(new_points, new_tets, measure, threshold)),
         "reversed_faces": out["reversed_faces"].tolist(),
         "cavities": out["cavities"],

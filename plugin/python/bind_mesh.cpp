@@ -43,8 +43,15 @@ void bind_mesh(nb::module_& m) {
   });
   m.def("quality_stats", [](const PointsArray& points, const TetsArray& tets, const std::string& measure,
                             double threshold, int bins) {
-    return stats_dict(quality_stats(points_view(points), rows<4>(tets), parse_quality_measure(measure),
-                                    threshold, bins));
+    const QualityMeasure m = parse_quality_measure(measure);
+    QualityStats stats;
+    {
+      // Without the GIL: recover_boundary computes the input's statistics on
+      // another Python thread while the recovery runs.
+      nb::gil_scoped_release release;
+      stats = quality_stats(points_view(points), rows<4>(tets), m, threshold, bins);
+    }
+    return stats_dict(stats);
   });
   m.def("face_adjacency", [](const TetsArray& tets) { return to_numpy(face_adjacency(rows<4>(tets))); });
   m.def("boundary_faces", [](const TetsArray& tets) {

@@ -22,12 +22,12 @@ void bind_recovery(nb::module_& m) {
     options.allow_steiner = allow_steiner;
     options.optimize = optimize;
     options.threads = threads;
-    const auto tet_rows = rows<4>(tets);
-    const auto surface_rows = rows<3>(surface);
-    const auto material_ids = indices(materials);
     RecoveryResult r;
     {
-      nb::gil_scoped_release release;
+      nb::gil_scoped_release release;  // the copies too: large meshes take a while
+      const auto tet_rows = rows<4>(tets);
+      const auto surface_rows = rows<3>(surface);
+      const auto material_ids = indices(materials);
       r = recover_boundary(points_view(points), tet_rows, surface_rows, material_ids, options);
     }
     nb::list unrecovered;
