@@ -165,12 +165,12 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
     # The input's quality statistics on another thread while the recovery runs
     # (both release the GIL): many of the recovery's phases leave a core idle.
     with ThreadPoolExecutor(max_workers=1) as pool:
-        quality_before = pool.submit(_stats, points, tets, measure, threshold)
+        stats_before = pool.submit(_stats, points, tets, measure, threshold)
         out = _core.recover_boundary(points, tets, surface, material_ids, path, float(threshold),
                                      measure, int(cavity_budget), int(max_growth), int(total_budget),
                                      float(time_budget), bool(allow_steiner), bool(optimize),
                                      int(threads))
-        quality_before = quality_before.result()
+        quality_before = stats_before.result()
     new_points = out.pop("points")
     new_tets = out.pop("tets")
     new_materials = out.pop("materials")

@@ -413,11 +413,7 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   internal::Regions regions = internal::flood_regions(mesh, surface, first_ghost,
                                                       result.path_used == RecoveryPath::hull);
 
-  // The live slots, in slot order (the output order).
-  std::vector<Index> slots;
-  slots.reserve(static_cast<std::size_t>(mesh.live_count()));
-  for (Index t = 0; t < static_cast<Index>(mesh.tets.size()); ++t)
-    if (mesh.alive(t)) slots.push_back(t);
+  std::vector<Index> slots = mesh.live_slots();  // the output order
   // Leaky regions (Θ not fully recovered): keep the tets inside Θ by exact ray
   // casting, never a tet using a ghost point.
   std::vector<char> keep(slots.size(), 0);

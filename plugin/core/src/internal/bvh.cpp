@@ -89,34 +89,14 @@ void BoxTree::build() {
 std::vector<std::array<Index, 2>> BoxTree::pair_tasks(int wanted) const {
   std::vector<std::array<Index, 2>> tasks;
   if (nodes_.empty()) return tasks;
-  // Breadth-first splitting of the traversal's first steps (the same steps as
-  // for_each_overlapping_pair, so the parts cover each pair once).
+  // Breadth-first splitting by the traversal's own steps, so the parts cover
+  // each pair once.
   std::vector<std::array<Index, 2>> open = {{0, 0}};
   while (!open.empty() && static_cast<int>(tasks.size() + open.size()) < wanted) {
     std::vector<std::array<Index, 2>> next;
-    for (const auto& [a, b] : open) {
-      const Node& na = nodes_[a];
-      const Node& nb = nodes_[b];
-      if (a == b) {
-        if (na.count > 0) {
-          tasks.push_back({a, b});
-        } else {
-          next.push_back({na.first, na.first});
-          next.push_back({na.first + 1, na.first + 1});
-          next.push_back({na.first, na.first + 1});
-        }
-      } else if (!boxes_overlap(na.box, nb.box)) {
-        continue;
-      } else if (na.count > 0 && nb.count > 0) {
-        tasks.push_back({a, b});
-      } else if (nb.count > 0 || (na.count == 0 && a < b)) {
-        next.push_back({na.first, b});
-        next.push_back({na.first + 1, b});
-      } else {
-        next.push_back({a, nb.first});
-        next.push_back({a, nb.first + 1});
-      }
-    }
+    for (const auto& pair : open)
+      pair_step(pair, [&](Index a, Index b) { tasks.push_back({a, b}); },
+                [&](const std::array<Index, 2>& child) { next.push_back(child); });
     open = std::move(next);
   }
   tasks.insert(tasks.end(), open.begin(), open.end());

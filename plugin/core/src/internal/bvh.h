@@ -70,6 +70,12 @@ class BoxTree {
   };
   static constexpr Index kLeafSize = 4;
 
+  // One step of the pair traversal: a pair of leaves (or a leaf with itself)
+  // goes to leaves(a, b); an inner pair whose boxes overlap is replaced by the
+  // pairs of its children, given to push. Shared by the traversal and pair_tasks.
+  template <class Leaves, class Push>
+  void pair_step(const std::array<Index, 2>& pair, Leaves&& leaves, Push&& push) const;
+
   void build();
 
   std::vector<Box> boxes_;
@@ -77,41 +83,53 @@ class BoxTree {
   std::vector<Node> nodes_;   // nodes_[0] is the root (when not empty)
 };
 
+template <class Leaves, class Push>
+void BoxTree::pair_step(const std::array<Index, 2>& pair, Leaves&& leaves, Push&& push) const {
+  const auto [a, b] = pair;
+  const Node& na = nodes_[a];
+  const Node& nb = nodes_[b];
+  if (a == b) {
+    if (na.count > 0) {
+      leaves(a, b);
+    } else {
+      push({na.first, na.first});
+      push({na.first + 1, na.first + 1});
+      push({na.first, na.first + 1});
+    }
+    return;
+  }
+  if (!boxes_overlap(na.box, nb.box)) return;
+  if (na.count > 0 && nb.count > 0) {
+    leaves(a, b);
+  } else if (nb.count > 0 || (na.count == 0 && a < b)) {
+    // Descend into the inner node (the shallower one first: smaller index is nearer the root).
+    push({na.first, b});
+    push({na.first + 1, b});
+  } else {
+    push({a, nb.first});
+    push({a, nb.first + 1});
+  }
+}
+
 template <class F>
 void BoxTree::for_each_overlapping_pair(const std::array<Index, 2>& task, F&& f) const {
   auto report = [&](Index i, Index j) {
     if (boxes_overlap(boxes_[i], boxes_[j])) i < j ? f(i, j) : f(j, i);
   };
-  // Explicit stack of node pairs; (a, a) means pairs within the subtree of a.
-  std::vector<std::array<Index, 2>> stack = {task};
-  while (!stack.empty()) {
-    const auto [a, b] = stack.back();
-    stack.pop_back();
+  auto leaves = [&](Index a, Index b) {
     const Node& na = nodes_[a];
     const Node& nb = nodes_[b];
-    if (a == b) {
-      if (na.count > 0) {
-        for (Index p = na.first; p < na.first + na.count; ++p)
-          for (Index q = p + 1; q < na.first + na.count; ++q) report(order_[p], order_[q]);
-      } else {
-        stack.push_back({na.first, na.first});
-        stack.push_back({na.first + 1, na.first + 1});
-        stack.push_back({na.first, na.first + 1});
-      }
-      continue;
-    }
-    if (!boxes_overlap(na.box, nb.box)) continue;
-    if (na.count > 0 && nb.count > 0) {
-      for (Index p = na.first; p < na.first + na.count; ++p)
-        for (Index q = nb.first; q < nb.first + nb.count; ++q) report(order_[p], order_[q]);
-    } else if (nb.count > 0 || (na.count == 0 && a < b)) {
-      // Descend into the inner node (the shallower one first: smaller index is nearer the root).
-      stack.push_back({na.first, b});
-      stack.push_back({na.first + 1, b});
-    } else {
-      stack.push_back({a, nb.first});
-      stack.push_back({a, nb.first + 1});
-    }
+    for (Index p = na.first; p < na.first + na.count; ++p)
+      for (Index q = a == b ? p + 1 : nb.first; q < nb.first + nb.count; ++q)
+        report(order_[p], order_[q]);
+  };
+  // Explicit stack of node pairs; (a, a) means pairs within the subtree of a.
+  std::vector<std::array<Index, 2>> stack = {task};
+  auto push = [&](const std::array<Index, 2>& next) { stack.push_back(next); };
+  while (!stack.empty()) {
+    const std::array<Index, 2> pair = stack.back();
+    stack.pop_back();
+    pair_step(pair, leaves, push);
   }
 }
 

@@ -96,15 +96,20 @@ FaceRef WorkMesh::find_face(Index a, Index b, Index c) const {
   return {};
 }
 
+std::vector<Index> WorkMesh::live_slots() const {
+  std::vector<Index> slots;
+  slots.reserve(static_cast<std::size_t>(live_));
+  for (Index t = 0; t < static_cast<Index>(tets.size()); ++t)
+    if (alive(t)) slots.push_back(t);
+  return slots;
+}
+
 std::vector<Tet> WorkMesh::live_tets(std::vector<Index>* slot_ids) const {
+  std::vector<Index> slots = live_slots();
   std::vector<Tet> out;
-  out.reserve(static_cast<std::size_t>(live_));
-  if (slot_ids) slot_ids->clear();
-  for (Index t = 0; t < static_cast<Index>(tets.size()); ++t) {
-    if (!alive(t)) continue;
-    out.push_back(tets[t]);
-    if (slot_ids) slot_ids->push_back(t);
-  }
+  out.reserve(slots.size());
+  for (Index t : slots) out.push_back(tets[t]);
+  if (slot_ids) *slot_ids = std::move(slots);
   return out;
 }
 

@@ -64,7 +64,8 @@ class WorkMesh {
   Index add_point(const Point& p);
   // A live tet with the face {a,b,c} (any orientation), or {-1,-1}.
   FaceRef find_face(Index a, Index b, Index c) const;
-  // All live tets in slot order (the deterministic output order).
+  // The live slots in slot order (the deterministic output order), and their tets.
+  std::vector<Index> live_slots() const;
   std::vector<Tet> live_tets(std::vector<Index>* slot_ids = nullptr) const;
 
   // Frees the adjacency and the vertex stars once only the tets, labels and

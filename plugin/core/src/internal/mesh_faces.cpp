@@ -94,20 +94,24 @@ FaceTable build_face_table(const std::vector<Tet>& input, Index vertex_bound,
   const std::size_t per_range = (tets.size() + workers - 1) / workers;
   // cursor[w * V + a]: worker w's uses of bucket a, then its write position there.
   std::vector<std::uint32_t> cursor(static_cast<std::size_t>(workers) * V, 0);
-  parallel_for(workers, workers, [&](int w, int) {
-    std::uint32_t* count = cursor.data() + static_cast<std::size_t>(w) * V;
-    const std::size_t end = std::min(tets.size(), (static_cast<std::size_t>(w) + 1) * per_range);
-    for (std::size_t t = static_cast<std::size_t>(w) * per_range; t < end; ++t) {
-      if (!included(t)) continue;
-      const Tet& v = tets[t];
-      // Smallest vertex of each face: the smallest of the tet, except for the face opposite it.
-      const int lowest = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin());
-      Index second = -1;
-      for (int i = 0; i < 4; ++i)
-        if (i != lowest && (second < 0 || v[i] < second)) second = v[i];
-      count[v[lowest]] += 3;
-      count[second] += 1;
-    }
+  // body(t, worker's cursor row) for the included tets of each worker's range.
+  auto per_worker = [&](auto&& body) {
+    parallel_for(workers, workers, [&](int w, int) {
+      std::uint32_t* row = cursor.data() + static_cast<std::size_t>(w) * V;
+      const std::size_t end = std::min(tets.size(), (static_cast<std::size_t>(w) + 1) * per_range);
+      for (std::size_t t = static_cast<std::size_t>(w) * per_range; t < end; ++t)
+        if (included(t)) body(t, row);
+    });
+  };
+  per_worker([&](std::size_t t, std::uint32_t* count) {
+    const Tet& v = tets[t];
+    // Smallest vertex of each face: the smallest of the tet, except for the face opposite it.
+    const int lowest = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin());
+    Index second = -1;
+    for (int i = 0; i < 4; ++i)
+      if (i != lowest && (second < 0 || v[i] < second)) second = v[i];
+    count[v[lowest]] += 3;
+    count[second] += 1;
   });
   table.offsets.assign(V + 1, 0);
   std::size_t total = 0;
@@ -122,18 +126,13 @@ FaceTable build_face_table(const std::vector<Tet>& input, Index vertex_bound,
   }
   table.offsets[V] = total;
   table.uses.resize(total);
-  parallel_for(workers, workers, [&](int w, int) {
-    std::uint32_t* fill = cursor.data() + static_cast<std::size_t>(w) * V;
-    const std::size_t end = std::min(tets.size(), (static_cast<std::size_t>(w) + 1) * per_range);
-    for (std::size_t t = static_cast<std::size_t>(w) * per_range; t < end; ++t) {
-      if (!included(t)) continue;
-      const Tet& v = tets[t];
-      for (int i = 0; i < 4; ++i) {
-        const auto& f = kTetFaces[i];
-        Index a = v[f[0]], b = v[f[1]], c = v[f[2]];
-        const bool odd = sort_triple(a, b, c);
-        table.uses[table.offsets[a] + fill[a]++] = FaceUse(b, c, static_cast<Index>(t), i, odd);
-      }
+  per_worker([&](std::size_t t, std::uint32_t* fill) {
+    const Tet& v = tets[t];
+    for (int i = 0; i < 4; ++i) {
+      const auto& f = kTetFaces[i];
+      Index a = v[f[0]], b = v[f[1]], c = v[f[2]];
+      const bool odd = sort_triple(a, b, c);
+      table.uses[table.offsets[a] + fill[a]++] = FaceUse(b, c, static_cast<Index>(t), i, odd);
     }
   });
   cursor = {};

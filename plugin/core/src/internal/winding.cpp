@@ -62,21 +62,23 @@ std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
     range[0] = std::max(0, cell(ylo, lo[1], cy) - 1), range[1] = std::min(G - 1, cell(yhi, lo[1], cy) + 1);
     range[2] = std::max(0, cell(zlo, lo[2], cz) - 1), range[3] = std::min(G - 1, cell(zhi, lo[2], cz) + 1);
   };
-  std::vector<std::size_t> cell_start(use_grid ? static_cast<std::size_t>(G) * G + 1 : 1, 0);
-  for (Index f = 0; f < F && use_grid; ++f) {
-    int r[4];
-    cell_range(f, r);
-    for (int y = r[0]; y <= r[1]; ++y)
-      for (int z = r[2]; z <= r[3]; ++z) ++cell_start[static_cast<std::size_t>(y) * G + z + 1];
-    double xmax = -1e300;
-    for (Index v : surface[f]) xmax = std::max(xmax, points[v][0]);
-    tri_xmax[f] = xmax;
-  }
-  for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
-  std::vector<Index> cell_faces(cell_start.back());
-  {
+  std::vector<std::size_t> cell_start;
+  std::vector<Index> cell_faces;
+  if (use_grid) {
+    cell_start.assign(static_cast<std::size_t>(G) * G + 1, 0);
+    for (Index f = 0; f < F; ++f) {
+      int r[4];
+      cell_range(f, r);
+      for (int y = r[0]; y <= r[1]; ++y)
+        for (int z = r[2]; z <= r[3]; ++z) ++cell_start[static_cast<std::size_t>(y) * G + z + 1];
+      double xmax = -1e300;
+      for (Index v : surface[f]) xmax = std::max(xmax, points[v][0]);
+      tri_xmax[f] = xmax;
+    }
+    for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
+    cell_faces.resize(cell_start.back());
     std::vector<std::size_t> fill(cell_start.begin(), cell_start.end() - 1);
-    for (Index f = 0; f < F && use_grid; ++f) {
+    for (Index f = 0; f < F; ++f) {
       int r[4];
       cell_range(f, r);
       for (int y = r[0]; y <= r[1]; ++y)
@@ -84,43 +86,41 @@ std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
     }
   }
 
-  // Signed crossing count along p→q over the triangles [first, last) (all when null);
-  // false when the ray touches Θ degenerately.
-  auto cast = [&](const double* p, const double* q, const Index* first, const Index* last,
-                  int& sum) {
-    sum = 0;
-    auto test = [&](Index f) {
-      const Tri& t = surface[f];
-      Contact c = segment_triangle(p, q, points[t[0]], points[t[1]], points[t[2]]);
-      if (c == Contact::touching) return false;
-      if (c == Contact::crossing)
-        sum += orient3d(points[t[0]], points[t[1]], points[t[2]], q) > 0 ? 1 : -1;
-      return true;
-    };
-    if (first) {
-      for (const Index* it = first; it != last; ++it)
-        if (tri_xmax[*it] >= p[0] && !test(*it)) return false;
-    } else {
-      for (Index f = 0; f < F; ++f)
-        if (!test(f)) return false;
-    }
+  // Adds triangle f's signed crossing of p→q to sum; false when the segment
+  // touches it degenerately (then the ray is replaced).
+  auto add_crossing = [&](const double* p, const double* q, Index f, int& sum) {
+    const Tri& t = surface[f];
+    const Contact c = segment_triangle(p, q, points[t[0]], points[t[1]], points[t[2]]);
+    if (c == Contact::touching) return false;
+    if (c == Contact::crossing) sum += orient3d(points[t[0]], points[t[1]], points[t[2]], q) > 0 ? 1 : -1;
     return true;
   };
-
-  // The axis ray p→q without the grid: every triangle whose closed (y, z) box
-  // holds (p_y, p_z) and which reaches x >= p_x.
-  auto cast_axis_scan = [&](const double* p, const double* q, int& sum) {
+  // The axis ray p→q (q = (far_x, p_y, p_z)): only the triangles whose closed
+  // (y, z) box holds (p_y, p_z) and which reach x >= p_x can meet it, found
+  // through the grid or by a scan.
+  auto cast_axis = [&](const double* p, const double* q, int& sum) {
     sum = 0;
+    if (use_grid) {
+      const std::size_t c =
+          static_cast<std::size_t>(cell(p[1], lo[1], cy)) * G + cell(p[2], lo[2], cz);
+      for (std::size_t k = cell_start[c]; k < cell_start[c + 1]; ++k)
+        if (tri_xmax[cell_faces[k]] >= p[0] && !add_crossing(p, q, cell_faces[k], sum)) return false;
+      return true;
+    }
     for (Index f = 0; f < F; ++f) {
-      const Tri& t = surface[f];
-      const double *u = points[t[0]], *v = points[t[1]], *w = points[t[2]];
+      const double *u = points[surface[f][0]], *v = points[surface[f][1]], *w = points[surface[f][2]];
       if (std::max({u[0], v[0], w[0]}) < p[0]) continue;
       if (std::min({u[1], v[1], w[1]}) > p[1] || std::max({u[1], v[1], w[1]}) < p[1]) continue;
       if (std::min({u[2], v[2], w[2]}) > p[2] || std::max({u[2], v[2], w[2]}) < p[2]) continue;
-      const Contact c = segment_triangle(p, q, u, v, w);
-      if (c == Contact::touching) return false;
-      if (c == Contact::crossing) sum += orient3d(u, v, w, q) > 0 ? 1 : -1;
+      if (!add_crossing(p, q, f, sum)) return false;
     }
+    return true;
+  };
+  // A tilted ray: every triangle.
+  auto cast_all = [&](const double* p, const double* q, int& sum) {
+    sum = 0;
+    for (Index f = 0; f < F; ++f)
+      if (!add_crossing(p, q, f, sum)) return false;
     return true;
   };
 
@@ -141,17 +141,10 @@ std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
         continue;
       int sum = 0;
       double q[3] = {far_x, p[1], p[2]};
-      bool ok;
-      if (use_grid) {
-        const std::size_t c =
-            static_cast<std::size_t>(cell(p[1], lo[1], cy)) * G + cell(p[2], lo[2], cz);
-        ok = cast(p, q, cell_faces.data() + cell_start[c], cell_faces.data() + cell_start[c + 1], sum);
-      } else {
-        ok = cast_axis_scan(p, q, sum);
-      }
+      bool ok = cast_axis(p, q, sum);
       for (int d = 0; d < 3 && !ok; ++d) {
         double q2[3] = {far_x, p[1] + kTilt[d][0] * extent, p[2] + kTilt[d][1] * extent};
-        ok = cast(p, q2, nullptr, nullptr, sum);
+        ok = cast_all(p, q2, sum);
       }
       if (!ok) continue;
       winding[t] = sum;
