@@ -155,7 +155,9 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         ``recovered_faces``, ``steiner_points``, ``valid``, ``unrecovered`` (list of
         ``{face: [i, j, k], index, reason}``), ``reversed_faces`` (indices of the
         triangles of shells given inward oriented, which were reversed),
-        ``quality_before``, ``quality_after``,
+        ``quality_before``, ``quality_after``, ``cavities`` (cavity searches run),
+        ``flips`` (smallest cavities, 2-3 and 3-2 flips, refilled without a search),
+        ``nodes`` (search nodes),
         ``points`` (the output points; equal to the input unless Steiner points were allowed).
     """
     points = as_points(points)
@@ -187,6 +189,7 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         "quality_after": _summary(_stats(new_points, new_tets, measure, threshold)),
         "reversed_faces": out["reversed_faces"].tolist(),
         "cavities": out["cavities"],
+        "flips": out["flips"],
         "nodes": out["nodes"],
         "points": new_points,
     }

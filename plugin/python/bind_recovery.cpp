@@ -53,6 +53,7 @@ void bind_recovery(nb::module_& m) {
     d["unrecovered"] = unrecovered;
     d["nodes"] = r.nodes;
     d["cavities"] = r.cavities;
+    d["flips"] = r.flips;
     d["valid"] = r.valid;
     d["reversed_faces"] = to_numpy(std::move(r.reversed_faces));
     return d;

@@ -3,6 +3,8 @@
 // offending elements, or the correct output where the input must work.
 #include <gtest/gtest.h>
 
+#include "internal/input_mesh.h"
+
 #include "expect_error.h"
 
 #include <algorithm>
@@ -18,6 +20,7 @@
 #include "lastresort/improve.h"
 #include "lastresort/predicates.h"
 #include "lastresort/tet_mesh.h"
+#include "lastresort/surface.h"
 #include "lastresort/validate.h"
 #include "meshcore_fixtures.h"
 
@@ -473,6 +476,22 @@ TEST(BadInputRecovery, TetsFoldingAroundAnEdgeAreOverlapping) {
   EXPECT_FALSE(v.overlapping_tets.empty()) << v.summary();
   EXPECT_TRUE(v.overshared_faces.empty() && v.misoriented_faces.empty());
   expect_error([&] { improve_quality(view(points), folded, {}); }, ErrorCode::invalid_mesh);
+
+  // With its own boundary as the surface, the crossings the validator finds
+  // are those of the surface: given them, it reports the same tets.
+  std::vector<Tri> boundary;
+  for (const auto& f : boundary_faces(folded)) boundary.push_back(f.vertices);
+  SurfaceCheckOptions so;
+  so.self_intersections = true;
+  so.allow_interfaces = true;
+  const auto crossings = check_surface(view(points), boundary, so).intersecting_pairs;
+  ASSERT_FALSE(crossings.empty());
+  const ValidationReport searched = validate(view(points), folded, boundary);
+  const ValidationReport given =
+      internal::validate_with_adjacency(view(points), folded, boundary, {}, nullptr, &crossings);
+  EXPECT_FALSE(searched.overlapping_tets.empty());
+  EXPECT_EQ(given.overlapping_tets, searched.overlapping_tets);
+  EXPECT_EQ(given.summary(), searched.summary());
 }
 
 }  // namespace

@@ -54,11 +54,15 @@ TEST(BoundaryRecovery, FoldedSphereHullPath) {
   auto t0 = std::chrono::steady_clock::now();
   RecoveryResult r = recover_boundary(view(s.points), tets, s.surface);
   double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("folded sphere: %d missing, %d cavities, %lld nodes, %.3f ms (%.1f us/face)\n",
-              r.missing_faces_before, r.cavities, static_cast<long long>(r.nodes), sec * 1e3,
+  std::printf("folded sphere: %d missing, %d flips, %d cavities, %lld nodes, %.3f ms (%.1f us/face)\n",
+              r.missing_faces_before, r.flips, r.cavities, static_cast<long long>(r.nodes), sec * 1e3,
               sec * 1e6 / std::max(1, r.missing_faces_before));
   EXPECT_EQ(r.path_used, RecoveryPath::hull);
   expect_full_recovery(s, tets, r, "folded sphere");
+  // Many missing faces of a Delaunay mesh lack one edge that a 2-3 flip makes;
+  // the others need cavities.
+  EXPECT_GT(r.flips, 0);
+  EXPECT_GT(r.cavities, 0);
   EXPECT_EQ(tets, tets_copy);
   EXPECT_EQ(s.surface, surface_copy);
   // One region, numbered 1.

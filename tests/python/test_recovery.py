@@ -46,6 +46,8 @@ def test_hull_path_on_folded_sphere(samples, interior, generator):
     assert report["path"] == "hull"
     check_recovered(points, surface, new_tets, report)
     assert report["recovered_faces"] == report["missing_faces_before"]
+    # Some faces came from flips, the rest from cavity searches.
+    assert report["flips"] > 0 and report["cavities"] > 0
 
 
 @pytest.mark.parametrize("interior", [False, True])

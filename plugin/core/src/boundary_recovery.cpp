@@ -225,6 +225,7 @@ struct QueueRun {
   std::vector<internal::FaceOutcome> outcome;
   std::int64_t nodes = 0;
   Index cavities = 0;
+  Index flips = 0;
 };
 
 QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
@@ -343,6 +344,7 @@ QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
   }
   run.nodes = budget.nodes_used;
   run.cavities = budget.cavities;
+  run.flips = budget.flips;
   return run;
 }
 
@@ -406,6 +408,7 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   const std::vector<internal::FaceOutcome>& outcome = run.outcome;
   result.nodes = run.nodes;
   result.cavities = run.cavities;
+  result.flips = run.flips;
 
   // Regions separated by Θ; drop the exterior and the ghost cones.
   // A carved mesh may reach its boundary through faces not yet on Θ, so there
@@ -496,7 +499,10 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   // Whatever is missing from the output, with why.
   // The validator's face table also gives the missing triangles (the same ones
   // missing_faces would find: every output tet has distinct in-range vertices).
-  ValidationReport check = validate(view(result.points), result.tets, surface, result.materials);
+  // Θ's crossings were found exactly above: where the output's boundary is made
+  // of Θ triangles, they are its crossings too.
+  ValidationReport check = internal::validate_with_adjacency(
+      view(result.points), result.tets, surface, result.materials, nullptr, &intersecting);
   const std::vector<Index>& still_missing = check.missing_surface_faces;
   result.missing_faces_after = static_cast<Index>(still_missing.size());
   result.recovered_faces = result.missing_faces_before - result.missing_faces_after;

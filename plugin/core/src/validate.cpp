@@ -113,10 +113,10 @@ ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
   return internal::validate_with_adjacency(points, tets, surface, materials, nullptr);
 }
 
-ValidationReport internal::validate_with_adjacency(PointsView points, const std::vector<Tet>& tets,
-                                                   const std::vector<Tri>& surface,
-                                                   const std::vector<Index>& materials,
-                                                   std::vector<std::array<Index, 4>>* adjacency) {
+ValidationReport internal::validate_with_adjacency(
+    PointsView points, const std::vector<Tet>& tets, const std::vector<Tri>& surface,
+    const std::vector<Index>& materials, std::vector<std::array<Index, 4>>* adjacency,
+    const std::vector<std::array<Index, 2>>* surface_crossings) {
   if (points.count < 0 || (points.count > 0 && points.data == nullptr))
     throw Error(ErrorCode::invalid_argument, "validate: invalid point array");
   const internal::ExactRangePoints in_range(points, "validate");
@@ -192,6 +192,7 @@ ValidationReport internal::validate_with_adjacency(PointsView points, const std:
   };
   std::vector<Tri> mesh_boundary;
   std::vector<Index> boundary_owner;  // the tet of each mesh boundary face
+  std::vector<Index> boundary_theta;  // its surface triangle, or -1
   if (adjacency) adjacency->assign(tets.size(), {-1, -1, -1, -1});
   table.for_each_face([&](const Tri& key, const FaceUse* first, const FaceUse* last) {
     const auto uses = last - first;
@@ -220,6 +221,7 @@ ValidationReport internal::validate_with_adjacency(PointsView points, const std:
     }
     const bool on_surface = end > next;
     if (uses == 1) {
+      boundary_theta.push_back(on_surface ? theta[next].index : -1);
       const Tri face = outward_face(tets[first->tet()], first->local());
       if (!on_surface) report.extra_boundary_faces.push_back(face);
       else if (!same_orientation) report.flipped_boundary_faces.push_back(face);
@@ -256,11 +258,26 @@ ValidationReport internal::validate_with_adjacency(PointsView points, const std:
     // faces that cross or overlap (a part folding over itself): those are
     // found exactly, and named by their tets.
     if (report.non_positive_tets.empty() && !mesh_boundary.empty()) {
-      SurfaceCheckOptions crossing;
-      crossing.allow_interfaces = true;  // only the crossings matter here
-      const SurfaceReport r = check_surface(points, mesh_boundary, crossing);
-      for (const auto& pair : r.intersecting_pairs)
-        for (Index f : pair) report.overlapping_tets.push_back(boundary_owner[f]);
+      const bool boundary_on_surface =
+          with_surface && std::find(boundary_theta.begin(), boundary_theta.end(), -1) ==
+                              boundary_theta.end();
+      if (surface_crossings != nullptr && boundary_on_surface) {
+        std::vector<Index> boundary_face_of(surface.size(), -1);
+        for (std::size_t f = 0; f < boundary_theta.size(); ++f)
+          boundary_face_of[boundary_theta[f]] = static_cast<Index>(f);
+        for (const auto& pair : *surface_crossings) {
+          const Index x = boundary_face_of[pair[0]], y = boundary_face_of[pair[1]];
+          if (x < 0 || y < 0) continue;
+          report.overlapping_tets.push_back(boundary_owner[x]);
+          report.overlapping_tets.push_back(boundary_owner[y]);
+        }
+      } else {
+        SurfaceCheckOptions crossing;
+        crossing.allow_interfaces = true;  // only the crossings matter here
+        const SurfaceReport r = check_surface(points, mesh_boundary, crossing);
+        for (const auto& pair : r.intersecting_pairs)
+          for (Index f : pair) report.overlapping_tets.push_back(boundary_owner[f]);
+      }
     }
     std::sort(report.overlapping_tets.begin(), report.overlapping_tets.end());
     report.overlapping_tets.erase(

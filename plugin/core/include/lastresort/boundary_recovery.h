@@ -78,6 +78,7 @@ struct RecoveryResult {
   std::vector<UnrecoveredFace> unrecovered;
   std::int64_t nodes = 0;      // cavity search nodes, all cavities
   Index cavities = 0;          // cavity searches run
+  Index flips = 0;             // smallest cavities (2-3 and 3-2 flips) refilled without a search
   bool valid = false;          // the exact validator's verdict on the output
   // Θ triangles of shells given inward oriented (every triangle reversed), which
   // the recovery reversed: the output is validated against Θ with them reversed.

@@ -22,9 +22,15 @@ void require_conforming_mesh(PointsView points, const std::vector<Tet>& tets, co
 // validate() that also fills `adjacency` (when not null) as above: faces used by
 // two tets from opposite sides link them, every other slot is -1. One face table
 // serves both.
-ValidationReport validate_with_adjacency(PointsView points, const std::vector<Tet>& tets,
-                                         const std::vector<Tri>& surface,
-                                         const std::vector<Index>& materials,
-                                         std::vector<std::array<Index, 4>>* adjacency);
+// `surface_crossings`, when not null, are the intersecting pairs of `surface`
+// (indices into it) as check_surface finds them on a surface without duplicate
+// triangles. When every mesh boundary face is a surface triangle, the
+// boundary's crossings are exactly those among its triangles (the same exact
+// test on the same triangles), so they are taken from there instead of being
+// searched again.
+ValidationReport validate_with_adjacency(
+    PointsView points, const std::vector<Tet>& tets, const std::vector<Tri>& surface,
+    const std::vector<Index>& materials, std::vector<std::array<Index, 4>>* adjacency,
+    const std::vector<std::array<Index, 2>>* surface_crossings = nullptr);
 
 }  // namespace lastresort::internal

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "internal/batches.h"
+#include "internal/flips.h"
 #include "internal/recovery_contacts.h"
 #include "lastresort/errors.h"
 #include "lastresort/intersections.h"
@@ -263,6 +264,50 @@ bool FaceRecoverer::grow_across(CavityBuilder& builder, const Cavity& cavity,
   return added;
 }
 
+bool FaceRecoverer::plan_flip(Index f, CavityBuilder& builder, FacePlan& p) const {
+  const Tri& tri = surface_[f];
+  auto is_theta = [&](Index a, Index b, Index c) { return faces_.count(sorted_face({a, b, c})) > 0; };
+  Flip flip;
+  bool found = false;
+  for (int k = 0; k < 3 && !found; ++k) {
+    const Index a = tri[k], b = tri[(k + 1) % 3], c = tri[(k + 2) % 3];
+    // 2-3: the missing edge ab crosses a face with c on it; that face goes.
+    if (!flip23_for_edge(mesh_, a, b, flip)) continue;
+    // The new tets are (f0, f1, a, b), (f1, f2, a, b), (f2, f0, a, b).
+    const Index f0 = flip.new_tets[0][0], f1 = flip.new_tets[0][1], f2 = flip.new_tets[1][1];
+    found = (f0 == c || f1 == c || f2 == c) && !is_theta(f0, f1, f2);
+  }
+  if (!found) {
+    // 3-2: every edge present, an edge xy crosses the triangle and its three
+    // tets are those around it; the faces xya, xyb, xyc go.
+    const Index a = tri[0], b = tri[1], c = tri[2];
+    for (Index t : mesh_.vertex_tets[a]) {
+      const Tet& tt = mesh_.tets[t];
+      Index other[2], n = 0;
+      bool has_b = false, has_c = false;
+      for (Index v : tt) {
+        has_b |= v == b, has_c |= v == c;
+        if (v != a && v != b && n < 2) other[n++] = v;
+      }
+      if (!has_b || has_c || n != 2) continue;
+      if (!flip32(mesh_, other[0], other[1], flip)) continue;
+      const Tet& lower = flip.new_tets[0];
+      bool ring_is_tri = true;
+      for (int q = 0; q < 3; ++q) ring_is_tri &= lower[q] == a || lower[q] == b || lower[q] == c;
+      if (!ring_is_tri) continue;
+      found = !is_theta(other[0], other[1], a) && !is_theta(other[0], other[1], b) &&
+              !is_theta(other[0], other[1], c);
+      break;
+    }
+  }
+  if (!found || !(worst_fill_quality(mesh_, flip, options_.measure) > options_.threshold))
+    return false;
+  p.found = p.have_cavity = p.flip = true;
+  p.cavity = flip_cavity(builder, flip);
+  p.fill.assign(flip.new_tets.begin(), flip.new_tets.begin() + flip.new_count);
+  return true;
+}
+
 FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
   const auto found = remember_failures_
                          ? failed_.find(2 * static_cast<std::size_t>(f) + (first_level_ > 0))
@@ -286,6 +331,7 @@ FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
   p.epoch = clock_.now();
   const Tri tri = surface_[f];
   CavityBuilder& builder = scratch.builder;
+  if (first_level_ == 0 && plan_flip(f, builder, p)) return p;
   builder.clear();
   // Smallest cavity first: the tets the triangle passes through (then closed
   // under crossings by `enclose`), then one and two layers more, then the
@@ -404,6 +450,7 @@ FaceOutcome FaceRecoverer::apply(FacePlan& p) {
   // After a commit the planned tets are gone: stop either way.
   if (p.found) {
     if (commit(p.cavity, p.fill)) {
+      budget_.flips += p.flip;
       failed_.erase(2 * static_cast<std::size_t>(f));  // its failures no longer matter
       failed_.erase(2 * static_cast<std::size_t>(f) + 1);
       return present_[f] ? FaceOutcome::recovered : FaceOutcome::budget;

@@ -25,6 +25,7 @@ struct RecoveryBudget {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   std::int64_t nodes_used = 0;
   Index cavities = 0;
+  Index flips = 0;
   bool exhausted = false;
   bool spent();  // sets `exhausted` when a whole-run budget is used up
 };
@@ -51,6 +52,7 @@ struct FacePlan {
   Index cavities = 0;
   std::uint64_t epoch = 0;  // the mesh's commit count when planned
   bool remembered = false;  // a stored failure, reused: nothing was searched
+  bool flip = false;        // `fill` is a 2-3 or 3-2 flip of `cavity`, found without a search
 };
 
 class FaceRecoverer {
@@ -98,6 +100,10 @@ class FaceRecoverer {
   // Like enclose, but crossing the mesh boundary is allowed (the open cavity case).
   void enclose_open(CavityBuilder& builder, const Tri& tri, Cavity& cavity);
   FacePlan plan(Index f, PlanScratch& scratch) const;
+  // Level 0 without the search: when the tets the triangle crosses are the two
+  // of a 2-3 flip or the three of a 3-2 flip that creates it, the flip is that
+  // cavity's only fill with the triangle as a face (flips.h).
+  bool plan_flip(Index f, CavityBuilder& builder, FacePlan& p) const;
   FaceOutcome apply(FacePlan& plan);
   bool over_budget() const;  // spent() without marking: safe while planning
   CavityOptions fill_options() const;
