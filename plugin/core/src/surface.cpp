@@ -197,8 +197,9 @@ std::vector<std::array<Index, 2>> find_intersections(PointsView points,
   }
   const internal::BoxTree tree(std::move(boxes));
   // Parts of the pair search on every core; the pairs are sorted at the end,
-  // so the answer does not depend on the split.
-  const std::vector<std::array<Index, 2>> tasks = tree.pair_tasks(count > 20000 ? 256 : 1);
+  // so the answer does not depend on the split. (From a few thousand
+  // triangles the search takes milliseconds, far more than starting threads.)
+  const std::vector<std::array<Index, 2>> tasks = tree.pair_tasks(count > 2000 ? 256 : 1);
   std::vector<std::vector<std::array<Index, 2>>> found(tasks.size());
   const int n = static_cast<int>(tasks.size());
   internal::parallel_for(n, internal::worker_count(n, 0), [&](int k, int) {
