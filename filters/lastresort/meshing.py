@@ -1,7 +1,6 @@
 """Making and repairing tet meshes: Delaunay, the LAST RESORT cavity fill, boundary recovery."""
 from __future__ import annotations
 
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -164,15 +163,9 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
     tets = as_tets(tets, len(points))
     surface = as_surface(surface, len(points))
     material_ids = as_materials(materials, len(tets))
-    # The input's quality statistics on another thread while the recovery runs
-    # (both release the GIL): many of the recovery's phases leave a core idle.
-    with ThreadPoolExecutor(max_workers=1) as pool:
-        stats_before = pool.submit(_stats, points, tets, measure, threshold)
-        out = _core.recover_boundary(points, tets, surface, material_ids, path, float(threshold),
-                                     measure, int(cavity_budget), int(max_growth), int(total_budget),
-                                     float(time_budget), bool(allow_steiner), bool(optimize),
-                                     int(threads))
-        quality_before = stats_before.result()
+    out = _core.recover_boundary(points, tets, surface, material_ids, path, float(threshold),
+                                 measure, int(cavity_budget), int(max_growth), int(total_budget),
+                                 float(time_budget), bool(allow_steiner), bool(optimize), int(threads))
     new_points = out.pop("points")
     new_tets = out.pop("tets")
     new_materials = out.pop("materials")
@@ -185,8 +178,8 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         "valid": out["valid"],
         "unrecovered": [{"face": list(u["vertices"]), "index": u["face"], "reason": u["reason"],
                          "intersecting_faces": u["intersecting_faces"]} for u in out["unrecovered"]],
-        "quality_before": _summary(quality_before),
-        "quality_after": _summary(_stats(new_points, new_tets, measure, threshold)),
+        "quality_before": _summary(out["quality_before"]),
+        "quality_after": _summary(out["quality_after"]),
         "reversed_faces": out["reversed_faces"].tolist(),
         "cavities": out["cavities"],
         "flips": out["flips"],

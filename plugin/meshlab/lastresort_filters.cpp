@@ -350,11 +350,18 @@ Outcome recover_boundary_filter(const SurfaceLayer& layer, const TetSource& sour
     std::string line = "path " + std::string(to_string(r.path_used)) + ": " +
                        std::to_string(r.missing_faces_before) + " faces missing before, " +
                        std::to_string(r.missing_faces_after) + " after (" + std::to_string(r.recovered_faces) +
-                       " recovered, " + std::to_string(r.cavities) + " cavities, " + std::to_string(r.nodes) +
+                       " recovered, " + std::to_string(r.flips) + " flips, " + std::to_string(r.cavities) +
+                       " cavities, " + std::to_string(r.nodes) +
                        " search nodes, " + std::to_string(r.steiner_points) + " Steiner points); " +
                        std::to_string(r.tets.size()) + " tets; " + (r.valid ? "valid" : "NOT valid");
     for (const auto& [reason, n] : reasons) line += "; " + std::to_string(n) + " unrecovered: " + reason;
     out.log.push_back(line);
+    const QualityStats& qb = r.quality_before;
+    const QualityStats& qa = r.quality_after;
+    out.log.push_back("quality (" + std::string(to_string(qb.measure)) + ") min " + format("%.4g", qb.min) +
+                      " -> " + format("%.4g", qa.min) + ", mean " + format("%.4g", qb.mean) + " -> " +
+                      format("%.4g", qa.mean) + ", slivers " + std::to_string(qb.slivers) + " -> " +
+                      std::to_string(qa.slivers));
     // The improvement's threshold picks its targets, and the tets shown as low quality.
     FilterParams improve = params;
     improve.threshold = params.improve_threshold;

@@ -2,6 +2,7 @@
 #include <nanobind/stl/string.h>
 
 #include "arrays.h"
+#include "reports.h"
 #include "lastresort/analysis.h"
 #include "lastresort/quality.h"
 #include "lastresort/surface.h"
@@ -9,9 +10,6 @@
 #include "lastresort/validate.h"
 
 namespace lastresort::python {
-
-namespace {
-
 
 nb::dict stats_dict(const QualityStats& s) {
   nb::dict d;
@@ -28,8 +26,6 @@ nb::dict stats_dict(const QualityStats& s) {
   d["histogram"] = to_numpy(s.histogram);
   return d;
 }
-
-}  // namespace
 
 void bind_mesh(nb::module_& m) {
   m.def("missing_faces", [](const TetsArray& tets, const TrisArray& surface) {

@@ -1,6 +1,7 @@
 #include <nanobind/stl/string.h>
 
 #include "arrays.h"
+#include "reports.h"
 #include "lastresort/boundary_recovery.h"
 
 namespace lastresort::python {
@@ -55,6 +56,8 @@ void bind_recovery(nb::module_& m) {
     d["cavities"] = r.cavities;
     d["flips"] = r.flips;
     d["valid"] = r.valid;
+    d["quality_before"] = stats_dict(r.quality_before);
+    d["quality_after"] = stats_dict(r.quality_after);
     d["reversed_faces"] = to_numpy(std::move(r.reversed_faces));
     return d;
   });

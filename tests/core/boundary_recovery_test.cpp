@@ -10,6 +10,7 @@
 #include "lastresort/analysis.h"
 #include "lastresort/delaunay.h"
 #include "lastresort/errors.h"
+#include "lastresort/quality.h"
 #include "lastresort/tet_mesh.h"
 #include "lastresort/validate.h"
 #include "recovery_test_shapes.h"
@@ -63,6 +64,15 @@ TEST(BoundaryRecovery, FoldedSphereHullPath) {
   // the others need cavities.
   EXPECT_GT(r.flips, 0);
   EXPECT_GT(r.cavities, 0);
+  // The report's statistics are those of the input and of the output.
+  const QualityStats before = quality_stats(view(s.points), tets);
+  const QualityStats after = quality_stats(view(r.points), r.tets);
+  EXPECT_EQ(r.quality_before.count, static_cast<Index>(tets.size()));
+  EXPECT_EQ(r.quality_after.count, static_cast<Index>(r.tets.size()));
+  EXPECT_EQ(r.quality_before.min, before.min);
+  EXPECT_EQ(r.quality_before.slivers, before.slivers);
+  EXPECT_EQ(r.quality_after.mean, after.mean);
+  EXPECT_EQ(r.quality_after.histogram, after.histogram);
   EXPECT_EQ(tets, tets_copy);
   EXPECT_EQ(s.surface, surface_copy);
   // One region, numbered 1.

@@ -5,11 +5,13 @@
 #include <cmath>
 
 #include <algorithm>
+#include <future>
 #include <map>
 
 #include "internal/batches.h"
 #include "internal/exact_range.h"
 #include "internal/input_mesh.h"
+#include "internal/predicates_inline.h"
 #include "internal/winding.h"
 #include "internal/carving.h"
 #include "internal/recovery_faces.h"
@@ -228,6 +230,18 @@ struct QueueRun {
   Index flips = 0;
 };
 
+// quality_stats on a thread of its own (its predicate counts join the totals).
+// `tets` must outlive the future and stay unchanged.
+std::future<QualityStats> stats_in_background(PointsView points, const std::vector<Tet>& tets,
+                                              const RecoveryOptions& options) {
+  return std::async(std::launch::async, [points, &tets, measure = options.measure,
+                                         threshold = options.threshold] {
+    QualityStats stats = quality_stats(points, tets, measure, threshold);
+    internal::flush_predicate_counts();
+    return stats;
+  });
+}
+
 QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
                               std::vector<char>& present, const std::vector<char>& excluded,
                               const RecoveryOptions& options, bool open_cavities) {
@@ -359,6 +373,10 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   const internal::ExactRangePoints in_range(caller_points, "recover_boundary");
   const PointsView points = in_range.view();
   check_tets(points, tets, materials);
+  // The input's statistics on a second thread while the recovery runs: many of
+  // its phases leave a core idle. (Joined before any return; on an exception,
+  // the future's destructor waits for it.)
+  auto quality_before = stats_in_background(caller_points, tets, options);
   const auto intersecting = check_theta(points, given_surface);
   // Inverted, flat, non-conforming or overlapping input tets would be carried
   // along silently: name them. (After the surface check, which names
@@ -499,6 +517,8 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   // Whatever is missing from the output, with why.
   // The validator's face table also gives the missing triangles (the same ones
   // missing_faces would find: every output tet has distinct in-range vertices).
+  // The output's statistics alongside its validation (which reads only the result).
+  auto quality_after = stats_in_background(view(result.points), result.tets, options);
   // Θ's crossings were found exactly above: where the output's boundary is made
   // of Θ triangles, they are its crossings too.
   ValidationReport check = internal::validate_with_adjacency(
@@ -521,6 +541,8 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
     result.unrecovered.push_back(std::move(u));
   }
   result.valid = check.valid();
+  result.quality_before = quality_before.get();
+  result.quality_after = quality_after.get();
   return result;
 }
 

@@ -80,6 +80,9 @@ struct RecoveryResult {
   Index cavities = 0;          // cavity searches run
   Index flips = 0;             // smallest cavities (2-3 and 3-2 flips) refilled without a search
   bool valid = false;          // the exact validator's verdict on the output
+  // The quality of the input tets and of the output tets (options.measure;
+  // below_threshold counts q <= options.threshold; 10 histogram bins).
+  QualityStats quality_before, quality_after;
   // Θ triangles of shells given inward oriented (every triangle reversed), which
   // the recovery reversed: the output is validated against Θ with them reversed.
   std::vector<Index> reversed_faces;
