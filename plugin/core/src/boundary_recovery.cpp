@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <future>
+#include <iterator>
 #include <map>
 
 #include "internal/batches.h"
@@ -304,19 +305,28 @@ QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
     if (!present[f] && !excluded[f]) queue.push_back(f);
   // One phase over `faces`: batches in queue order until each face has an outcome.
   bool progress = false;
+  // The faces waiting, in queue order, are those skipped so far (`skipped`,
+  // all before faces[next]) and then faces[next..]: a batch scans only as far
+  // as it needs, so a phase costs time in proportion to its faces, not to
+  // their number times the number of batches.
   auto run_phase = [&](const std::vector<Index>& faces) {
-    std::vector<Index> deferred;
-    std::vector<Index> pending = faces;
-    while (!pending.empty() && !budget.exhausted) {
+    std::vector<Index> deferred, skipped, still_skipped, conflicted;
+    std::size_t next = 0;
+    while ((!skipped.empty() || next < faces.size()) && !budget.exhausted) {
       separation.start_batch();
-      std::vector<Index> batch, rest;
-      for (Index f : pending) {
+      std::vector<Index> batch;
+      still_skipped.clear();
+      auto consider = [&](Index f) {
         if (present[f]) progress = true;
-        else if (static_cast<int>(batch.size()) < kBatch && separation.take(surface[f].data(), 3))
-          batch.push_back(f);
-        else rest.push_back(f);
-      }
-      std::vector<Index> conflicted;
+        else if (separation.take(surface[f].data(), 3)) batch.push_back(f);
+        else still_skipped.push_back(f);
+      };
+      std::size_t k = 0;
+      for (; k < skipped.size() && static_cast<int>(batch.size()) < kBatch; ++k) consider(skipped[k]);
+      still_skipped.insert(still_skipped.end(), skipped.begin() + k, skipped.end());
+      for (; next < faces.size() && static_cast<int>(batch.size()) < kBatch; ++next)
+        consider(faces[next]);
+      conflicted.clear();
       const std::vector<internal::FaceOutcome> outs =
           recoverer.recover_batch(batch, threads, conflicted);
       std::sort(conflicted.begin(), conflicted.end());
@@ -327,10 +337,11 @@ QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
         else outcome[f] = outs[i];
         progress = progress || outs[i] == internal::FaceOutcome::recovered;
       }
-      // The batch's conflicted faces go back among the rest, in queue order.
-      rest.insert(rest.end(), conflicted.begin(), conflicted.end());
-      std::sort(rest.begin(), rest.end());
-      pending = std::move(rest);
+      // The batch's conflicted faces wait again, in queue order (they, like
+      // every skipped face, come before faces[next]).
+      skipped.clear();
+      std::merge(still_skipped.begin(), still_skipped.end(), conflicted.begin(), conflicted.end(),
+                 std::back_inserter(skipped));
     }
     std::sort(deferred.begin(), deferred.end());
     return deferred;
