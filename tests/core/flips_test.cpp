@@ -41,6 +41,18 @@ std::vector<Point> bipyramid_points(double apex_x) {
           {-0.5, -0.9, 0.0}};
 }
 
+// The two tets of the bipyramid, sharing the triangle 2, 3, 4.
+std::vector<Tet> bipyramid_tets(const std::vector<Point>& p) {
+  return {positive(p, {0, 2, 3, 4}), positive(p, {1, 2, 3, 4})};
+}
+
+// The vertex of tet u not in tet t (they share a face).
+Index vertex_not_in(const Tet& u, const Tet& t) {
+  for (Index v : u)
+    if (std::find(t.begin(), t.end(), v) == t.end()) return v;
+  return -1;
+}
+
 std::set<std::set<Index>> vertex_sets(const std::vector<Tet>& tets) {
   std::set<std::set<Index>> s;
   for (const Tet& t : tets) s.insert({t[0], t[1], t[2], t[3]});
@@ -68,7 +80,7 @@ void expect_valid_flip(const WorkMesh& mesh, const Flip& flip) {
 
 TEST(Flips, TwoThreeAndBackOnAConvexBipyramid) {
   const std::vector<Point> p = bipyramid_points(0.1);
-  const std::vector<Tet> tets = {positive(p, {0, 2, 3, 4}), positive(p, {1, 2, 3, 4})};
+  const std::vector<Tet> tets = bipyramid_tets(p);
   const WorkMesh mesh = work_mesh(p, tets);
   Flip flip;
   ASSERT_TRUE(internal::flip23_for_edge(mesh, 0, 1, flip));
@@ -96,7 +108,7 @@ TEST(Flips, TwoThreeAndBackOnAConvexBipyramid) {
 TEST(Flips, RefusedWhenTheApexSegmentMissesTheSharedFace) {
   // Apex 0 far to the side: the segment 01 passes outside triangle 234.
   const std::vector<Point> p = bipyramid_points(3.0);
-  const std::vector<Tet> tets = {positive(p, {0, 2, 3, 4}), positive(p, {1, 2, 3, 4})};
+  const std::vector<Tet> tets = bipyramid_tets(p);
   const WorkMesh mesh = work_mesh(p, tets);
   Flip flip;
   EXPECT_FALSE(internal::flip23_for_edge(mesh, 0, 1, flip));
@@ -108,7 +120,7 @@ TEST(Flips, RefusedWhenTheApexSegmentMeetsAnEdgeExactly) {
   std::vector<Point> p = bipyramid_points(0.0);
   p[0] = {0.25, 0.45, 1.0};
   p[1] = {0.25, 0.45, -2.0};
-  const std::vector<Tet> tets = {positive(p, {0, 2, 3, 4}), positive(p, {1, 2, 3, 4})};
+  const std::vector<Tet> tets = bipyramid_tets(p);
   const WorkMesh mesh = work_mesh(p, tets);
   Flip flip;
   EXPECT_FALSE(internal::flip23_for_edge(mesh, 0, 1, flip));
@@ -152,18 +164,12 @@ TEST(Flips, EveryAcceptedFlipOfARandomMeshIsValid) {
         CavityBuilder builder(flipped);
         ASSERT_TRUE(internal::apply_flip(flipped, builder, flip, -1));
         Flip back;
-        const Index a = tets[t][i];
-        Index b = -1;
-        for (Index v : tets[n])
-          if (std::find(tets[t].begin(), tets[t].end(), v) == tets[t].end()) b = v;
-        ASSERT_TRUE(internal::flip32(flipped, a, b, back));
+        ASSERT_TRUE(internal::flip32(flipped, tets[t][i], vertex_not_in(tets[n], tets[t]), back));
       } else {
         ++refused23;
         const Tet& tt = tets[t];
         const auto& f = kTetFaces[i];
-        Index b = -1;
-        for (Index v : tets[n])
-          if (std::find(tt.begin(), tt.end(), v) == tt.end()) b = v;
+        const Index b = vertex_not_in(tets[n], tt);
         bool some_not_positive = false;
         for (int k = 0; k < 3; ++k) {
           const Index x = tt[f[k]], y = tt[f[(k + 1) % 3]];
