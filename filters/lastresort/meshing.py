@@ -226,8 +226,9 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     elements at or below ``star_threshold``, the paper's cavity of every tet
     sharing a vertex with it, grown by ``grow`` layers) is carved out and
     refilled by the search that maximizes the worst quality; a refill is kept
-    only when the cavity's worst element strictly improves (and its mean does
-    not drop). Surface triangles and material interfaces are kept as faces.
+    only when the cavity's worst element strictly improves (and, when its mean
+    drops, it adds no sliver). Surface triangles and material interfaces are
+    kept as faces.
 
     Parameters
     ----------

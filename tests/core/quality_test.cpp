@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "lastresort/delaunay.h"
 #include "lastresort/errors.h"
 
 using namespace lastresort;
@@ -163,4 +164,25 @@ TEST(Quality, SignIsTheExactOrientation) {
   }
   const Point nan[4] = {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, std::nan("")}}};
   for (QualityMeasure m : kAllMeasures) EXPECT_TRUE(std::isnan(quality(nan, m))) << to_string(m);
+}
+
+// is_sliver is the test quality_stats counts with: on a Delaunay mesh of random
+// points (slivers of both kinds, flat by volume and by a sharp dihedral angle)
+// the two counts agree.
+TEST(Quality, IsSliverAgreesWithTheStatisticsCount) {
+  std::vector<Point> p;
+  std::uint64_t state = 12345;
+  auto next = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int i = 0; i < 400; ++i) p.push_back({next(), next(), next()});
+  const std::vector<Tet> tets = delaunay(view(p)).tets;
+  Index slivers = 0;
+  for (const Tet& t : tets)
+    slivers += is_sliver(p[t[0]].data(), p[t[1]].data(), p[t[2]].data(), p[t[3]].data());
+  EXPECT_GT(slivers, 0);
+  EXPECT_LT(slivers, static_cast<Index>(tets.size()));
+  EXPECT_EQ(slivers, quality_stats(view(p), tets).slivers);
+  EXPECT_EQ(slivers, quality_stats(view(p), tets, QualityMeasure::radius_ratio).slivers);
 }

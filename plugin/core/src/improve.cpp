@@ -57,6 +57,10 @@ double quality_of(const WorkMesh& m, const Tet& t, QualityMeasure measure) {
   return tet_quality(m.point(t[0]), m.point(t[1]), m.point(t[2]), m.point(t[3]), measure);
 }
 
+bool is_sliver(const WorkMesh& m, const Tet& t) {
+  return lastresort::is_sliver(m.point(t[0]), m.point(t[1]), m.point(t[2]), m.point(t[3]));
+}
+
 }  // namespace
 
 ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
@@ -186,9 +190,16 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
       ++p.cavities;
       p.status = r.status;
       const bool found = r.status == CavityStatus::optimal || r.status == CavityStatus::feasible;
-      // Accept a strictly better worst element whose mean is not worse (so a
-      // refill cannot trade one bad tet for many mediocre ones).
-      if (found && r.min_quality > worst && r.mean_quality >= mean) {
+      // Accept a strictly better worst element (the worst element first), unless
+      // the refill trades it for many mediocre ones: when its mean is lower, it
+      // must not have more slivers than the tets it replaces. (Requiring the
+      // mean not to drop kept the worst elements of folded surfaces a tenth of
+      // what their own vertex stars allow.)
+      if (found && r.min_quality > worst &&
+          (r.mean_quality >= mean ||
+           std::count_if(r.tets.begin(), r.tets.end(), [&](const Tet& x) { return is_sliver(mesh, x); }) <=
+               std::count_if(cavity.tets.begin(), cavity.tets.end(),
+                             [&](Index c) { return is_sliver(mesh, mesh.tets[c]); }))) {
         p.accepted = true;
         p.cavity = std::move(cavity);
         p.fill = std::move(r.tets);

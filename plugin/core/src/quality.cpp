@@ -186,6 +186,20 @@ TetGeometry load(PointsView points, const Tet& t) {
   return load(points[t[0]], points[t[1]], points[t[2]], points[t[3]]);
 }
 
+// Slivers as the reports count them (quality.h): volume ratio below 0.05 or a
+// dihedral angle below 5 degrees, the angle compared by cotangent unless plain.
+constexpr double kSliverVolumeRatio = 0.05;
+const double kSliverDihedral = 5.0 * kPi / 180.0;
+const double kSliverCotangent = 1.0 / std::tan(kSliverDihedral);  // angle < 5° ⇔ cot > this
+
+bool sharp(const DihedralExtremes& d) {
+  return d.plain ? d.lo < kSliverDihedral : d.cot_lo > kSliverCotangent;
+}
+
+bool sliver(double volume_ratio, const DihedralExtremes& d) {
+  return volume_ratio < kSliverVolumeRatio || sharp(d);
+}
+
 }  // namespace
 
 const char* to_string(QualityMeasure m) {
@@ -222,6 +236,11 @@ std::vector<double> tet_qualities(PointsView points, const std::vector<Tet>& tet
   return q;
 }
 
+bool is_sliver(const double* a, const double* b, const double* c, const double* d) {
+  const TetGeometry g = load(a, b, c, d);
+  return sliver(quality_of(g, QualityMeasure::volume_ratio), dihedral_extremes(g));
+}
+
 std::array<double, 2> dihedral_angle_range(const double* a, const double* b, const double* c,
                                            const double* d) {
   const auto angles = dihedral_angles(load(a, b, c, d));
@@ -245,9 +264,6 @@ QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
   s.histogram.assign(static_cast<std::size_t>(bins), 0);
   if (tets.empty()) return s;
 
-  constexpr double kSliverVolumeRatio = 0.05;
-  const double kSliverDihedral = 5.0 * kPi / 180.0;
-  const double kSliverCotangent = 1.0 / std::tan(kSliverDihedral);  // angle < 5° ⇔ cot > this
   // Fixed chunks summed in chunk order: the same figures on any number of
   // threads (the chunking, not the thread count, decides the rounding).
   struct Partial {
@@ -283,19 +299,16 @@ QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
       if (q <= threshold) ++part.below;
       // Angles are compared by cotangent and evaluated once per chunk.
       const DihedralExtremes d = dihedral_extremes(g);
-      bool sharp;  // smallest angle below the sliver bound
       if (d.plain) {
         part.min_angle = std::min(part.min_angle, d.lo);
         part.max_angle = std::max(part.max_angle, d.hi);
-        sharp = d.lo < kSliverDihedral;
       } else {
         if (d.cot_lo > part.cot_smallest) part.cot_smallest = d.cot_lo, part.x_lo = d.x_lo, part.y_lo = d.y_lo;
         if (d.cot_hi < part.cot_largest) part.cot_largest = d.cot_hi, part.x_hi = d.x_hi, part.y_hi = d.y_hi;
-        sharp = d.cot_lo > kSliverCotangent;
       }
       const double vr =
           measure == QualityMeasure::volume_ratio ? q : quality_of(g, QualityMeasure::volume_ratio);
-      if (vr < kSliverVolumeRatio || sharp) ++part.slivers;
+      part.slivers += sliver(vr, d);
       // NaN (non-finite input) lands in the first bin rather than indexing out of range.
       const double scaled = std::floor(q * bins);
       const int bin = scaled >= bins ? bins - 1 : (scaled >= 0 ? static_cast<int>(scaled) : 0);

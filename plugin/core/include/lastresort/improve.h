@@ -67,8 +67,9 @@ struct ImproveResult {
 // cavity is made of tets of the target's material only (so material interfaces
 // stay on the shell); Θ triangles strictly inside the cavity are constraints;
 // the shell, and so the mesh boundary, is kept exactly. A refill is accepted only
-// when its worst element is strictly better than the cavity's current worst and
-// its mean quality is not lower.
+// when its worst element is strictly better than the cavity's current worst,
+// and, if its mean quality is lower, it has no more slivers (is_sliver) than the
+// tets it replaces.
 // Points are never added or moved. Input arrays are not modified. Deterministic
 // for the same input and node budgets. Throws Error(invalid_argument) for
 // out-of-range indices or a materials array of the wrong length, and

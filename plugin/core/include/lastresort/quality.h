@@ -29,6 +29,10 @@ double tet_quality(const double* a, const double* b, const double* c, const doub
 std::vector<double> tet_qualities(PointsView points, const std::vector<Tet>& tets,
                                   QualityMeasure measure = QualityMeasure::volume_ratio);
 
+// Whether the tet is a sliver as quality_stats counts them: volume ratio below
+// 0.05 or a dihedral angle below 5 degrees.
+bool is_sliver(const double* a, const double* b, const double* c, const double* d);
+
 // Smallest and largest of the six dihedral angles, in degrees.
 std::array<double, 2> dihedral_angle_range(const double* a, const double* b, const double* c,
                                            const double* d);
