@@ -50,35 +50,46 @@ Regions flood_regions(const WorkMesh& mesh, const std::vector<Tri>& surface, Ind
         theta[t] |= static_cast<std::uint8_t>(1u << (4 + local));
     }
   }
-  std::vector<Index> stack;
-  for (Index seed = 0; seed < n; ++seed) {
-    if (!mesh.alive(seed) || r.of_slot[seed] >= 0) continue;
-    const Index id = r.count++;
-    bool exterior = false, inner = false;
-    r.of_slot[seed] = id;
-    stack.push_back(seed);
-    while (!stack.empty()) {
-      Index t = stack.back();
-      stack.pop_back();
-      const Tet& tt = mesh.tets[t];
-      for (Index v : tt)
-        if (v >= first_ghost) exterior = true;
-      if (theta[t] >> 4) inner = true;
-      for (int i = 0; i < 4; ++i) {
-        if (theta[t] & (1u << i)) continue;  // Θ separates regions
-        Index nb = mesh.adjacent[t][i];
-        if (nb < 0) {
-          if (boundary_is_exterior) exterior = true;
-          continue;
-        }
-        if (r.of_slot[nb] < 0) {
-          r.of_slot[nb] = id;
-          stack.push_back(nb);
-        }
-      }
+  // Union-find over the non-Θ faces, taking tets in slot order: the mesh
+  // arrays are read in order and most neighbours are near in slot order (a
+  // depth-first flood jumps through memory). Each set's root is its smallest
+  // slot, so numbering roots in slot order numbers regions by their smallest
+  // tet.
+  std::vector<Index> parent(n);
+  for (Index t = 0; t < n; ++t) parent[t] = t;
+  auto root = [&](Index t) {
+    while (parent[t] != t) t = parent[t] = parent[parent[t]];
+    return t;
+  };
+  for (Index t = 0; t < n; ++t) {
+    if (!mesh.alive(t)) continue;
+    for (int i = 0; i < 4; ++i) {
+      const Index nb = mesh.adjacent[t][i];
+      if (nb < 0 || nb > t || (theta[t] & (1u << i))) continue;  // each shared face once
+      const Index a = root(t), b = root(nb);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
-    r.exterior.push_back(exterior || !inner);
-    r.leaky.push_back(exterior && inner);
+  }
+  for (Index t = 0; t < n; ++t) {
+    if (!mesh.alive(t)) continue;
+    const Index a = root(t);
+    if (a == t) {
+      r.of_slot[t] = r.count++;
+      r.exterior.push_back(0);
+      r.leaky.push_back(0);  // for now: "has a tet inside a Θ triangle"
+    }
+    const Index id = r.of_slot[t] = r.of_slot[a];
+    bool exterior = false;
+    for (Index v : mesh.tets[t]) exterior |= v >= first_ghost;
+    for (int i = 0; i < 4 && boundary_is_exterior && !exterior; ++i)
+      exterior = mesh.adjacent[t][i] < 0 && !(theta[t] & (1u << i));
+    r.exterior[id] |= exterior;
+    r.leaky[id] |= (theta[t] >> 4) != 0;
+  }
+  for (Index id = 0; id < r.count; ++id) {
+    const bool exterior = r.exterior[id], inner = r.leaky[id];
+    r.exterior[id] = exterior || !inner;
+    r.leaky[id] = exterior && inner;
   }
   return r;
 }
