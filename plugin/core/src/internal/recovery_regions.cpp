@@ -70,26 +70,26 @@ Regions flood_regions(const WorkMesh& mesh, const std::vector<Tri>& surface, Ind
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
   }
+  std::vector<char> reaches_outside, has_inner;  // per region
   for (Index t = 0; t < n; ++t) {
     if (!mesh.alive(t)) continue;
     const Index a = root(t);
     if (a == t) {
       r.of_slot[t] = r.count++;
-      r.exterior.push_back(0);
-      r.leaky.push_back(0);  // for now: "has a tet inside a Θ triangle"
+      reaches_outside.push_back(0);
+      has_inner.push_back(0);
     }
     const Index id = r.of_slot[t] = r.of_slot[a];
-    bool exterior = false;
-    for (Index v : mesh.tets[t]) exterior |= v >= first_ghost;
-    for (int i = 0; i < 4 && boundary_is_exterior && !exterior; ++i)
-      exterior = mesh.adjacent[t][i] < 0 && !(theta[t] & (1u << i));
-    r.exterior[id] |= exterior;
-    r.leaky[id] |= (theta[t] >> 4) != 0;
+    bool outside = false;
+    for (Index v : mesh.tets[t]) outside |= v >= first_ghost;
+    for (int i = 0; i < 4 && boundary_is_exterior && !outside; ++i)
+      outside = mesh.adjacent[t][i] < 0 && !(theta[t] & (1u << i));
+    reaches_outside[id] |= outside;
+    has_inner[id] |= (theta[t] >> 4) != 0;
   }
   for (Index id = 0; id < r.count; ++id) {
-    const bool exterior = r.exterior[id], inner = r.leaky[id];
-    r.exterior[id] = exterior || !inner;
-    r.leaky[id] = exterior && inner;
+    r.exterior.push_back(reaches_outside[id] || !has_inner[id]);
+    r.leaky.push_back(reaches_outside[id] && has_inner[id]);
   }
   return r;
 }
