@@ -36,7 +36,7 @@ def main() -> None:
     parser.add_argument("--json")
     args = parser.parse_args()
     rows = []
-    print(f"{'input':>16} | {'who':>10} {'qmin':>6} {'qmean':>6} {'dih min':>7} {'dih max':>7} "
+    print(f"{'input':>16} | {'who':>10} {'qmin':>7} {'qmean':>6} {'dih min':>7} {'dih max':>7} "
           f"{'slivers':>7} {'tets':>7} {'seconds':>8}")
     for name, points, triangles in standard_inputs(args.sizes):
         start = time.perf_counter()
@@ -56,7 +56,7 @@ def main() -> None:
                                ("improved", "improved", done - recovered),
                                ("TetGen", "tetgen", tg_seconds)):
             s = row[key]
-            print(f"{name:>16} | {who:>10} {s['min']:>6.3f} {s['mean']:>6.3f} {s['min_dihedral']:>7.2f} "
+            print(f"{name:>16} | {who:>10} {s['min']:>7.4f} {s['mean']:>6.3f} {s['min_dihedral']:>7.2f} "
                   f"{s['max_dihedral']:>7.2f} {s['slivers']:>7} {s['tets']:>7} {secs:>8.3f}")
         better = row["improved"]["min"] > row["tetgen"]["min"] and row["improved"]["mean"] > row["tetgen"]["mean"]
         print(f"{name:>16} | worst and mean better than TetGen: {better}; improvement took "
