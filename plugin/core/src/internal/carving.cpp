@@ -26,8 +26,6 @@ Tri tet_face(const Tet& t, int i) {
   return {t[kTetFaces[i][0]], t[kTetFaces[i][1]], t[kTetFaces[i][2]]};
 }
 
-bool tet_has(const Tet& t, Index v) { return t[0] == v || t[1] == v || t[2] == v || t[3] == v; }
-
 }  // namespace
 
 FaceIndex index_faces(const std::vector<Tri>& surface) {

@@ -26,6 +26,10 @@ struct TriHash {
 using FaceIndex = std::unordered_map<Tri, Index, TriHash>;
 FaceIndex index_faces(const std::vector<Tri>& surface);
 
+inline bool tet_has(const Tet& t, Index v) {
+  return t[0] == v || t[1] == v || t[2] == v || t[3] == v;
+}
+
 struct FaceRef {
   Index tet = -1;
   int local = -1;

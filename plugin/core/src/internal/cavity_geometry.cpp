@@ -91,11 +91,10 @@ CavityGeometry::TetInfo CavityGeometry::compute(const Tet& s) {
   info.sorted_sign = static_cast<std::int8_t>(orient_(s[0], s[1], s[2], s[3]));
   if (info.sorted_sign == 0) return info;
   const Tet c = info.sorted_sign > 0 ? s : Tet{s[1], s[0], s[2], s[3]};
-  double q = tet_quality(point(c[0]), point(c[1]), point(c[2]), point(c[3]), measure_);
-  // Exactly positive, but its floating-point quality rounded to 0 or below (a
-  // near-flat tet): usable at threshold 0 and ranked last, so that any valid
-  // mesh of the cavity (e.g. the tets it was cut from) is a fill the search finds.
-  if (!(q > 0)) q = std::numeric_limits<double>::denorm_min();
+  // Near-flat tets stay usable, so that any valid mesh of the cavity (e.g. the
+  // tets it was cut from) is a fill the search finds.
+  const double q =
+      fill_quality(tet_quality(point(c[0]), point(c[1]), point(c[2]), point(c[3]), measure_));
   if (q > threshold_) info.quality = q;
   return info;
 }

@@ -39,6 +39,13 @@ struct TetProbe {
 
 inline constexpr double kUnusable = -std::numeric_limits<double>::infinity();
 
+// The quality a fill's tet counts with, given an exactly positive tet's
+// computed quality: one that rounded to 0 or below (a near-flat tet) counts as
+// the smallest positive double, so it is usable at threshold 0 and ranked last.
+inline double fill_quality(double computed) {
+  return computed > 0 ? computed : std::numeric_limits<double>::denorm_min();
+}
+
 class CavityGeometry {
  public:
   CavityGeometry(const CavityProblem& problem, QualityMeasure measure, double threshold);

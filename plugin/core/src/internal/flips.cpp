@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <limits>
 
+#include "internal/cavity_geometry.h"
 #include "lastresort/predicates.h"
 
 namespace lastresort::internal {
 namespace {
-
-bool tet_has(const Tet& t, Index v) { return t[0] == v || t[1] == v || t[2] == v || t[3] == v; }
 
 int orient(const WorkMesh& m, Index a, Index b, Index c, Index d) {
   return orient3d(m.point(a), m.point(b), m.point(c), m.point(d));
@@ -84,10 +83,8 @@ double worst_fill_quality(const WorkMesh& mesh, const Flip& flip, QualityMeasure
   double worst = std::numeric_limits<double>::infinity();
   for (int k = 0; k < flip.new_count; ++k) {
     const Tet& t = flip.new_tets[k];
-    double q = tet_quality(mesh.point(t[0]), mesh.point(t[1]), mesh.point(t[2]), mesh.point(t[3]),
-                           measure);
-    if (!(q > 0)) q = std::numeric_limits<double>::denorm_min();
-    worst = std::min(worst, q);
+    worst = std::min(worst, fill_quality(tet_quality(mesh.point(t[0]), mesh.point(t[1]),
+                                                     mesh.point(t[2]), mesh.point(t[3]), measure)));
   }
   return worst;
 }

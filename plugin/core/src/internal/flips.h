@@ -39,9 +39,8 @@ bool flip23_for_edge(const WorkMesh& mesh, Index a, Index b, Flip& flip);
 // strictly positive, or the two would not cover the three).
 bool flip32(const WorkMesh& mesh, Index x, Index y, Flip& flip);
 
-// The worst quality of the fill's tets, computed as the cavity search does
-// (a strictly positive tet whose quality rounds to 0 or below counts as the
-// smallest positive double).
+// The worst quality of the fill's tets, counted as the cavity search counts
+// them (fill_quality, cavity_geometry.h).
 double worst_fill_quality(const WorkMesh& mesh, const Flip& flip, QualityMeasure measure);
 
 // Inserts the fill (through replace_cavity, so adjacency and stars are kept
