@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <random>
+#include <thread>
 
 #include "cavity_test_check.h"
 #include "cavity_test_shapes.h"
@@ -346,6 +347,36 @@ TEST(CavitySearch, DeterministicForTheSameInput) {
     EXPECT_EQ(a.nodes, b.nodes);
     EXPECT_EQ(a.min_quality, b.min_quality);
   }
+}
+
+// Each thread keeps one search workspace: what an earlier search left in it
+// (a larger cavity, a refused shell, another measure) must not change an answer.
+TEST(CavitySearch, SameAnswerWhateverTheThreadSearchedBefore) {
+  std::mt19937 rng(77);
+  const Cavity small = cavity_test::star_shaped(3, 5, 0.2, true, rng);
+  const Cavity large = cavity_test::star_shaped(6, 8, 0.25, true, rng);
+  CavityOptions o;
+  o.node_budget = 3000;
+  const CavityResult first = fill(small, o);
+  ASSERT_TRUE(first.status == CavityStatus::optimal || first.status == CavityStatus::feasible);
+  auto expect_same = [&](const CavityResult& r) {
+    EXPECT_EQ(r.status, first.status);
+    EXPECT_EQ(r.tets, first.tets);
+    EXPECT_EQ(r.nodes, first.nodes);
+    EXPECT_EQ(r.min_quality, first.min_quality);
+  };
+  CavityOptions other = o;
+  other.measure = QualityMeasure::radius_ratio;
+  other.threshold = 0.01;
+  fill(large, other);
+  expect_same(fill(small, o));
+  Cavity open = small;
+  open.shell.pop_back();  // refused mid-way through the input checks
+  EXPECT_THROW(fill(open, o), Error);
+  expect_same(fill(small, o));
+  CavityResult on_thread;
+  std::thread([&] { on_thread = fill(small, o); }).join();
+  expect_same(on_thread);
 }
 
 TEST(CavitySearch, FeaturesDoNotChangeTheOptimum) {

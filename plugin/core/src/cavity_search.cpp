@@ -68,16 +68,33 @@ class LevelSet {
   std::vector<std::uint64_t> words_;
 };
 
+// What a search needs beyond its result, kept per thread so that a search
+// reuses the memory of the last instead of allocating its own (recovery and
+// improvement run thousands of small searches). Every part is reset before use.
+struct Workspace {
+  internal::CavityProblem problem;
+  internal::CavityGeometry geometry{problem, QualityMeasure::volume_ratio, 0.0};
+  internal::Front front{problem, geometry};
+  internal::DeadStates dead_states{kDeadStateCapacity};
+  std::vector<LevelSet> conflicts;  // by depth
+};
+
 class Search {
  public:
-  Search(const internal::CavityProblem& problem, const CavityOptions& options)
-      : problem_(problem),
+  Search(Workspace& ws, const CavityOptions& options)
+      : problem_(ws.problem),
         options_(options),
-        geometry_(problem, options.measure, options.threshold),
-        front_(problem, geometry_),
-        dead_states_(kDeadStateCapacity),
+        geometry_(ws.geometry),
+        front_(ws.front),
+        dead_states_(ws.dead_states),
+        conflicts_(ws.conflicts),
         bound_(options.threshold),
-        start_time_(std::chrono::steady_clock::now()) {}
+        start_time_(std::chrono::steady_clock::now()) {
+    geometry_.reset(options.measure, options.threshold);
+    front_.reset();
+    dead_states_.clear();
+    for (LevelSet& s : conflicts_) s.clear();
+  }
 
   CavityResult run() {
     CavityResult result;
@@ -273,10 +290,10 @@ class Search {
 
   const internal::CavityProblem& problem_;
   const CavityOptions& options_;
-  internal::CavityGeometry geometry_;
-  internal::Front front_;
-  internal::DeadStates dead_states_;
-  std::vector<LevelSet> conflicts_;  // by depth
+  internal::CavityGeometry& geometry_;
+  internal::Front& front_;
+  internal::DeadStates& dead_states_;
+  std::vector<LevelSet>& conflicts_;  // by depth
   double bound_;
   double root_upper_bound_ = std::numeric_limits<double>::infinity();
   bool proven_ = false;  // the incumbent reached the root upper bound
@@ -294,9 +311,9 @@ CavityResult fill_cavity(PointsView points, const std::vector<Tri>& shell,
                          const CavityOptions& options) {
   // Only tets come out, and quality is scale-free: the problem's scaled copy of
   // the cavity's points changes nothing.
-  const internal::CavityProblem problem =
-      internal::make_cavity_problem(points, shell, constraints, free_points);
-  return Search(problem, options).run();
+  thread_local Workspace ws;
+  internal::make_cavity_problem(points, shell, constraints, free_points, ws.problem);
+  return Search(ws, options).run();
 }
 
 }  // namespace lastresort

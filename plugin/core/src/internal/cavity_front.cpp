@@ -42,8 +42,72 @@ std::uint64_t oriented_key(Index a, Index b, Index c) {
          static_cast<std::uint64_t>(c);
 }
 
+bool ActiveFaceMap::insert(std::uint64_t key, int slot) {
+  if (2 * (size_ + 1) > keys_.size()) grow();
+  std::size_t i = home(key);
+  for (; keys_[i] != 0; i = (i + 1) & mask())
+    if (keys_[i] == key) return false;
+  keys_[i] = key;
+  slots_[i] = slot;
+  ++size_;
+  return true;
+}
+
+void ActiveFaceMap::erase(std::uint64_t key) {
+  std::size_t i = home(key);
+  while (keys_[i] != key) {
+    if (keys_[i] == 0) return;
+    i = (i + 1) & mask();
+  }
+  // Backward shift: move later entries of the probe run into the hole when
+  // their home is not strictly between the hole and them (cyclically).
+  for (std::size_t j = (i + 1) & mask(); keys_[j] != 0; j = (j + 1) & mask()) {
+    const std::size_t h = home(keys_[j]);
+    const bool stays = i <= j ? (i < h && h <= j) : (i < h || h <= j);
+    if (stays) continue;
+    keys_[i] = keys_[j];
+    slots_[i] = slots_[j];
+    i = j;
+  }
+  keys_[i] = 0;
+  --size_;
+}
+
+void ActiveFaceMap::clear() {
+  if (keys_.size() > 64 * kInitial) {  // a large search grew it: do not keep that
+    keys_.assign(kInitial, 0);
+    slots_.assign(kInitial, 0);
+    keys_.shrink_to_fit();
+    slots_.shrink_to_fit();
+  } else {
+    std::fill(keys_.begin(), keys_.end(), 0);
+  }
+  size_ = 0;
+}
+
+void ActiveFaceMap::grow() {
+  std::vector<std::uint64_t> keys(2 * keys_.size(), 0);
+  std::vector<int> slots(keys.size(), 0);
+  keys.swap(keys_);
+  slots.swap(slots_);
+  size_ = 0;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    if (keys[i] != 0) insert(keys[i], slots[i]);
+}
+
 Front::Front(const CavityProblem& problem, CavityGeometry& geometry)
     : problem_(problem), geometry_(geometry), uses_(problem.size(), 0) {}
+
+void Front::reset() {
+  face_count_ = 0;
+  active_.clear();
+  active_list_.clear();
+  levels_.clear();
+  placed_.clear();
+  kills_.clear();
+  uses_.assign(problem_.size(), 0);
+  hash_ = check_ = 0;
+}
 
 void Front::toggle_hash(std::uint64_t key) {
   hash_ ^= mix64(key);
@@ -64,7 +128,7 @@ int Front::add_face(const std::array<Index, 3>& v, int level) {
   f.blockers.clear();
   f.blocked_by_all = false;
   f.candidates.clear();
-  if (!active_.emplace(f.key, slot).second)
+  if (!active_.insert(f.key, slot))
     throw Error(ErrorCode::internal, "fill_cavity: a front face was activated twice");
   active_list_.push_back({f.box, slot});  // the newest slot: the list stays in slot order
   toggle_hash(f.key);
@@ -87,7 +151,7 @@ bool Front::start(double bound, int* failed) {
   for (const auto& v : problem_.faces) add_face(v, 0);
   for (int s = 0; s < face_count_; ++s) {
     const auto& v = faces_[s].v;
-    faces_[s].two_sided = active_.count(oriented_key(v[0], v[2], v[1])) > 0;
+    faces_[s].two_sided = active_.find(oriented_key(v[0], v[2], v[1])) >= 0;
   }
   // One face without a candidate proves the cavity unfillable, so the faces
   // likeliest to have none are built first: constraint sides, then the faces
@@ -139,7 +203,7 @@ Front::Block Front::tet_conflicts_with_face(TetProbe& probe, const FrontFace& h)
     // allowed only when h's reverse is active too (a two-sided constraint),
     // which the tet then closes. The reverse of h: the tet closes h, as intended.
     if (same_vertex_set(e, h.v.data())) {
-      if (oriented_key(e[0], e[1], e[2]) != h.key || active_.count(oriented_key(e[0], e[2], e[1])))
+      if (oriented_key(e[0], e[1], e[2]) != h.key || active_.find(oriented_key(e[0], e[2], e[1])) >= 0)
         return Block::none;
       // For a constraint side the reason is that its reverse was closed, by some placement.
       return h.two_sided ? Block::by_front : Block::by_face;
@@ -216,13 +280,13 @@ void Front::place(int face, Index apex, double quality) {
   Level level{face_count_, {}, 0, kills_.size(), hash_, check_};
   for (const auto& lf : kTetFaces) {
     const std::array<Index, 3> g{tet[lf[0]], tet[lf[1]], tet[lf[2]]};
-    const auto twin = active_.find(oriented_key(g[0], g[2], g[1]));
-    if (twin != active_.end()) {
-      const int slot = twin->second;
+    const std::uint64_t twin_key = oriented_key(g[0], g[2], g[1]);
+    const int slot = active_.find(twin_key);
+    if (slot >= 0) {
       faces_[slot].active = false;
       deactivate(slot);
-      toggle_hash(twin->first);
-      active_.erase(twin);
+      toggle_hash(twin_key);
+      active_.erase(twin_key);
       level.retired[level.retired_count++] = slot;
     } else {
       add_face(g, placement);
@@ -327,7 +391,7 @@ void Front::undo() {
   for (int r = 0; r < level.retired_count; ++r) {
     FrontFace& f = faces_[level.retired[r]];
     f.active = true;
-    active_.emplace(f.key, level.retired[r]);
+    active_.insert(f.key, level.retired[r]);
     reactivate(level.retired[r]);
   }
   hash_ = level.hash;

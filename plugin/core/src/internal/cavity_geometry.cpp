@@ -41,7 +41,23 @@ CavityGeometry::CavityGeometry(const CavityProblem& problem, QualityMeasure meas
       threshold_(threshold),
       orient_(problem.xyz.data(), problem.size()),
       side_rows_(problem.size() + 1) {  // the signs, then the inert flag
-  for (Index i = 0; i < problem.size(); ++i) by_x_.push_back({point(i)[0], i});
+  sort_by_x();
+}
+
+void CavityGeometry::reset(QualityMeasure measure, double threshold) {
+  measure_ = measure;
+  threshold_ = threshold;
+  tets_.clear();
+  orient_.reset(problem_.xyz.data(), problem_.size());
+  overlap_memo_.clear();
+  sides_.clear();
+  side_rows_.reset(problem_.size() + 1);
+  sort_by_x();
+}
+
+void CavityGeometry::sort_by_x() {
+  by_x_.clear();
+  for (Index i = 0; i < problem_.size(); ++i) by_x_.push_back({point(i)[0], i});
   std::sort(by_x_.begin(), by_x_.end());
 }
 

@@ -49,6 +49,9 @@ inline double fill_quality(double computed) {
 class CavityGeometry {
  public:
   CavityGeometry(const CavityProblem& problem, QualityMeasure measure, double threshold);
+  // Forgets everything memoized, for the problem's new contents (the same
+  // CavityProblem object, refilled): a search reuses the memory of the last.
+  void reset(QualityMeasure measure, double threshold);
 
   const double* point(Index i) const { return problem_.point(i); }
   Box box_of(const Index* v, int count) const;
@@ -118,6 +121,7 @@ class CavityGeometry {
     bool unfillable;          // see mark_unfillable
     double quality;           // kUnusable when flat or too poor
   };
+  void sort_by_x();
   TetInfo compute(const Tet& sorted_ids);
   TetInfo* info(Index a, Index b, Index c, Index d, int* parity);
   bool empty_of_other_points(const Tet& positive);

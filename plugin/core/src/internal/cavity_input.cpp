@@ -108,9 +108,13 @@ void check_closed_manifold(const std::vector<Tri>& shell) {
 
 }  // namespace
 
-CavityProblem make_cavity_problem(PointsView points, const std::vector<Tri>& shell,
-                                  const std::vector<Tri>& constraints,
-                                  const std::vector<Index>& free_points) {
+void make_cavity_problem(PointsView points, const std::vector<Tri>& shell,
+                         const std::vector<Tri>& constraints,
+                         const std::vector<Index>& free_points, CavityProblem& problem) {
+  problem.global.clear();
+  problem.xyz.clear();
+  problem.faces.clear();
+  problem.free_points.clear();
   if (shell.size() < 4)
     throw Error(ErrorCode::invalid_argument,
                 "fill_cavity: a closed shell needs at least 4 triangles, got " +
@@ -128,7 +132,6 @@ CavityProblem make_cavity_problem(PointsView points, const std::vector<Tri>& she
   check_duplicates(shell, constraints);
   check_closed_manifold(shell);
 
-  CavityProblem problem;
   std::vector<Index>& g = problem.global;
   for (const Tri& t : shell) g.insert(g.end(), t.begin(), t.end());
   for (const Tri& t : constraints) g.insert(g.end(), t.begin(), t.end());
@@ -177,7 +180,6 @@ CavityProblem make_cavity_problem(PointsView points, const std::vector<Tri>& she
   std::sort(problem.free_points.begin(), problem.free_points.end());
   problem.free_points.erase(std::unique(problem.free_points.begin(), problem.free_points.end()),
                             problem.free_points.end());
-  return problem;
 }
 
 }  // namespace lastresort::internal

@@ -27,8 +27,10 @@ struct CavityProblem {
 // Checks indices, degenerate and duplicate triangles, and that the shell is a
 // closed, edge-manifold, consistently oriented surface; throws
 // Error(invalid_argument) naming the offending faces or edges otherwise.
-CavityProblem make_cavity_problem(PointsView points, const std::vector<Tri>& shell,
-                                  const std::vector<Tri>& constraints,
-                                  const std::vector<Index>& free_points);
+// Fills `problem` in place (its vectors keep their memory: one per thread serves
+// every search).
+void make_cavity_problem(PointsView points, const std::vector<Tri>& shell,
+                         const std::vector<Tri>& constraints,
+                         const std::vector<Index>& free_points, CavityProblem& problem);
 
 }  // namespace lastresort::internal

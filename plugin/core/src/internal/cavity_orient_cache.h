@@ -20,7 +20,21 @@ template <class Value>
 class FlatKeyMap {
  public:
   explicit FlatKeyMap(std::size_t capacity_log2 = 10)
-      : keys_(std::size_t{1} << capacity_log2, 0), values_(keys_.size()) {}
+      : initial_(std::size_t{1} << capacity_log2), keys_(initial_, 0), values_(keys_.size()) {}
+
+  // Empties the map for the next cavity. The table keeps its size unless a
+  // large cavity grew it far (then clearing would cost more than it saves).
+  void clear() {
+    if (keys_.size() > 64 * initial_) {
+      keys_.assign(initial_, 0);
+      values_.assign(initial_, Value{});
+      keys_.shrink_to_fit();
+      values_.shrink_to_fit();
+    } else {
+      std::fill(keys_.begin(), keys_.end(), 0);
+    }
+    size_ = 0;
+  }
 
   // Pointer to the stored value, or nullptr.
   const Value* find(std::uint64_t key) const {
@@ -65,6 +79,7 @@ class FlatKeyMap {
       if (keys[i] != 0) place(keys[i], values[i]);
   }
 
+  std::size_t initial_;
   std::vector<std::uint64_t> keys_;
   std::vector<Value> values_;
   std::size_t size_ = 0;
@@ -76,25 +91,42 @@ class RowPool {
  public:
   explicit RowPool(Index row_length) : n_(static_cast<std::size_t>(row_length)) {}
   std::int8_t* allocate() {
-    if (blocks_.empty() || used_ + n_ > block_size_) {
-      // Blocks double from a few dozen rows: most cavities are tiny, and a
-      // large first block per cavity cost more in page faults than the search.
-      block_size_ = std::max(std::min(kBlockSize, 2 * std::max(block_size_, 32 * n_)), n_);
-      blocks_.emplace_back(new std::int8_t[block_size_]);
+    if (current_ == blocks_.size() || used_ + n_ > blocks_[current_].size) {
+      if (current_ < blocks_.size()) ++current_;  // the next kept block, if it is large enough
+      if (current_ == blocks_.size() || blocks_[current_].size < n_) {
+        // Blocks double from a few dozen rows: most cavities are tiny, and a
+        // large first block per cavity cost more in page faults than the search.
+        const std::size_t last = blocks_.empty() ? 0 : blocks_.back().size;
+        const std::size_t size = std::max(std::min(kBlockSize, 2 * std::max(last, 32 * n_)), n_);
+        blocks_.resize(current_);  // drops kept blocks too small for this row length
+        blocks_.push_back({std::unique_ptr<std::int8_t[]>(new std::int8_t[size]), size});
+      }
       used_ = 0;
     }
-    std::int8_t* row = blocks_.back().get() + used_;
+    std::int8_t* row = blocks_[current_].data.get() + used_;
     used_ += n_, stored_ += n_;
     return row;
+  }
+  // Forgets every row (their memory is reused) for rows of a new length; keeps
+  // at most a few blocks, so one large cavity does not hold memory for good.
+  void reset(Index row_length) {
+    n_ = static_cast<std::size_t>(row_length);
+    if (blocks_.size() > kKeptBlocks) blocks_.resize(kKeptBlocks);
+    current_ = 0, used_ = 0, stored_ = 0;
   }
   std::size_t stored() const { return stored_; }
   std::size_t row_length() const { return n_; }
 
  private:
   static constexpr std::size_t kBlockSize = std::size_t{1} << 16;
+  static constexpr std::size_t kKeptBlocks = 4;
+  struct Block {
+    std::unique_ptr<std::int8_t[]> data;
+    std::size_t size;
+  };
   std::size_t n_;
-  std::vector<std::unique_ptr<std::int8_t[]>> blocks_;
-  std::size_t block_size_ = 0, used_ = 0, stored_ = 0;
+  std::vector<Block> blocks_;
+  std::size_t current_ = 0, used_ = 0, stored_ = 0;
 };
 
 // Signs are stored per plane: for the sorted triangle (a, b, c), a lazily
@@ -104,6 +136,15 @@ class RowPool {
 class OrientCache {
  public:
   OrientCache(const double* xyz, Index point_count) : xyz_(xyz), n_(point_count) {}
+
+  // Forgets every sign, for another cavity's points (memory is kept for reuse).
+  void reset(const double* xyz, Index point_count) {
+    xyz_ = xyz, n_ = point_count;
+    rows_.clear();
+    pool_.reset(n_);
+    dense_.assign(dense_size(n_), nullptr);
+    last_key_ = 0, last_row_ = nullptr;
+  }
 
   // An oriented plane through three distinct cavity points.
   struct Plane {
@@ -176,11 +217,12 @@ class OrientCache {
     return row;
   }
 
-  static std::vector<std::int8_t*> dense_table(Index n) {
+  // Entries of the direct table of planes: one per sorted triple, or none
+  // (then planes are hashed) when there are too many.
+  static std::size_t dense_size(Index n) {
     const std::size_t un = n > 0 ? static_cast<std::size_t>(n) : 0;
-    const std::size_t triples = un * (un - 1) * (un - 2) / 6;
-    return un >= 3 && triples <= kMaxDenseTriples ? std::vector<std::int8_t*>(triples, nullptr)
-                                                   : std::vector<std::int8_t*>();
+    const std::size_t triples = un >= 3 ? un * (un - 1) * (un - 2) / 6 : 0;
+    return triples <= kMaxDenseTriples ? triples : 0;
   }
   // Cavities up to 74 points index their planes directly (C(74, 3) < 2^16).
   static constexpr std::size_t kMaxDenseTriples = std::size_t{1} << 16;
@@ -190,7 +232,8 @@ class OrientCache {
   Index n_;
   FlatKeyMap<std::int8_t*> rows_{8};
   RowPool pool_{n_};
-  std::vector<std::int8_t*> dense_ = dense_table(n_);  // by sorted triple, when small
+  // By sorted triple, when small.
+  std::vector<std::int8_t*> dense_ = std::vector<std::int8_t*>(dense_size(n_), nullptr);
   std::uint64_t last_key_ = 0;
   std::int8_t* last_row_ = nullptr;
 };

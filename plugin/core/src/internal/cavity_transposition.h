@@ -30,6 +30,7 @@ class DeadStates {
   }
 
   std::size_t size() const { return states_.size(); }
+  void clear() { states_.clear(); }
 
  private:
   struct Entry {
