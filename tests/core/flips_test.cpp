@@ -65,12 +65,20 @@ std::set<Tri> boundary_of(const std::vector<Tet>& tets) {
   return s;
 }
 
+// Inserts the flip's fill in place of its tets, the way recovery commits a
+// planned flip (replace_cavity, as for any cavity).
+bool apply_flip(WorkMesh& mesh, const Flip& flip) {
+  CavityBuilder builder(mesh);
+  const internal::Cavity cavity = internal::flip_cavity(builder, flip);
+  const std::vector<Tet> fill(flip.new_tets.begin(), flip.new_tets.begin() + flip.new_count);
+  return internal::replace_cavity(mesh, cavity, fill, -1);
+}
+
 // Applies the flip to a copy and checks the result against the exact validator.
 void expect_valid_flip(const WorkMesh& mesh, const Flip& flip) {
   WorkMesh copy = mesh;
-  CavityBuilder builder(copy);
   const std::vector<Tet> before = copy.live_tets();
-  ASSERT_TRUE(internal::apply_flip(copy, builder, flip, -1));
+  ASSERT_TRUE(apply_flip(copy, flip));
   const std::vector<Tet> after = copy.live_tets();
   EXPECT_EQ(after.size(), before.size() + flip.new_count - flip.old_count);
   const ValidationReport v = validate(copy.view(), after, {});
@@ -94,8 +102,7 @@ TEST(Flips, TwoThreeAndBackOnAConvexBipyramid) {
 
   // And back: the three tets around edge 01 become the original two.
   WorkMesh flipped = mesh;
-  CavityBuilder builder(flipped);
-  ASSERT_TRUE(internal::apply_flip(flipped, builder, flip, -1));
+  ASSERT_TRUE(apply_flip(flipped, flip));
   Flip back;
   ASSERT_TRUE(internal::flip32(flipped, 0, 1, back));
   ASSERT_EQ(back.new_count, 2);
@@ -161,8 +168,7 @@ TEST(Flips, EveryAcceptedFlipOfARandomMeshIsValid) {
         if (accepted23 % 5 == 0) expect_valid_flip(mesh, flip);
         // The new edge's three tets flip back.
         WorkMesh flipped = mesh;
-        CavityBuilder builder(flipped);
-        ASSERT_TRUE(internal::apply_flip(flipped, builder, flip, -1));
+        ASSERT_TRUE(apply_flip(flipped, flip));
         Flip back;
         ASSERT_TRUE(internal::flip32(flipped, tets[t][i], vertex_not_in(tets[n], tets[t]), back));
       } else {

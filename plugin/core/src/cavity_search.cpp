@@ -90,10 +90,11 @@ class Search {
         conflicts_(ws.conflicts),
         bound_(options.threshold),
         start_time_(std::chrono::steady_clock::now()) {
+    // (The conflict sets need no reset: each is cleared where a search level
+    // starts using it.)
     geometry_.reset(options.measure, options.threshold);
     front_.reset();
     dead_states_.clear();
-    for (LevelSet& s : conflicts_) s.clear();
   }
 
   CavityResult run() {

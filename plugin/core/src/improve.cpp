@@ -195,11 +195,15 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
       // must not have more slivers than the tets it replaces. (Requiring the
       // mean not to drop kept the worst elements of folded surfaces a tenth of
       // what their own vertex stars allow.)
+      auto slivers_in_fill = [&] {
+        return std::count_if(r.tets.begin(), r.tets.end(), [&](const Tet& x) { return is_sliver(mesh, x); });
+      };
+      auto slivers_in_cavity = [&] {
+        return std::count_if(cavity.tets.begin(), cavity.tets.end(),
+                             [&](Index c) { return is_sliver(mesh, mesh.tets[c]); });
+      };
       if (found && r.min_quality > worst &&
-          (r.mean_quality >= mean ||
-           std::count_if(r.tets.begin(), r.tets.end(), [&](const Tet& x) { return is_sliver(mesh, x); }) <=
-               std::count_if(cavity.tets.begin(), cavity.tets.end(),
-                             [&](Index c) { return is_sliver(mesh, mesh.tets[c]); }))) {
+          (r.mean_quality >= mean || slivers_in_fill() <= slivers_in_cavity())) {
         p.accepted = true;
         p.cavity = std::move(cavity);
         p.fill = std::move(r.tets);

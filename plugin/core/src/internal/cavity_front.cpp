@@ -49,7 +49,7 @@ bool ActiveFaceMap::insert(std::uint64_t key, int slot) {
     if (keys_[i] == key) return false;
   keys_[i] = key;
   slots_[i] = slot;
-  ++size_;
+  peak_ = std::max(peak_, ++size_);
   return true;
 }
 
@@ -74,7 +74,8 @@ void ActiveFaceMap::erase(std::uint64_t key) {
 }
 
 void ActiveFaceMap::clear() {
-  if (keys_.size() > 64 * kInitial) {  // a large search grew it: do not keep that
+  // As FlatKeyMap::clear: small again after a search that used little of it.
+  if (keys_.size() > kInitial && 16 * peak_ < keys_.size()) {
     keys_.assign(kInitial, 0);
     slots_.assign(kInitial, 0);
     keys_.shrink_to_fit();
@@ -82,7 +83,7 @@ void ActiveFaceMap::clear() {
   } else {
     std::fill(keys_.begin(), keys_.end(), 0);
   }
-  size_ = 0;
+  size_ = peak_ = 0;
 }
 
 void ActiveFaceMap::grow() {

@@ -72,6 +72,7 @@ class ActiveFaceMap {
   std::vector<std::uint64_t> keys_;
   std::vector<int> slots_;
   std::size_t size_ = 0;
+  std::size_t peak_ = 0;  // the most entries at once since the last clear
 };
 
 class Front {

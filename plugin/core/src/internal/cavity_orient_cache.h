@@ -22,10 +22,11 @@ class FlatKeyMap {
   explicit FlatKeyMap(std::size_t capacity_log2 = 10)
       : initial_(std::size_t{1} << capacity_log2), keys_(initial_, 0), values_(keys_.size()) {}
 
-  // Empties the map for the next cavity. The table keeps its size unless a
-  // large cavity grew it far (then clearing would cost more than it saves).
+  // Empties the map for the next cavity. The table keeps its size while the
+  // last cavity used a fair part of it, so clearing costs about what filling
+  // it did; after a cavity much smaller than the table it starts small again.
   void clear() {
-    if (keys_.size() > 64 * initial_) {
+    if (keys_.size() > initial_ && 16 * size_ < keys_.size()) {
       keys_.assign(initial_, 0);
       values_.assign(initial_, Value{});
       keys_.shrink_to_fit();

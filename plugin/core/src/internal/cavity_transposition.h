@@ -30,7 +30,8 @@ class DeadStates {
   }
 
   std::size_t size() const { return states_.size(); }
-  void clear() { states_.clear(); }
+  // A fresh table: clear() would keep the buckets of the largest search for good.
+  void clear() { states_ = {}; }
 
  private:
   struct Entry {

@@ -95,11 +95,4 @@ Cavity flip_cavity(CavityBuilder& builder, const Flip& flip) {
   return builder.extract();
 }
 
-bool apply_flip(WorkMesh& mesh, CavityBuilder& builder, const Flip& flip, Index label,
-                std::vector<Index>* new_tets) {
-  const Cavity cavity = flip_cavity(builder, flip);
-  const std::vector<Tet> fill(flip.new_tets.begin(), flip.new_tets.begin() + flip.new_count);
-  return replace_cavity(mesh, cavity, fill, label, new_tets);
-}
-
 }  // namespace lastresort::internal

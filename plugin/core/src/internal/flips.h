@@ -43,12 +43,8 @@ bool flip32(const WorkMesh& mesh, Index x, Index y, Flip& flip);
 // them (fill_quality, cavity_geometry.h).
 double worst_fill_quality(const WorkMesh& mesh, const Flip& flip, QualityMeasure measure);
 
-// Inserts the fill (through replace_cavity, so adjacency and stars are kept
-// as for any cavity); new tets take `label`, their ids go to `new_tets`.
-bool apply_flip(WorkMesh& mesh, CavityBuilder& builder, const Flip& flip, Index label,
-                std::vector<Index>* new_tets = nullptr);
-
-// The flip's tets as a cavity (for callers that keep plans as cavities).
+// The flip's tets as a cavity: with the fill (new_tets), what replace_cavity
+// inserts, as for any cavity refill.
 Cavity flip_cavity(CavityBuilder& builder, const Flip& flip);
 
 }  // namespace lastresort::internal
