@@ -1,8 +1,15 @@
-"""Delaunay throughput: lastresort against scipy.spatial.Delaunay (qhull), same points, one run.
+"""Delaunay throughput: lastresort against its peers, same points, one run.
 
     python bench/delaunay.py [--sizes 10000 100000 1000000] [--repeat 3] [--json out.json]
 
-Prints points/s of each and the ratio; the best of --repeat runs is taken for each.
+Peers: scipy.spatial.Delaunay (qhull), Gmsh's gmsh.algorithm.tetrahedralize, and,
+when the optional `cgal` package (the CGAL SWIG bindings) is installed, CGAL's
+Delaunay_triangulation_3 (range insertion with its own spatial sort; only the
+insertion is timed, not building the Point_3 objects). CGAL is the reference for
+speed, so its ratio says how this machine compares with published figures.
+
+Prints points/s of each and the ratio peer time / ours; the best of --repeat runs
+is taken for each (scipy and Gmsh run once above 100k points: they are slow).
 """
 from __future__ import annotations
 
@@ -22,31 +29,78 @@ def best_time(fn, repeat: int) -> float:
     return min(times)
 
 
+def scipy_delaunay(points):
+    from scipy.spatial import Delaunay
+
+    return lambda: Delaunay(points)
+
+
+def gmsh_delaunay(points):
+    import gmsh
+
+    flat = np.ascontiguousarray(points).ravel()
+
+    def run():
+        gmsh.initialize(["-noenv"], readConfigFiles=False)
+        try:
+            gmsh.option.setNumber("General.Terminal", 0)
+            gmsh.option.setNumber("General.NumThreads", 1)
+            gmsh.algorithm.tetrahedralize(flat)
+        finally:
+            gmsh.finalize()
+
+    return run
+
+
+def cgal_delaunay(points):
+    try:
+        from CGAL.CGAL_Kernel import Point_3
+        from CGAL.CGAL_Triangulation_3 import Delaunay_triangulation_3
+    except ImportError:
+        return None
+    cgal_points = [Point_3(float(x), float(y), float(z)) for x, y, z in points]
+    return lambda: Delaunay_triangulation_3().insert(cgal_points)
+
+
+PEERS = {"scipy": scipy_delaunay, "gmsh": gmsh_delaunay, "cgal": cgal_delaunay}
+
+
 def main() -> None:
     import lastresort
-    from scipy.spatial import Delaunay
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[10_000, 100_000, 1_000_000])
     parser.add_argument("--repeat", type=int, default=3)
-    parser.add_argument("--scipy-max", type=int, default=1_000_000,
-                        help="skip scipy above this size (it is slow)")
+    parser.add_argument("--slow-max", type=int, default=1_000_000,
+                        help="skip scipy and Gmsh above this size (they are slow)")
     parser.add_argument("--json", help="write the figures here")
     args = parser.parse_args()
 
     rows = []
-    print(f"{'points':>10} {'lastresort pts/s':>17} {'scipy pts/s':>12} {'ratio':>7} {'tets':>9}")
+    header = f"{'points':>10} {'tets':>9} {'lastresort pts/s':>17}"
+    for name in PEERS:
+        header += f" {name + ' pts/s':>12} {name + '/ours':>10}"
+    print(header)
     for n in args.sizes:
         points = np.random.default_rng(n).uniform(0.0, 1.0, (n, 3))
         tets = lastresort.delaunay(points)
         ours = best_time(lambda: lastresort.delaunay(points), args.repeat)
-        theirs = best_time(lambda: Delaunay(points), 1 if n > 100_000 else args.repeat) \
-            if n <= args.scipy_max else float("nan")
         row = {"points": n, "tets": int(len(tets)), "lastresort_seconds": ours,
-               "scipy_seconds": theirs, "lastresort_points_per_second": n / ours,
-               "scipy_points_per_second": n / theirs, "ratio": theirs / ours}
+               "lastresort_points_per_second": n / ours}
+        line = f"{n:>10} {len(tets):>9} {n / ours:>17,.0f}"
+        for name, make in PEERS.items():
+            slow = name != "cgal"
+            run = make(points) if not (slow and n > args.slow_max) else None
+            if run is None:
+                seconds = float("nan")
+            else:
+                seconds = best_time(run, 1 if slow and n > 100_000 else args.repeat)
+            row[f"{name}_seconds"] = seconds
+            row[f"{name}_points_per_second"] = n / seconds
+            row[f"{name}_ratio"] = seconds / ours
+            line += f" {n / seconds:>12,.0f} {seconds / ours:>10.2f}"
         rows.append(row)
-        print(f"{n:>10} {n / ours:>17,.0f} {n / theirs:>12,.0f} {theirs / ours:>7.1f} {len(tets):>9}")
+        print(line, flush=True)
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=2)

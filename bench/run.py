@@ -1,5 +1,5 @@
-"""The benchmark harness: Delaunay vs scipy, recovery vs TetGen and Gmsh, the scaling
-series, all in one run; JSON and PNG plots into a folder.
+"""The benchmark harness: Delaunay vs scipy, Gmsh (and CGAL when installed), recovery vs
+TetGen and Gmsh, the scaling series, all in one run; JSON and PNG plots into a folder.
 
     python bench/run.py [--out bench_out] [--quick]
 
@@ -23,6 +23,7 @@ def run(script: str, *args: str) -> None:
 
 def plot(out: Path) -> None:
     import matplotlib
+    import numpy as np
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -31,7 +32,11 @@ def plot(out: Path) -> None:
     d = json.loads((out / "delaunay.json").read_text())
     ax = axes[0]
     ax.loglog([r["points"] for r in d], [r["lastresort_points_per_second"] for r in d], "o-", label="lastresort")
-    ax.loglog([r["points"] for r in d], [r["scipy_points_per_second"] for r in d], "s-", label="scipy (qhull)")
+    peers = (("scipy_points_per_second", "s-", "scipy (qhull)"), ("gmsh_points_per_second", "^-", "Gmsh"),
+             ("cgal_points_per_second", "v-", "CGAL"))
+    for key, marker, label in peers:
+        if any(np.isfinite(r.get(key, np.nan)) for r in d):
+            ax.loglog([r["points"] for r in d], [r.get(key, np.nan) for r in d], marker, label=label)
     ax.set_xlabel("points")
     ax.set_ylabel("points per second")
     ax.set_title("Delaunay 3D")
