@@ -265,6 +265,20 @@ TEST(BadInputRecovery, NonFiniteCoordinatesAreNamed) {
   EXPECT_EQ(e.elements(), (Elements{{5}}));
 }
 
+// The surface and the mesh are checked at once (on two threads); when both
+// are bad, the surface's error is the one reported, every time.
+TEST(BadInputRecovery, SurfaceErrorComesBeforeMeshError) {
+  Case c = cube_delaunay();
+  std::swap(c.tets[0][0], c.tets[0][1]);  // an inverted tet
+  std::vector<Tri> open = cube_surface();
+  open.pop_back();
+  for (int run = 0; run < 5; ++run)
+    expect_error([&] { recover_boundary(view(c.points), c.tets, open); }, ErrorCode::open_surface);
+  const Error e = expect_error([&] { recover_boundary(view(c.points), c.tets, cube_surface()); },
+                               ErrorCode::invalid_mesh);
+  EXPECT_EQ(e.elements(), (Elements{{0}}));
+}
+
 TEST(BadInputRecovery, IndicesOutOfRangeAndEmptyInputs) {
   Case c = cube_delaunay();
   std::vector<Tet> tets = c.tets;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <algorithm>
+#include <exception>
 #include <future>
 #include <iterator>
 #include <map>
@@ -145,27 +146,40 @@ std::vector<Index> inward_faces(const WorkMesh& mesh, const std::vector<Tri>& su
     return f;
   };
   {
-    std::vector<std::pair<Edge, Index>> edges;
-    edges.reserve(3 * static_cast<std::size_t>(F));
+    // Triangles sharing an edge join. Edges are grouped by their smaller
+    // vertex with a counting sort (linear; each group is small), then matched
+    // by their larger vertex inside the group.
+    Index V = 0;
+    for (const Tri& t : surface) V = std::max({V, t[0] + 1, t[1] + 1, t[2] + 1});
+    std::vector<std::size_t> offsets(static_cast<std::size_t>(V) + 1, 0);
+    for (const Tri& t : surface)
+      for (int i = 0; i < 3; ++i) ++offsets[std::min(t[i], t[(i + 1) % 3]) + 1];
+    for (std::size_t v = 1; v < offsets.size(); ++v) offsets[v] += offsets[v - 1];
+    std::vector<std::pair<Index, Index>> others(offsets.back());  // (larger vertex, face)
+    std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
     for (Index f = 0; f < F; ++f)
       for (int i = 0; i < 3; ++i) {
-        Index a = surface[f][i], b = surface[f][(i + 1) % 3];
-        edges.push_back({{std::min(a, b), std::max(a, b)}, f});
+        const Index a = surface[f][i], b = surface[f][(i + 1) % 3];
+        others[fill[std::min(a, b)]++] = {std::max(a, b), f};
       }
-    std::sort(edges.begin(), edges.end());
-    for (std::size_t i = 1; i < edges.size(); ++i)
-      if (edges[i].first == edges[i - 1].first) {
-        const Index a = root(edges[i].second), b = root(edges[i - 1].second);
-        if (a != b) part[std::max(a, b)] = std::min(a, b);
-      }
+    for (Index v = 0; v < V; ++v) {
+      const auto first = others.begin() + offsets[v], last = others.begin() + offsets[v + 1];
+      std::sort(first, last);
+      for (auto it = first; it != last && it + 1 != last; ++it)
+        if (it[0].first == it[1].first) {
+          const Index a = root(it[0].second), b = root(it[1].second);
+          if (a != b) part[std::max(a, b)] = std::min(a, b);
+        }
+    }
   }
-  // The faces of each part, ascending, parts in order of their smallest face:
-  // a stable sort of the faces by part root.
+  // The faces of each part, ascending, parts in order of their smallest face
+  // (every root is its part's smallest face): a counting sort by root.
   std::vector<Index> part_of(F), by_part(F);
-  for (Index f = 0; f < F; ++f) part_of[f] = root(f), by_part[f] = f;
+  std::vector<Index> part_start(static_cast<std::size_t>(F) + 1, 0);
+  for (Index f = 0; f < F; ++f) ++part_start[(part_of[f] = root(f)) + 1];
+  for (Index f = 0; f < F; ++f) part_start[f + 1] += part_start[f];
+  for (Index f = 0; f < F; ++f) by_part[part_start[part_of[f]]++] = f;
   part = {};
-  std::stable_sort(by_part.begin(), by_part.end(),
-                   [&](Index x, Index y) { return part_of[x] < part_of[y]; });
   auto real = [&](Index t) {
     if (t < 0) return false;
     for (Index v : mesh.tets[t])
@@ -388,12 +402,25 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   // its phases leave a core idle. (Joined before any return; on an exception,
   // the future's destructor waits for it.)
   auto quality_before = stats_in_background(caller_points, tets, options);
-  const auto intersecting = check_theta(points, given_surface);
+  // The surface check on a second thread while the mesh is checked: they are
+  // independent, and each leaves a core idle for much of its time.
+  auto theta_check = std::async(std::launch::async, [points, &given_surface] {
+    auto pairs = check_theta(points, given_surface);
+    internal::flush_predicate_counts();
+    return pairs;
+  });
   // Inverted, flat, non-conforming or overlapping input tets would be carried
-  // along silently: name them. (After the surface check, which names
-  // non-finite vertices.)
+  // along silently: name them. (The surface's error comes first when both
+  // fail: it names non-finite vertices, for instance.)
   std::vector<std::array<Index, 4>> adjacency;
-  internal::require_conforming_mesh(points, tets, "recover_boundary", &adjacency);
+  std::exception_ptr mesh_error;
+  try {
+    internal::require_conforming_mesh(points, tets, "recover_boundary", &adjacency);
+  } catch (...) {
+    mesh_error = std::current_exception();
+  }
+  const auto intersecting = theta_check.get();
+  if (mesh_error) std::rethrow_exception(mesh_error);
   const Index F = static_cast<Index>(given_surface.size());
 
   WorkMesh mesh(points, tets, materials, std::move(adjacency));
