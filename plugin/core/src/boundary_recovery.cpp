@@ -19,6 +19,7 @@
 #include "internal/recovery_faces.h"
 #include "internal/recovery_hull.h"
 #include "internal/recovery_regions.h"
+#include "internal/surface_edges.h"
 #include "lastresort/analysis.h"
 #include "lastresort/errors.h"
 #include "lastresort/surface.h"
@@ -146,31 +147,17 @@ std::vector<Index> inward_faces(const WorkMesh& mesh, const std::vector<Tri>& su
     return f;
   };
   {
-    // Triangles sharing an edge join. Edges are grouped by their smaller
-    // vertex with a counting sort (linear; each group is small), then matched
-    // by their larger vertex inside the group.
+    // Triangles sharing an edge join.
     Index V = 0;
     for (const Tri& t : surface) V = std::max({V, t[0] + 1, t[1] + 1, t[2] + 1});
-    std::vector<std::size_t> offsets(static_cast<std::size_t>(V) + 1, 0);
-    for (const Tri& t : surface)
-      for (int i = 0; i < 3; ++i) ++offsets[std::min(t[i], t[(i + 1) % 3]) + 1];
-    for (std::size_t v = 1; v < offsets.size(); ++v) offsets[v] += offsets[v - 1];
-    std::vector<std::pair<Index, Index>> others(offsets.back());  // (larger vertex, face)
-    std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
-    for (Index f = 0; f < F; ++f)
-      for (int i = 0; i < 3; ++i) {
-        const Index a = surface[f][i], b = surface[f][(i + 1) % 3];
-        others[fill[std::min(a, b)]++] = {std::max(a, b), f};
+    const internal::SurfaceEdges edges = internal::surface_edges(surface, V);
+    for (Index v = 0; v < V; ++v)
+      for (std::size_t k = edges.offsets[v]; k + 1 < edges.offsets[v + 1]; ++k) {
+        const internal::SurfaceEdgeUse x = edges.uses[k], y = edges.uses[k + 1];
+        if (x.larger() != y.larger()) continue;  // uses of one edge are adjacent
+        const Index a = root(x.triangle()), b = root(y.triangle());
+        if (a != b) part[std::max(a, b)] = std::min(a, b);
       }
-    for (Index v = 0; v < V; ++v) {
-      const auto first = others.begin() + offsets[v], last = others.begin() + offsets[v + 1];
-      std::sort(first, last);
-      for (auto it = first; it != last && it + 1 != last; ++it)
-        if (it[0].first == it[1].first) {
-          const Index a = root(it[0].second), b = root(it[1].second);
-          if (a != b) part[std::max(a, b)] = std::min(a, b);
-        }
-    }
   }
   // The faces of each part, ascending, parts in order of their smallest face
   // (every root is its part's smallest face): a counting sort by root.

@@ -10,6 +10,7 @@
 #include "internal/exact_range.h"
 #include "internal/parallel.h"
 #include "internal/bvh.h"
+#include "internal/surface_edges.h"
 #include "lastresort/errors.h"
 #include "lastresort/intersections.h"
 #include "lastresort/predicates.h"
@@ -75,39 +76,22 @@ std::vector<Index> find_duplicates(const std::vector<Tri>& surface, std::vector<
   return duplicates;
 }
 
-// Border, non-manifold and misoriented edges, from directed edges bucketed by
-// their smaller vertex; each entry is (larger vertex) << 1 | (direction is
-// larger → smaller).
+// Border, non-manifold and misoriented edges, from the edge table.
 void check_edges(Index point_count, const std::vector<Tri>& surface,
                  const std::vector<char>& usable, bool allow_interfaces, SurfaceReport& report) {
-  std::vector<std::size_t> offsets(static_cast<std::size_t>(point_count) + 1, 0);
-  for (std::size_t f = 0; f < surface.size(); ++f)
-    if (usable[f])
-      for (int k = 0; k < 3; ++k) ++offsets[std::min(surface[f][k], surface[f][(k + 1) % 3]) + 1];
-  for (std::size_t v = 1; v < offsets.size(); ++v) offsets[v] += offsets[v - 1];
-  std::vector<std::uint64_t> entries(offsets.back());
-  std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
-  for (std::size_t f = 0; f < surface.size(); ++f) {
-    if (!usable[f]) continue;
-    for (int k = 0; k < 3; ++k) {
-      const Index from = surface[f][k], to = surface[f][(k + 1) % 3];
-      const Index lo = std::min(from, to), hi = std::max(from, to);
-      entries[fill[lo]++] = (static_cast<std::uint64_t>(hi) << 1) | (from > to ? 1u : 0u);
-    }
-  }
+  const internal::SurfaceEdges edges = internal::surface_edges(surface, point_count, usable);
   for (Index a = 0; a < point_count; ++a) {
-    auto first = entries.begin() + offsets[a], last = entries.begin() + offsets[a + 1];
-    std::sort(first, last);
-    for (auto it = first; it != last;) {
-      const std::uint64_t b = *it >> 1;
-      auto run = it;
-      while (run != last && (*run >> 1) == b) ++run;
+    const internal::SurfaceEdgeUse* first = edges.uses.data() + edges.offsets[a];
+    const internal::SurfaceEdgeUse* last = edges.uses.data() + edges.offsets[a + 1];
+    for (const internal::SurfaceEdgeUse* it = first; it != last;) {
+      const internal::SurfaceEdgeUse* run = it;
+      while (run != last && run->larger() == it->larger()) ++run;
       const auto count = run - it;
-      const Edge e{a, static_cast<Index>(b)};
+      const Edge e{a, it->larger()};
       if (count == 1) {
         report.border_edges.push_back(e);
       } else if (count == 2) {
-        if ((it[0] & 1) == (it[1] & 1)) report.misoriented_edges.push_back(e);
+        if (it[0].reversed() == it[1].reversed()) report.misoriented_edges.push_back(e);
       } else if (!allow_interfaces) {
         report.non_manifold_edges.push_back(e);
       }
