@@ -6,7 +6,8 @@ Peers: scipy.spatial.Delaunay (qhull), Gmsh's gmsh.algorithm.tetrahedralize, and
 when the optional `cgal` package (the CGAL SWIG bindings) is installed, CGAL's
 Delaunay_triangulation_3 (range insertion with its own spatial sort; only the
 insertion is timed, not building the Point_3 objects). CGAL is the reference for
-speed, so its ratio says how this machine compares with published figures.
+speed, so its ratio says how this machine compares with published figures. TetGen
+is left out: PyPI tetgen crashes when asked for a plain Delaunay (without -p).
 
 Prints points/s of each and the ratio peer time / ours; the best of --repeat runs
 is taken for each (scipy and Gmsh run once above 100k points: they are slow).
