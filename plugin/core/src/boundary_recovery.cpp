@@ -148,8 +148,7 @@ std::vector<Index> inward_faces(const WorkMesh& mesh, const std::vector<Tri>& su
   };
   {
     // Triangles sharing an edge join.
-    Index V = 0;
-    for (const Tri& t : surface) V = std::max({V, t[0] + 1, t[1] + 1, t[2] + 1});
+    const auto V = static_cast<Index>(mesh.points.size());
     const internal::SurfaceEdges edges = internal::surface_edges(surface, V);
     for (Index v = 0; v < V; ++v)
       for (std::size_t k = edges.offsets[v]; k + 1 < edges.offsets[v + 1]; ++k) {
@@ -232,15 +231,21 @@ struct QueueRun {
   Index flips = 0;
 };
 
-// quality_stats on a thread of its own (its predicate counts join the totals).
-// `tets` must outlive the future and stay unchanged.
+// work() on a thread of its own; its predicate counts join the totals.
+template <class Work>
+auto in_background(Work work) {
+  return std::async(std::launch::async, [work] {
+    auto result = work();
+    internal::flush_predicate_counts();
+    return result;
+  });
+}
+
+// quality_stats in the background. `tets` must outlive the future and stay unchanged.
 std::future<QualityStats> stats_in_background(PointsView points, const std::vector<Tet>& tets,
                                               const RecoveryOptions& options) {
-  return std::async(std::launch::async, [points, &tets, measure = options.measure,
-                                         threshold = options.threshold] {
-    QualityStats stats = quality_stats(points, tets, measure, threshold);
-    internal::flush_predicate_counts();
-    return stats;
+  return in_background([points, &tets, measure = options.measure, threshold = options.threshold] {
+    return quality_stats(points, tets, measure, threshold);
   });
 }
 
@@ -391,11 +396,8 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   auto quality_before = stats_in_background(caller_points, tets, options);
   // The surface check on a second thread while the mesh is checked: they are
   // independent, and each leaves a core idle for much of its time.
-  auto theta_check = std::async(std::launch::async, [points, &given_surface] {
-    auto pairs = check_theta(points, given_surface);
-    internal::flush_predicate_counts();
-    return pairs;
-  });
+  auto theta_check =
+      in_background([points, &given_surface] { return check_theta(points, given_surface); });
   // Inverted, flat, non-conforming or overlapping input tets would be carried
   // along silently: name them. (The surface's error comes first when both
   // fail: it names non-finite vertices, for instance.)

@@ -196,7 +196,8 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
       // mean not to drop kept the worst elements of folded surfaces a tenth of
       // what their own vertex stars allow.)
       auto slivers_in_fill = [&] {
-        return std::count_if(r.tets.begin(), r.tets.end(), [&](const Tet& x) { return is_sliver(mesh, x); });
+        return std::count_if(r.tets.begin(), r.tets.end(),
+                             [&](const Tet& x) { return is_sliver(mesh, x); });
       };
       auto slivers_in_cavity = [&] {
         return std::count_if(cavity.tets.begin(), cavity.tets.end(),

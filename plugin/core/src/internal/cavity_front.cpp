@@ -42,60 +42,6 @@ std::uint64_t oriented_key(Index a, Index b, Index c) {
          static_cast<std::uint64_t>(c);
 }
 
-bool ActiveFaceMap::insert(std::uint64_t key, int slot) {
-  if (2 * (size_ + 1) > keys_.size()) grow();
-  std::size_t i = home(key);
-  for (; keys_[i] != 0; i = (i + 1) & mask())
-    if (keys_[i] == key) return false;
-  keys_[i] = key;
-  slots_[i] = slot;
-  peak_ = std::max(peak_, ++size_);
-  return true;
-}
-
-void ActiveFaceMap::erase(std::uint64_t key) {
-  std::size_t i = home(key);
-  while (keys_[i] != key) {
-    if (keys_[i] == 0) return;
-    i = (i + 1) & mask();
-  }
-  // Backward shift: move later entries of the probe run into the hole when
-  // their home is not strictly between the hole and them (cyclically).
-  for (std::size_t j = (i + 1) & mask(); keys_[j] != 0; j = (j + 1) & mask()) {
-    const std::size_t h = home(keys_[j]);
-    const bool stays = i <= j ? (i < h && h <= j) : (i < h || h <= j);
-    if (stays) continue;
-    keys_[i] = keys_[j];
-    slots_[i] = slots_[j];
-    i = j;
-  }
-  keys_[i] = 0;
-  --size_;
-}
-
-void ActiveFaceMap::clear() {
-  // As FlatKeyMap::clear: small again after a search that used little of it.
-  if (keys_.size() > kInitial && 16 * peak_ < keys_.size()) {
-    keys_.assign(kInitial, 0);
-    slots_.assign(kInitial, 0);
-    keys_.shrink_to_fit();
-    slots_.shrink_to_fit();
-  } else {
-    std::fill(keys_.begin(), keys_.end(), 0);
-  }
-  size_ = peak_ = 0;
-}
-
-void ActiveFaceMap::grow() {
-  std::vector<std::uint64_t> keys(2 * keys_.size(), 0);
-  std::vector<int> slots(keys.size(), 0);
-  keys.swap(keys_);
-  slots.swap(slots_);
-  size_ = 0;
-  for (std::size_t i = 0; i < keys.size(); ++i)
-    if (keys[i] != 0) insert(keys[i], slots[i]);
-}
-
 Front::Front(const CavityProblem& problem, CavityGeometry& geometry)
     : problem_(problem), geometry_(geometry), uses_(problem.size(), 0) {}
 
@@ -152,7 +98,7 @@ bool Front::start(double bound, int* failed) {
   for (const auto& v : problem_.faces) add_face(v, 0);
   for (int s = 0; s < face_count_; ++s) {
     const auto& v = faces_[s].v;
-    faces_[s].two_sided = active_.find(oriented_key(v[0], v[2], v[1])) >= 0;
+    faces_[s].two_sided = active_.find(oriented_key(v[0], v[2], v[1])) != nullptr;
   }
   // One face without a candidate proves the cavity unfillable, so the faces
   // likeliest to have none are built first: constraint sides, then the faces
@@ -204,7 +150,8 @@ Front::Block Front::tet_conflicts_with_face(TetProbe& probe, const FrontFace& h)
     // allowed only when h's reverse is active too (a two-sided constraint),
     // which the tet then closes. The reverse of h: the tet closes h, as intended.
     if (same_vertex_set(e, h.v.data())) {
-      if (oriented_key(e[0], e[1], e[2]) != h.key || active_.find(oriented_key(e[0], e[2], e[1])) >= 0)
+      if (oriented_key(e[0], e[1], e[2]) != h.key ||
+          active_.find(oriented_key(e[0], e[2], e[1])) != nullptr)
         return Block::none;
       // For a constraint side the reason is that its reverse was closed, by some placement.
       return h.two_sided ? Block::by_front : Block::by_face;
@@ -282,8 +229,8 @@ void Front::place(int face, Index apex, double quality) {
   for (const auto& lf : kTetFaces) {
     const std::array<Index, 3> g{tet[lf[0]], tet[lf[1]], tet[lf[2]]};
     const std::uint64_t twin_key = oriented_key(g[0], g[2], g[1]);
-    const int slot = active_.find(twin_key);
-    if (slot >= 0) {
+    if (const int* twin = active_.find(twin_key)) {
+      const int slot = *twin;
       faces_[slot].active = false;
       deactivate(slot);
       toggle_hash(twin_key);

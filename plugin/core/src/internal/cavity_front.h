@@ -9,6 +9,7 @@
 
 #include "internal/cavity_geometry.h"
 #include "internal/cavity_input.h"
+#include "internal/flat_key_map.h"
 
 namespace lastresort::internal {
 
@@ -41,38 +42,6 @@ struct FrontFace {
 struct PlacedTet {
   Tet tet;  // positively oriented: the face's vertices, then the apex
   double quality;
-};
-
-// The active faces by oriented key (never 0): open addressing with linear
-// probing and backward-shift deletion, so a search allocates nothing per
-// placement and the next search reuses the table.
-class ActiveFaceMap {
- public:
-  ActiveFaceMap() : keys_(kInitial, 0), slots_(kInitial, 0) {}
-  // False when the key is present already.
-  bool insert(std::uint64_t key, int slot);
-  // The slot of the face, or -1.
-  int find(std::uint64_t key) const {
-    for (std::size_t i = home(key);; i = (i + 1) & mask()) {
-      if (keys_[i] == key) return slots_[i];
-      if (keys_[i] == 0) return -1;
-    }
-  }
-  void erase(std::uint64_t key);
-  std::size_t size() const { return size_; }
-  void clear();
-
- private:
-  static constexpr std::size_t kInitial = 64;
-  std::size_t mask() const { return keys_.size() - 1; }
-  std::size_t home(std::uint64_t key) const {
-    return static_cast<std::size_t>((key * 0x9e3779b97f4a7c15ULL) >> 32) & mask();
-  }
-  void grow();
-  std::vector<std::uint64_t> keys_;
-  std::vector<int> slots_;
-  std::size_t size_ = 0;
-  std::size_t peak_ = 0;  // the most entries at once since the last clear
 };
 
 class Front {
@@ -129,7 +98,9 @@ class Front {
   CavityGeometry& geometry_;
   std::vector<FrontFace> faces_;  // slots [0, face_count_) in use; the rest keep their memory
   int face_count_ = 0;
-  ActiveFaceMap active_;  // oriented key → slot
+  // Oriented key (never 0) → slot: erasing and clearing allocate nothing, so a
+  // search allocates nothing per placement and the next reuses the table.
+  FlatKeyMap<int> active_{6};
   // The active faces in slot order with their boxes, packed: candidate tests
   // scan these instead of every slot (most slots of a deep search are retired).
   struct ActiveFace {

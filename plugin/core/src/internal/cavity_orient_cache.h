@@ -9,82 +9,11 @@
 #include <utility>
 #include <vector>
 
+#include "internal/flat_key_map.h"
 #include "lastresort/predicates.h"
 #include "lastresort/types.h"
 
 namespace lastresort::internal {
-
-// Open addressing map from a nonzero 64-bit key to a small value; keys are
-// never removed. Probing order depends only on the keys: deterministic.
-template <class Value>
-class FlatKeyMap {
- public:
-  explicit FlatKeyMap(std::size_t capacity_log2 = 10)
-      : initial_(std::size_t{1} << capacity_log2), keys_(initial_, 0), values_(keys_.size()) {}
-
-  // Empties the map for the next cavity. The table keeps its size while the
-  // last cavity used a fair part of it, so clearing costs about what filling
-  // it did; after a cavity much smaller than the table it starts small again.
-  void clear() {
-    if (keys_.size() > initial_ && 16 * size_ < keys_.size()) {
-      keys_.assign(initial_, 0);
-      values_.assign(initial_, Value{});
-      keys_.shrink_to_fit();
-      values_.shrink_to_fit();
-    } else {
-      std::fill(keys_.begin(), keys_.end(), 0);
-    }
-    size_ = 0;
-  }
-
-  // Pointer to the stored value, or nullptr.
-  const Value* find(std::uint64_t key) const {
-    for (std::size_t i = slot(key);; i = (i + 1) & (keys_.size() - 1)) {
-      if (keys_[i] == key) return &values_[i];
-      if (keys_[i] == 0) return nullptr;
-    }
-  }
-
-  Value* find(std::uint64_t key) {
-    return const_cast<Value*>(static_cast<const FlatKeyMap&>(*this).find(key));
-  }
-
-  void insert(std::uint64_t key, Value value) {
-    if (2 * (size_ + 1) > keys_.size()) grow();
-    place(key, value);
-  }
-
-  std::size_t size() const { return size_; }
-
- private:
-  std::size_t slot(std::uint64_t key) const {
-    key ^= key >> 29;
-    key *= 0xbf58476d1ce4e5b9ULL;
-    key ^= key >> 32;
-    return static_cast<std::size_t>(key) & (keys_.size() - 1);
-  }
-  void place(std::uint64_t key, Value value) {
-    std::size_t i = slot(key);
-    while (keys_[i] != 0 && keys_[i] != key) i = (i + 1) & (keys_.size() - 1);
-    if (keys_[i] == 0) ++size_;
-    keys_[i] = key;
-    values_[i] = value;
-  }
-  void grow() {
-    std::vector<std::uint64_t> keys(keys_.size() * 2, 0);
-    std::vector<Value> values(keys.size());
-    std::swap(keys, keys_);
-    std::swap(values, values_);
-    size_ = 0;
-    for (std::size_t i = 0; i < keys.size(); ++i)
-      if (keys[i] != 0) place(keys[i], values[i]);
-  }
-
-  std::size_t initial_;
-  std::vector<std::uint64_t> keys_;
-  std::vector<Value> values_;
-  std::size_t size_ = 0;
-};
 
 // Rows of one byte per cavity point, carved from large blocks: stable
 // addresses and one allocation per block instead of one per row.

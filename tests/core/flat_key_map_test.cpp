@@ -1,19 +1,19 @@
-// The search's map of active faces: open addressing with backward-shift
-// deletion, checked against std::map under random inserts and erases (with
+// The search's per-cavity map (the active faces, the memo tables): open
+// addressing with backward-shift deletion, checked against std::map under random inserts and erases (with
 // colliding keys, and across growth and clearing).
 #include <gtest/gtest.h>
 
 #include <map>
 #include <random>
 
-#include "internal/cavity_front.h"
+#include "internal/flat_key_map.h"
 
 namespace lastresort::internal {
 namespace {
 
-TEST(ActiveFaceMap, AgreesWithStdMapUnderRandomInsertsAndErases) {
+TEST(FlatKeyMap, AgreesWithStdMapUnderRandomInsertsAndErases) {
   std::mt19937_64 rng(9);
-  ActiveFaceMap map;
+  FlatKeyMap<int> map(6);
   std::map<std::uint64_t, int> oracle;
   for (int round = 0; round < 3; ++round) {
     for (int step = 0; step < 20000; ++step) {
@@ -30,12 +30,13 @@ TEST(ActiveFaceMap, AgreesWithStdMapUnderRandomInsertsAndErases) {
     }
     for (std::uint64_t key = 1; key <= 3000; ++key) {
       const auto it = oracle.find(key);
-      ASSERT_EQ(map.find(key), it == oracle.end() ? -1 : it->second) << "key " << key;
+      const int* found = map.find(key);
+      ASSERT_EQ(found ? *found : -1, it == oracle.end() ? -1 : it->second) << "key " << key;
     }
     map.clear();
     oracle.clear();
     EXPECT_EQ(map.size(), 0u);
-    EXPECT_EQ(map.find(1), -1);
+    EXPECT_EQ(map.find(1), nullptr);
   }
 }
 
