@@ -272,8 +272,10 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     after = _stats(points, out["tets"], measure, threshold)
     report = {
         "improved_elements": out["improved_elements"],
-        "unimproved": [{"tet": list(u["tet"]), "quality": u["quality"], "reason": u["reason"]}
-                       for u in out["unimproved"]],
+        "unimproved": [{"tet": tet, "quality": quality, "reason": out["reasons"][why]}
+                       for tet, quality, why in zip(out["unimproved_tets"].tolist(),
+                                                    out["unimproved_quality"].tolist(),
+                                                    out["unimproved_reason"].tolist())],
         "quality_before": _summary(before),
         "quality_after": _summary(after),
         "slivers_before": before["slivers"],

@@ -28,19 +28,26 @@ void bind_improve(nb::module_& m) {
       nb::gil_scoped_release release;
       r = improve_quality(points_view(points), tet_rows, surface_rows, material_ids, options);
     }
-    nb::list unimproved;
+    // The unimproved elements as arrays: there can be tens of thousands of them.
+    std::vector<Tet> unimproved_tets;
+    std::vector<double> unimproved_quality;
+    std::vector<std::int32_t> unimproved_reason;  // UnimprovedReason, named by "reasons"
     for (const UnimprovedElement& u : r.unimproved) {
-      nb::dict entry;
-      entry["tet"] = nb::make_tuple(u.vertices[0], u.vertices[1], u.vertices[2], u.vertices[3]);
-      entry["quality"] = u.quality;
-      entry["reason"] = to_string(u.reason);
-      unimproved.append(entry);
+      unimproved_tets.push_back(u.vertices);
+      unimproved_quality.push_back(u.quality);
+      unimproved_reason.push_back(static_cast<std::int32_t>(u.reason));
     }
+    nb::list reasons;
+    for (int why = 0; why <= static_cast<int>(UnimprovedReason::budget); ++why)
+      reasons.append(to_string(static_cast<UnimprovedReason>(why)));  // index: the enum's value
     nb::dict d;
     d["tets"] = to_numpy(std::move(r.tets));
     d["materials"] = to_numpy(std::move(r.materials));
     d["improved_elements"] = r.improved_elements;
-    d["unimproved"] = unimproved;
+    d["unimproved_tets"] = to_numpy(std::move(unimproved_tets));
+    d["unimproved_quality"] = to_numpy(std::move(unimproved_quality));
+    d["unimproved_reason"] = to_numpy(std::move(unimproved_reason));
+    d["reasons"] = reasons;
     d["nodes"] = r.nodes;
     d["cavities"] = r.cavities;
     d["valid"] = r.valid;

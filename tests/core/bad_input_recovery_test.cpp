@@ -501,11 +501,44 @@ TEST(BadInputRecovery, TetsFoldingAroundAnEdgeAreOverlapping) {
   const auto crossings = check_surface(view(points), boundary, so).intersecting_pairs;
   ASSERT_FALSE(crossings.empty());
   const ValidationReport searched = validate(view(points), folded, boundary);
+  const internal::KnownCrossings theta{boundary, crossings};
   const ValidationReport given =
-      internal::validate_with_adjacency(view(points), folded, boundary, {}, nullptr, &crossings);
+      internal::validate_with_adjacency(view(points), folded, boundary, {}, nullptr, &theta);
   EXPECT_FALSE(searched.overlapping_tets.empty());
   EXPECT_EQ(given.overlapping_tets, searched.overlapping_tets);
   EXPECT_EQ(given.summary(), searched.summary());
+
+  // Without a surface: the boundary and crossings one validation finds serve
+  // another of the same boundary, listed in another order and rotation.
+  internal::KnownCrossings found;
+  const ValidationReport first =
+      internal::validate_with_adjacency(view(points), folded, {}, {}, nullptr, nullptr, &found);
+  ASSERT_EQ(found.triangles.size(), boundary.size());
+  EXPECT_EQ(found.pairs.size(), crossings.size());
+  internal::KnownCrossings shuffled;
+  const Index n = static_cast<Index>(found.triangles.size());
+  for (Index i = n - 1; i >= 0; --i) {
+    const Tri& f = found.triangles[i];
+    shuffled.triangles.push_back({f[1], f[2], f[0]});
+  }
+  for (const auto& pair : found.pairs) shuffled.pairs.push_back({n - 1 - pair[0], n - 1 - pair[1]});
+  const ValidationReport reused =
+      internal::validate_with_adjacency(view(points), folded, {}, {}, nullptr, &shuffled);
+  EXPECT_EQ(reused.overlapping_tets, first.overlapping_tets);
+  EXPECT_EQ(reused.summary(), first.summary());
+  // The reused crossings decide: told there are none, the validator finds less...
+  internal::KnownCrossings none = shuffled;
+  none.pairs.clear();
+  EXPECT_NE(internal::validate_with_adjacency(view(points), folded, {}, {}, nullptr, &none)
+                .overlapping_tets,
+            first.overlapping_tets);
+  // ...but known crossings that omit a boundary face are not used: the search runs.
+  internal::KnownCrossings partial = shuffled;
+  partial.triangles.pop_back();
+  partial.pairs.clear();
+  const ValidationReport fallback =
+      internal::validate_with_adjacency(view(points), folded, {}, {}, nullptr, &partial);
+  EXPECT_EQ(fallback.overlapping_tets, first.overlapping_tets);
 }
 
 }  // namespace

@@ -548,8 +548,9 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   auto quality_after = stats_in_background(view(result.points), result.tets, options);
   // Θ's crossings were found exactly above: where the output's boundary is made
   // of Θ triangles, they are its crossings too.
+  const internal::KnownCrossings theta_crossings{surface, intersecting};
   ValidationReport check = internal::validate_with_adjacency(
-      view(result.points), result.tets, surface, result.materials, nullptr, &intersecting);
+      view(result.points), result.tets, surface, result.materials, nullptr, &theta_crossings);
   const std::vector<Index>& still_missing = check.missing_surface_faces;
   result.missing_faces_after = static_cast<Index>(still_missing.size());
   result.recovered_faces = result.missing_faces_before - result.missing_faces_after;

@@ -71,7 +71,9 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
   const internal::ExactRangePoints in_range(points, "improve_quality");
   points = in_range.view();
   std::vector<std::array<Index, 4>> adjacency;
-  internal::require_conforming_mesh(points, tets, "improve_quality", &adjacency);
+  // The boundary stays as it is: its crossings, found here, serve the final validation.
+  internal::KnownCrossings boundary;
+  internal::require_conforming_mesh(points, tets, "improve_quality", &adjacency, &boundary);
   ImproveResult result;
   WorkMesh mesh(points, tets, materials, std::move(adjacency));  // labels: materials, or -1 everywhere
   const internal::FaceIndex faces = internal::index_faces(surface);
@@ -297,7 +299,9 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
   }
   result.mean_quality_after =
       result.tets.empty() ? 0 : sum / static_cast<double>(result.tets.size());
-  result.valid = validate(points, result.tets, surface, result.materials).valid();
+  result.valid = internal::validate_with_adjacency(points, result.tets, surface, result.materials,
+                                                  nullptr, &boundary)
+                     .valid();
   return result;
 }
 

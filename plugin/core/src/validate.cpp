@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -17,6 +18,7 @@
 #include "lastresort/errors.h"
 #include "lastresort/predicates.h"
 #include "lastresort/surface.h"
+#include "lastresort/tet_mesh.h"
 
 namespace lastresort {
 
@@ -87,6 +89,44 @@ void print_tri(std::ostringstream& out, const Tri& t) {
   out << '(' << t[0] << ',' << t[1] << ',' << t[2] << ')';
 }
 
+// The crossings among a subset of known triangles: subset_index[f] is the known
+// triangle that is face f (every one present), the result indexes the faces.
+std::vector<std::array<Index, 2>> crossings_of_subset(const internal::KnownCrossings& known,
+                                                      const std::vector<Index>& subset_index) {
+  std::vector<Index> face_of(known.triangles.size(), -1);
+  for (std::size_t f = 0; f < subset_index.size(); ++f)
+    face_of[subset_index[f]] = static_cast<Index>(f);
+  std::vector<std::array<Index, 2>> out;
+  for (const auto& pair : known.pairs)
+    if (face_of[pair[0]] >= 0 && face_of[pair[1]] >= 0)
+      out.push_back({face_of[pair[0]], face_of[pair[1]]});
+  return out;
+}
+
+// The crossings of `faces` taken from `known`, or nothing when some face is not
+// a known triangle (matched as vertex sets: crossing is orientation-free).
+std::optional<std::vector<std::array<Index, 2>>> crossings_from(
+    const internal::KnownCrossings& known, const std::vector<Tri>& faces) {
+  auto less = [](const std::pair<Tri, Index>& x, const std::pair<Tri, Index>& y) {
+    for (int k = 0; k < 3; ++k)
+      if (x.first[k] != y.first[k]) return x.first[k] < y.first[k];
+    return x.second < y.second;
+  };
+  std::vector<std::pair<Tri, Index>> keys;
+  keys.reserve(known.triangles.size());
+  for (std::size_t i = 0; i < known.triangles.size(); ++i)
+    keys.push_back({sorted_face(known.triangles[i]), static_cast<Index>(i)});
+  std::sort(keys.begin(), keys.end(), less);
+  std::vector<Index> known_index(faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const std::pair<Tri, Index> key{sorted_face(faces[f]), -1};
+    const auto it = std::lower_bound(keys.begin(), keys.end(), key, less);
+    if (it == keys.end() || it->first != key.first) return std::nullopt;
+    known_index[f] = it->second;
+  }
+  return crossings_of_subset(known, known_index);
+}
+
 }  // namespace
 
 std::string ValidationReport::summary() const {
@@ -116,7 +156,7 @@ ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
 ValidationReport internal::validate_with_adjacency(
     PointsView points, const std::vector<Tet>& tets, const std::vector<Tri>& surface,
     const std::vector<Index>& materials, std::vector<std::array<Index, 4>>* adjacency,
-    const std::vector<std::array<Index, 2>>* surface_crossings) {
+    const KnownCrossings* known, KnownCrossings* boundary) {
   if (points.count < 0 || (points.count > 0 && points.data == nullptr))
     throw Error(ErrorCode::invalid_argument, "validate: invalid point array");
   const internal::ExactRangePoints in_range(points, "validate");
@@ -258,25 +298,25 @@ ValidationReport internal::validate_with_adjacency(
     // faces that cross or overlap (a part folding over itself): those are
     // found exactly, and named by their tets.
     if (report.non_positive_tets.empty() && !mesh_boundary.empty()) {
-      const bool boundary_on_surface =
-          with_surface && std::find(boundary_theta.begin(), boundary_theta.end(), -1) ==
-                              boundary_theta.end();
-      if (surface_crossings != nullptr && boundary_on_surface) {
-        std::vector<Index> boundary_face_of(surface.size(), -1);
-        for (std::size_t f = 0; f < boundary_theta.size(); ++f)
-          boundary_face_of[boundary_theta[f]] = static_cast<Index>(f);
-        for (const auto& pair : *surface_crossings) {
-          const Index x = boundary_face_of[pair[0]], y = boundary_face_of[pair[1]];
-          if (x < 0 || y < 0) continue;
-          report.overlapping_tets.push_back(boundary_owner[x]);
-          report.overlapping_tets.push_back(boundary_owner[y]);
-        }
-      } else {
+      std::optional<std::vector<std::array<Index, 2>>> crossings;
+      if (known != nullptr) {
+        const bool boundary_on_surface =
+            with_surface && std::find(boundary_theta.begin(), boundary_theta.end(), -1) ==
+                                boundary_theta.end();
+        crossings = boundary_on_surface && known->triangles == surface
+                        ? crossings_of_subset(*known, boundary_theta)
+                        : crossings_from(*known, mesh_boundary);
+      }
+      if (!crossings) {
         SurfaceCheckOptions crossing;
         crossing.allow_interfaces = true;  // only the crossings matter here
-        const SurfaceReport r = check_surface(points, mesh_boundary, crossing);
-        for (const auto& pair : r.intersecting_pairs)
-          for (Index f : pair) report.overlapping_tets.push_back(boundary_owner[f]);
+        crossings = check_surface(points, mesh_boundary, crossing).intersecting_pairs;
+      }
+      for (const auto& pair : *crossings)
+        for (Index f : pair) report.overlapping_tets.push_back(boundary_owner[f]);
+      if (boundary != nullptr) {
+        boundary->pairs = std::move(*crossings);
+        boundary->triangles = std::move(mesh_boundary);
       }
     }
     std::sort(report.overlapping_tets.begin(), report.overlapping_tets.end());

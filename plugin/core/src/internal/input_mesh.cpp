@@ -38,9 +38,10 @@ std::vector<Index> tets_with_faces(const std::vector<Tet>& tets, std::vector<Tri
 }  // namespace
 
 void require_conforming_mesh(PointsView points, const std::vector<Tet>& tets, const char* who,
-                             std::vector<std::array<Index, 4>>* adjacency) {
+                             std::vector<std::array<Index, 4>>* adjacency,
+                             KnownCrossings* boundary) {
   if (adjacency) adjacency->reserve(work_mesh_capacity(tets.size()));
-  const ValidationReport r = validate_with_adjacency(points, tets, {}, {}, adjacency);
+  const ValidationReport r = validate_with_adjacency(points, tets, {}, {}, adjacency, nullptr, boundary);
   const std::string prefix = std::string(who) + ": ";
   if (!r.non_positive_tets.empty())
     throw Error(ErrorCode::invalid_mesh,
