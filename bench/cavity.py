@@ -5,9 +5,11 @@ transposition table on and off, in one run.
 
 Cavities (as the paper carves them) from Delaunay meshes of the sample surfaces
 with interior points: the ball of a vertex, of an edge, of a poor tet (all tets
-sharing a vertex with it) and the union of the balls of a triangle's three
-vertices. Their shells are the cavities' boundaries; vertices strictly inside
-are free points that must be used. Grouped by shell faces; prints median and
+sharing a vertex with it), the union of the balls of a triangle's three
+vertices, and a poor tet's ball grown by a layer of face neighbours (the
+improvement's cavity with grow=1; these make the 140-200 face group). Their
+shells are the cavities' boundaries; vertices strictly inside are free points
+that must be used. Grouped by shell faces; prints median and
 p99 time and nodes per group, per configuration.
 """
 from __future__ import annotations
@@ -42,6 +44,21 @@ def cavities(points, tets, per_kind: int, rng):
         free = np.setdiff1d(np.unique(sub), np.unique(shell))
         return shell, free
 
+    face_tets = {}
+    for t, tet in enumerate(tets.tolist()):
+        for k in range(4):
+            face_tets.setdefault(tuple(sorted(tet[:k] + tet[k + 1:])), []).append(t)
+
+    def grown(vertices):
+        """The ball of `vertices` and one layer of face neighbours (improvement's grow=1)."""
+        chosen = {t for v in vertices for t in incident[v]}
+        layer = {n for t in chosen for k in range(4)
+                 for n in face_tets[tuple(sorted(np.delete(tets[t], k).tolist()))]}
+        sub = tets[sorted(chosen | layer)]
+        shell, _ = lastresort.boundary_faces(sub)
+        free = np.setdiff1d(np.unique(sub), np.unique(shell))
+        return shell, free
+
     q = lastresort.tet_quality(points, tets)
     poor = np.argsort(q)[:per_kind]
     for v in rng.choice(len(points), per_kind, replace=False):
@@ -53,6 +70,8 @@ def cavities(points, tets, per_kind: int, rng):
         yield ("poor tet", *ball(tets[t]))
     for t in rng.choice(len(tets), per_kind, replace=False):
         yield ("triangle", *ball(tets[t][:3]))
+    for t in poor:
+        yield ("grown poor tet", *grown(tets[t]))
 
 
 def _manifold(shell) -> bool:

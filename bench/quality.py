@@ -5,7 +5,9 @@ constrained Delaunay, on the same vertex sets (neither adds a point), in one run
 
 Prints worst and mean volume ratio, min and max dihedral angle and sliver counts
 (volume ratio < 0.05 or a dihedral angle below 5 degrees) of both, and the time
-the improvement took beside the recovery's.
+the improvement took beside the recovery's; then the same of an improvement
+given half the recovery's time as its time budget (it takes the worst elements
+first, so a budgeted run keeps the gains that matter most).
 """
 from __future__ import annotations
 
@@ -40,27 +42,43 @@ def main() -> None:
           f"{'slivers':>7} {'tets':>7} {'seconds':>8}")
     for name, points, triangles in standard_inputs(args.sizes):
         start = time.perf_counter()
-        tets, materials, report = lastresort.recover_boundary(points, lastresort.delaunay(points), triangles)
+        tets, recovered_materials, report = lastresort.recover_boundary(
+            points, lastresort.delaunay(points), triangles)
         recovered = time.perf_counter()
-        improved, materials, improve_report = lastresort.improve_quality(
-            points, tets, triangles, materials, threshold=args.threshold)
+        improved, _, improve_report = lastresort.improve_quality(
+            points, tets, triangles, recovered_materials, threshold=args.threshold)
         done = time.perf_counter()
         assert lastresort.validate(points, improved, triangles).valid
+        # The improvement is anytime (worst elements first): the same run given
+        # half the recovery's time as its search budget, timed whole (its checks too).
+        budget_start = time.perf_counter()
+        quick, _, _ = lastresort.improve_quality(points, tets, triangles, recovered_materials,
+                                                 threshold=args.threshold,
+                                                 time_budget=0.5 * (recovered - start))
+        quick_seconds = time.perf_counter() - budget_start
+        assert lastresort.validate(points, quick, triangles).valid
         nodes, elems, tg_seconds = tetgen_mesh(points, triangles)
         row = {"input": name, "recovered": stats(points, tets), "improved": stats(points, improved),
                "tetgen": stats(nodes, elems), "tetgen_steiner": int(len(nodes) - len(points)),
-               "recovery_seconds": recovered - start, "improve_seconds": done - recovered,
+               "budgeted": stats(points, quick), "recovery_seconds": recovered - start,
+               "improve_seconds": done - recovered, "budgeted_seconds": quick_seconds,
                "tetgen_seconds": tg_seconds}
         rows.append(row)
         for who, key, secs in (("recovered", "recovered", recovered - start),
                                ("improved", "improved", done - recovered),
+                               ("budgeted", "budgeted", quick_seconds),
                                ("TetGen", "tetgen", tg_seconds)):
             s = row[key]
             print(f"{name:>16} | {who:>10} {s['min']:>7.4f} {s['mean']:>6.3f} {s['min_dihedral']:>7.2f} "
                   f"{s['max_dihedral']:>7.2f} {s['slivers']:>7} {s['tets']:>7} {secs:>8.3f}")
-        better = row["improved"]["min"] > row["tetgen"]["min"] and row["improved"]["mean"] > row["tetgen"]["mean"]
-        print(f"{name:>16} | worst and mean better than TetGen: {better}; improvement took "
+        def beats_tetgen(key):
+            return row[key]["min"] > row["tetgen"]["min"] and row[key]["mean"] > row["tetgen"]["mean"]
+
+        print(f"{name:>16} | worst and mean better than TetGen: {beats_tetgen('improved')}; improvement took "
               f"{row['improve_seconds'] / row['recovery_seconds']:.2f}x the recovery time")
+        print(f"{name:>16} | budgeted to half the recovery's time: better than TetGen: "
+              f"{beats_tetgen('budgeted')}, in {row['budgeted_seconds'] / row['recovery_seconds']:.2f}x "
+              f"the recovery time")
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=2)

@@ -167,13 +167,38 @@ void Front::build_candidates(int slot, double bound) {
   f.reach = f.box;
   // Only faces with a vertex strictly ahead of f can block a tet on it (every
   // such tet is on f's closed positive side, and front faces do not overlap).
-  std::vector<ActiveFace>& ahead = ahead_scratch_;
+  std::vector<AheadFace>& ahead = ahead_scratch_;
   ahead.clear();
   for (const ActiveFace& h : active_list_) {
-    if (h.slot == slot || geometry_.inert(faces_[h.slot].side)) continue;
-    const auto& hv = faces_[h.slot].v;
-    if (f.side[hv[0]] > 0 || f.side[hv[1]] > 0 || f.side[hv[2]] > 0) ahead.push_back(h);
+    const FrontFace& hf = faces_[h.slot];
+    if (h.slot == slot || geometry_.inert(hf.side)) continue;
+    const auto& hv = hf.v;
+    if (f.side[hv[0]] <= 0 && f.side[hv[1]] <= 0 && f.side[hv[2]] <= 0) continue;
+    AheadFace x{h.box, h.slot, hf.side, false, false, false, -1};
+    int zeros = 0;
+    for (Index v : f.v) {
+      const int o = hf.side[v];
+      x.base_above = x.base_above || o > 0;
+      x.base_below = x.base_below || o < 0;
+      zeros += o == 0;
+    }
+    x.base_coplanar_edge = zeros == 2;
+    int off_base = 0;
+    for (Index v : hv)
+      if (v != a && v != b && v != c) ++off_base, x.lone = v;
+    if (off_base != 1) x.lone = -1;
+    ahead.push_back(x);
   }
+  // Whether tet_conflicts_with_face can find the face blocking the tet on
+  // `apex`, from the signs alone; exactly its own first tests: the face's plane
+  // must cut the tet strictly, or hold one of its faces other than the base
+  // (the apex and two base vertices in the plane), or the face's vertices must
+  // all be the tet's (its one vertex off the base, strictly ahead, is the apex).
+  auto may_block = [](const AheadFace& h, Index apex) {
+    const int o = h.side[apex];
+    return ((h.base_above || o > 0) && (h.base_below || o < 0)) ||
+           (o == 0 && h.base_coplanar_edge) || apex == h.lone;
+  };
   for (Index apex = 0; apex < problem_.size(); ++apex) {
     if (f.side[apex] <= 0) continue;  // also skips the face's own vertices
     const double q = geometry_.shape_quality(a, b, c, apex);
@@ -195,8 +220,9 @@ void Front::build_candidates(int slot, double bound) {
         last_blocker >= 0 && !faces_[last_blocker].box.disjoint(probe.box) && test(last_blocker);
     if (!blocked_by_last && !geometry_.empty(a, b, c, apex)) continue;
     if (!blocked_by_last) {
-      for (const ActiveFace& h : ahead)
-        if (h.slot != last_blocker && !h.box.disjoint(probe.box) && test(h.slot)) {
+      for (const AheadFace& h : ahead)
+        if (h.slot != last_blocker && may_block(h, apex) && !h.box.disjoint(probe.box) &&
+            test(h.slot)) {
           last_blocker = h.slot;
           break;
         }

@@ -108,7 +108,18 @@ class Front {
     int slot;
   };
   std::vector<ActiveFace> active_list_;
-  std::vector<ActiveFace> ahead_scratch_;  // build_candidates' faces ahead of the face
+  // A face ahead of the face whose candidates are being built, with what its
+  // plane says of that face's vertices: then one sign per apex tells whether
+  // the face can block the apex's tet at all (see build_candidates).
+  struct AheadFace {
+    Box box;
+    int slot;
+    const std::int8_t* side;  // the ahead face's sides() row
+    bool base_above, base_below;  // a base vertex strictly on the positive / negative side
+    bool base_coplanar_edge;      // exactly two base vertices in its plane, the third off it
+    Index lone;                   // its only vertex not on the base, or -1 (none or several)
+  };
+  std::vector<AheadFace> ahead_scratch_;
   void deactivate(int slot);
   void reactivate(int slot);
   std::vector<Level> levels_;
