@@ -390,10 +390,6 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   const internal::ExactRangePoints in_range(caller_points, "recover_boundary");
   const PointsView points = in_range.view();
   check_tets(points, tets, materials);
-  // The input's statistics on a second thread while the recovery runs: many of
-  // its phases leave a core idle. (Joined before any return; on an exception,
-  // the future's destructor waits for it.)
-  auto quality_before = stats_in_background(caller_points, tets, options);
   // The surface check on a second thread while the mesh is checked: they are
   // independent, and each leaves a core idle for much of its time.
   auto theta_check =
@@ -410,6 +406,11 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   }
   const auto intersecting = theta_check.get();
   if (mesh_error) std::rethrow_exception(mesh_error);
+  // The input's statistics on a second thread while the recovery runs: its
+  // next phases (the work mesh, the flood) leave a core idle, where the checks
+  // above use both. (Joined before any return; on an exception, the future's
+  // destructor waits for it.)
+  auto quality_before = stats_in_background(caller_points, tets, options);
   const Index F = static_cast<Index>(given_surface.size());
 
   WorkMesh mesh(points, tets, materials, std::move(adjacency));
