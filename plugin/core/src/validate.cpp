@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "internal/concurrent_union_find.h"
 #include "internal/parallel.h"
 #include "internal/exact_range.h"
 #include "internal/input_mesh.h"
@@ -222,54 +223,82 @@ ValidationReport internal::validate_with_adjacency(
   internal::FaceTable table = internal::build_face_table(tets, points.count, skip);
   const bool with_surface = !surface.empty();
   std::vector<char> present(surface.size(), 0);
-  std::size_t next = 0;  // first Θ key not below the current face key
-  // Face-connected parts (union-find) and the mesh boundary, for the overlap test.
-  std::vector<Index> part(tets.size());
-  for (std::size_t t = 0; t < tets.size(); ++t) part[t] = static_cast<Index>(t);
-  auto root = [&](Index t) {
-    while (part[t] != t) t = part[t] = part[part[t]];
-    return t;
-  };
-  std::vector<Tri> mesh_boundary;
-  std::vector<Index> boundary_owner;  // the tet of each mesh boundary face
-  std::vector<Index> boundary_theta;  // its surface triangle, or -1
+  // Face-connected parts and the mesh boundary, for the overlap test.
+  internal::ConcurrentUnionFind parts(tets.size());
   if (adjacency) adjacency->assign(tets.size(), {-1, -1, -1, -1});
-  table.for_each_face([&](const Tri& key, const FaceUse* first, const FaceUse* last) {
-    const auto uses = last - first;
-    if (adjacency && uses == 2 && first[0].odd() != first[1].odd()) {
-      (*adjacency)[first[0].tet()][first[0].local()] = first[1].tet();
-      (*adjacency)[first[1].tet()][first[1].local()] = first[0].tet();
-    }
-    if (uses > 2) report.overshared_faces.push_back(key);
-    if (uses == 2 && first[0].odd() == first[1].odd()) report.misoriented_faces.push_back(key);
-    if (uses == 1) {
-      mesh_boundary.push_back(outward_face(tets[first->tet()], first->local()));
-      boundary_owner.push_back(first->tet());
-    }
-    if (uses == 2) {
-      const Index a = root(first[0].tet()), b = root(first[1].tet());
-      if (a != b) part[std::max(a, b)] = std::min(a, b);
-    }
-    if (!with_surface) return;
+  // The faces in fixed ranges of smallest vertex on every core, each range
+  // listing what it finds; the lists joined in range order are those of one
+  // pass in key order, so the report does not depend on the thread count.
+  struct RangeFindings {
+    std::vector<Tri> overshared, misoriented, boundary, extra_boundary, flipped_boundary;
+    std::vector<Index> boundary_owner;  // the tet of each mesh boundary face
+    std::vector<Index> boundary_theta;  // its surface triangle, or -1
+    std::vector<Index> material_mismatch;
+  };
+  constexpr Index kVerticesPerRange = 1 << 14;
+  const Index vertex_count = table.vertex_count();
+  const int ranges = static_cast<int>((vertex_count + kVerticesPerRange - 1) / kVerticesPerRange);
+  std::vector<RangeFindings> found(static_cast<std::size_t>(ranges));
+  internal::parallel_for(ranges, internal::worker_count(ranges, 0), [&](int range, int) {
+    RangeFindings& out = found[static_cast<std::size_t>(range)];
+    const Index first_vertex = static_cast<Index>(range) * kVerticesPerRange;
+    const Index last_vertex = std::min(vertex_count, first_vertex + kVerticesPerRange);
+    // First Θ key not below the current face key.
+    const Index lowest = table.ids.to_global(first_vertex);
+    std::size_t next = static_cast<std::size_t>(
+        std::lower_bound(theta.begin(), theta.end(), lowest,
+                         [](const SurfaceKey& k, Index v) { return k.key[0] < v; }) -
+        theta.begin());
+    table.for_each_face(first_vertex, last_vertex, [&](const Tri& key, const FaceUse* first,
+                                                       const FaceUse* last) {
+      const auto uses = last - first;
+      if (adjacency && uses == 2 && first[0].odd() != first[1].odd()) {
+        (*adjacency)[first[0].tet()][first[0].local()] = first[1].tet();
+        (*adjacency)[first[1].tet()][first[1].local()] = first[0].tet();
+      }
+      if (uses > 2) out.overshared.push_back(key);
+      if (uses == 2 && first[0].odd() == first[1].odd()) out.misoriented.push_back(key);
+      if (uses == 1) {
+        out.boundary.push_back(outward_face(tets[first->tet()], first->local()));
+        out.boundary_owner.push_back(first->tet());
+      }
+      if (uses == 2) parts.unite(first[0].tet(), first[1].tet());
+      if (!with_surface) return;
 
-    while (next < theta.size() && theta[next].key < key) ++next;
-    std::size_t end = next;
-    bool same_orientation = false;
-    for (; end < theta.size() && theta[end].key == key; ++end) {
-      present[theta[end].index] = 1;
-      if (uses == 1 && theta[end].odd == first->odd()) same_orientation = true;
-    }
-    const bool on_surface = end > next;
-    if (uses == 1) {
-      boundary_theta.push_back(on_surface ? theta[next].index : -1);
-      const Tri face = outward_face(tets[first->tet()], first->local());
-      if (!on_surface) report.extra_boundary_faces.push_back(face);
-      else if (!same_orientation) report.flipped_boundary_faces.push_back(face);
-    } else if (uses == 2 && on_surface && !materials.empty() &&
-               materials[first[0].tet()] == materials[first[1].tet()]) {
-      for (std::size_t k = next; k < end; ++k) report.material_mismatch_faces.push_back(theta[k].index);
-    }
+      while (next < theta.size() && theta[next].key < key) ++next;
+      std::size_t end = next;
+      bool same_orientation = false;
+      for (; end < theta.size() && theta[end].key == key; ++end) {
+        present[theta[end].index] = 1;  // Θ keys of one face: in this range only
+        if (uses == 1 && theta[end].odd == first->odd()) same_orientation = true;
+      }
+      const bool on_surface = end > next;
+      if (uses == 1) {
+        out.boundary_theta.push_back(on_surface ? theta[next].index : -1);
+        const Tri face = outward_face(tets[first->tet()], first->local());
+        if (!on_surface) out.extra_boundary.push_back(face);
+        else if (!same_orientation) out.flipped_boundary.push_back(face);
+      } else if (uses == 2 && on_surface && !materials.empty() &&
+                 materials[first[0].tet()] == materials[first[1].tet()]) {
+        for (std::size_t k = next; k < end; ++k) out.material_mismatch.push_back(theta[k].index);
+      }
+    });
   });
+  std::vector<Tri> mesh_boundary;
+  std::vector<Index> boundary_owner;
+  std::vector<Index> boundary_theta;
+  auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
+  for (const RangeFindings& r : found) {
+    append(report.overshared_faces, r.overshared);
+    append(report.misoriented_faces, r.misoriented);
+    append(mesh_boundary, r.boundary);
+    append(boundary_owner, r.boundary_owner);
+    append(boundary_theta, r.boundary_theta);
+    append(report.extra_boundary_faces, r.extra_boundary);
+    append(report.flipped_boundary_faces, r.flipped_boundary);
+    append(report.material_mismatch_faces, r.material_mismatch);
+  }
+  found = {};
 
   table = {};  // the largest structure here: free it before the overlap tests
   // A conforming mesh covers each point of its union once: the winding number
@@ -283,7 +312,7 @@ ValidationReport internal::validate_with_adjacency(
     std::vector<Index> sample_ids;
     std::vector<char> seen(tets.size(), 0);
     for (std::size_t t = 0; t < tets.size(); ++t) {
-      const Index r = root(static_cast<Index>(t));
+      const Index r = parts.find(static_cast<Index>(t));
       if (skip[t] || seen[r]) continue;
       seen[r] = 1;
       samples.push_back(tets[t]);

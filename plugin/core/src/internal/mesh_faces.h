@@ -67,6 +67,9 @@ struct FaceTable {
   std::vector<FaceUse> uses;
   VertexIds ids;
 
+  // Local vertex ids run over [0, vertex_count()).
+  Index vertex_count() const { return static_cast<Index>(offsets.size()) - 1; }
+
   // The uses of the face with sorted (global) vertices key; empty when absent.
   std::pair<const FaceUse*, const FaceUse*> find(const Tri& key) const;
 
@@ -74,8 +77,14 @@ struct FaceTable {
   // distinct face, in ascending key order; keys are global vertex ids.
   template <class F>
   void for_each_face(F&& f) const {
-    const Index vertex_bound = static_cast<Index>(offsets.size()) - 1;
-    for (Index a = 0; a < vertex_bound; ++a) {
+    for_each_face(0, vertex_count(), f);
+  }
+  // The same for the faces whose smallest (local) vertex is in [first_vertex,
+  // last_vertex): disjoint ranges visit disjoint faces, so they can run on
+  // threads of their own.
+  template <class F>
+  void for_each_face(Index first_vertex, Index last_vertex, F&& f) const {
+    for (Index a = first_vertex; a < last_vertex; ++a) {
       const FaceUse* it = uses.data() + offsets[a];
       const FaceUse* end = uses.data() + offsets[a + 1];
       while (it != end) {

@@ -1,0 +1,50 @@
+// Union-find whose unions may run on several threads at once: links are
+// compare-and-swaps on roots, so no lock is taken. Every set's representative
+// is its smallest member (a root is only ever linked under a smaller one), so
+// the partition and its representatives do not depend on the order or the
+// interleaving of the unions: a parallel pass gives the serial pass's answer.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <memory>
+#include <utility>
+
+#include "lastresort/types.h"
+
+namespace lastresort::internal {
+
+class ConcurrentUnionFind {
+ public:
+  explicit ConcurrentUnionFind(std::size_t n) : parent_(new std::atomic<Index>[n]) {
+    for (std::size_t i = 0; i < n; ++i) parent_[i].store(static_cast<Index>(i), std::memory_order_relaxed);
+  }
+
+  // The smallest member of x's set (while unions run: of a set containing x).
+  Index find(Index x) {
+    while (true) {
+      Index p = parent_[x].load(std::memory_order_relaxed);
+      if (p == x) return x;
+      const Index grandparent = parent_[p].load(std::memory_order_relaxed);
+      // Path halving; a failed swap only means another thread moved x up first.
+      if (grandparent != p) parent_[x].compare_exchange_weak(p, grandparent, std::memory_order_relaxed);
+      x = grandparent;
+    }
+  }
+
+  void unite(Index a, Index b) {
+    while (true) {
+      a = find(a), b = find(b);
+      if (a == b) return;
+      if (a < b) std::swap(a, b);
+      Index expected = a;  // a is still a root unless another link got there first
+      if (parent_[a].compare_exchange_strong(expected, b, std::memory_order_relaxed)) return;
+    }
+  }
+
+ private:
+  // Parents only ever point to smaller indices, so every find ends.
+  std::unique_ptr<std::atomic<Index>[]> parent_;
+};
+
+}  // namespace lastresort::internal
