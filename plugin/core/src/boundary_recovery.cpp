@@ -14,6 +14,7 @@
 #include "internal/exact_range.h"
 #include "internal/input_mesh.h"
 #include "internal/predicates_inline.h"
+#include "internal/quality_stats.h"
 #include "internal/winding.h"
 #include "internal/carving.h"
 #include "internal/recovery_faces.h"
@@ -241,11 +242,13 @@ auto in_background(Work work) {
   });
 }
 
-// quality_stats in the background. `tets` must outlive the future and stay unchanged.
+// quality_stats in the background, on that one thread: the recovery's own
+// phases keep the other cores. `tets` must outlive the future and stay unchanged.
 std::future<QualityStats> stats_in_background(PointsView points, const std::vector<Tet>& tets,
                                               const RecoveryOptions& options) {
   return in_background([points, &tets, measure = options.measure, threshold = options.threshold] {
-    return quality_stats(points, tets, measure, threshold);
+    return internal::quality_stats_on(points, tets, measure, threshold,
+                                      kDefaultHistogramBins, 1);
   });
 }
 

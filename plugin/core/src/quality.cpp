@@ -10,6 +10,7 @@
 #include "lastresort/predicates.h"
 #include "internal/parallel.h"
 #include "internal/exact_range.h"
+#include "internal/quality_stats.h"
 #include "internal/vec3.h"
 
 namespace lastresort {
@@ -251,6 +252,12 @@ std::array<double, 2> dihedral_angle_range(const double* a, const double* b, con
 
 QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
                            QualityMeasure measure, double threshold, int bins) {
+  return internal::quality_stats_on(points, tets, measure, threshold, bins, 0);
+}
+
+QualityStats internal::quality_stats_on(PointsView points, const std::vector<Tet>& tets,
+                                        QualityMeasure measure, double threshold, int bins,
+                                        int threads) {
   if (bins < 1)
     throw Error(ErrorCode::invalid_argument,
                 "quality_stats needs at least one histogram bin, got " + std::to_string(bins));
@@ -282,7 +289,7 @@ QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
   constexpr std::size_t kPrefetchDistance = 8;
   const int chunks = static_cast<int>((tets.size() + kChunk - 1) / kChunk);
   std::vector<Partial> partials(static_cast<std::size_t>(chunks));
-  internal::parallel_for(chunks, internal::worker_count(chunks, 0), [&](int c, int) {
+  internal::parallel_for(chunks, internal::worker_count(chunks, threads), [&](int c, int) {
     Partial& part = partials[static_cast<std::size_t>(c)];
     part.histogram.assign(static_cast<std::size_t>(bins), 0);
     const std::size_t end = std::min(tets.size(), (static_cast<std::size_t>(c) + 1) * kChunk);

@@ -49,8 +49,10 @@ struct QualityStats {
   std::vector<Index> histogram;  // `bins` equal bins over [0, 1]; q < 0 counts in the first, q > 1 in the last
 };
 
+inline constexpr int kDefaultHistogramBins = 10;
+
 QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
                            QualityMeasure measure = QualityMeasure::volume_ratio,
-                           double threshold = 0.0, int bins = 10);
+                           double threshold = 0.0, int bins = kDefaultHistogramBins);
 
 }  // namespace lastresort
