@@ -41,7 +41,7 @@ WorkMesh::WorkMesh(PointsView input_points, const std::vector<Tet>& input_tets,
                    std::vector<std::array<Index, 4>> adjacency)
     : points(static_cast<std::size_t>(input_points.count)),
       adjacent(std::move(adjacency)),
-      vertex_tets(static_cast<std::size_t>(input_points.count)) {
+      vertex_tets(input_tets, static_cast<std::size_t>(input_points.count)) {
   const std::size_t capacity = work_mesh_capacity(input_tets.size());
   tets.reserve(capacity);
   tets.assign(input_tets.begin(), input_tets.end());
@@ -53,12 +53,6 @@ WorkMesh::WorkMesh(PointsView input_points, const std::vector<Tet>& input_tets,
     labels.assign(input_labels.begin(), input_labels.end());
   for (Index i = 0; i < input_points.count; ++i)
     points[i] = {input_points[i][0], input_points[i][1], input_points[i][2]};
-  std::vector<Index> star_sizes(vertex_tets.size(), 0);
-  for (const Tet& t : tets)
-    for (Index v : t) ++star_sizes[v];
-  for (std::size_t v = 0; v < vertex_tets.size(); ++v) vertex_tets[v].reserve(star_sizes[v]);
-  for (Index t = 0; t < static_cast<Index>(tets.size()); ++t)
-    for (Index v : tets[t]) vertex_tets[v].push_back(t);
   live_ = static_cast<Index>(tets.size());
 }
 
@@ -70,13 +64,13 @@ void return_free_memory() {
 
 void WorkMesh::release_topology() {
   adjacent = {};
-  vertex_tets = {};
+  vertex_tets.clear();
   free_ = {};
 }
 
 Index WorkMesh::add_point(const Point& p) {
   points.push_back(p);
-  vertex_tets.emplace_back();
+  vertex_tets.add_vertex();
   return static_cast<Index>(points.size() - 1);
 }
 
@@ -127,18 +121,13 @@ Index WorkMesh::add_tet(const Tet& t, Index label) {
     adjacent.push_back({-1, -1, -1, -1});
     labels.push_back(label);
   }
-  for (Index v : t) vertex_tets[v].push_back(id);
+  for (Index v : t) vertex_tets.add(v, id);
   ++live_;
   return id;
 }
 
 void WorkMesh::remove_tet(Index t) {
-  for (Index v : tets[t]) {
-    auto& star = vertex_tets[v];
-    auto it = std::find(star.begin(), star.end(), t);
-    *it = star.back();
-    star.pop_back();
-  }
+  for (Index v : tets[t]) vertex_tets.remove(v, t);
   for (int i = 0; i < 4; ++i) {
     Index n = adjacent[t][i];
     if (n < 0) continue;

@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "internal/star_lists.h"
 #include "lastresort/types.h"
 
 namespace lastresort::internal {
@@ -58,7 +59,7 @@ class WorkMesh {
   std::vector<Tet> tets;                      // positively oriented; dead slots have [0] == -1
   std::vector<std::array<Index, 4>> adjacent;  // across the face opposite local vertex i, -1 none
   std::vector<Index> labels;                  // per tet slot: input material, or -1 for new tets
-  std::vector<std::vector<Index>> vertex_tets;  // live tets incident to each point
+  StarLists vertex_tets;                      // live tets incident to each point
 
   PointsView view() const { return lastresort::view(points); }
   bool alive(Index t) const { return tets[t][0] >= 0; }

@@ -490,7 +490,7 @@ FaceOutcome FaceRecoverer::apply(FacePlan& p) {
         return present_[f] ? FaceOutcome::recovered : FaceOutcome::budget;
       } else {
         mesh_.points.pop_back();
-        mesh_.vertex_tets.pop_back();
+        mesh_.vertex_tets.remove_last_vertex();
       }
     }
   }
