@@ -284,6 +284,11 @@ def _improve(args) -> int:
     print(f"improved {report['improved_elements']} elements: {args.measure} min {b['min']:.4f} -> "
           f"{a['min']:.4f}, mean {b['mean']:.4f} -> {a['mean']:.4f}, slivers "
           f"{report['slivers_before']} -> {report['slivers_after']}, valid={report['valid']} -> {args.output}")
+    left = report["unimproved"]
+    if left:
+        on_surface = sum(u["on_surface"] for u in left)
+        print(f"{len(left)} elements left at or below {args.threshold}; {on_surface} of them have all four "
+              "vertices on the surface (interior points would give them room)")
     if not report["valid"]:
         # Say why, naming the elements (e.g. an open --surface leaves boundary faces unmatched).
         verdict = analysis.validate(mesh.points, tets, surface, materials)

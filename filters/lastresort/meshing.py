@@ -256,7 +256,9 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     -------
     ImproveResult
         ``tets``, ``materials`` and ``report``: ``improved_elements``,
-        ``unimproved`` (list of ``{tet, quality, reason}``), ``quality_before``,
+        ``unimproved`` (list of ``{tet, quality, reason, on_surface}``: ``on_surface``
+        when all four vertices are surface vertices, so that no interior vertex is
+        there to reconnect to), ``quality_before``,
         ``quality_after``, ``slivers_before``, ``slivers_after``, ``valid``,
         ``cavities``, ``nodes``.
     """
@@ -272,10 +274,12 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     after = _stats(points, out["tets"], measure, threshold)
     report = {
         "improved_elements": out["improved_elements"],
-        "unimproved": [{"tet": tet, "quality": quality, "reason": out["reasons"][why]}
-                       for tet, quality, why in zip(out["unimproved_tets"].tolist(),
-                                                    out["unimproved_quality"].tolist(),
-                                                    out["unimproved_reason"].tolist())],
+        "unimproved": [{"tet": tet, "quality": quality, "reason": out["reasons"][why],
+                        "on_surface": bool(on_surface)}
+                       for tet, quality, why, on_surface in zip(
+                           out["unimproved_tets"].tolist(), out["unimproved_quality"].tolist(),
+                           out["unimproved_reason"].tolist(),
+                           out["unimproved_on_surface"].tolist())],
         "quality_before": _summary(before),
         "quality_after": _summary(after),
         "slivers_before": before["slivers"],

@@ -288,7 +288,11 @@ void improve_in_place(const std::vector<Point>& points, std::vector<Tet>& tets, 
   options.measure = params.measure;
   ImproveResult r = improve_quality(view(points), tets, surface, materials, options);
   std::map<std::string, Index> reasons;
-  for (const UnimprovedElement& u : r.unimproved) ++reasons[to_string(u.reason)];
+  Index on_surface = 0;
+  for (const UnimprovedElement& u : r.unimproved) {
+    ++reasons[to_string(u.reason)];
+    on_surface += u.on_surface;
+  }
   std::string line = "quality improvement: " + std::to_string(r.improved_elements) + " elements improved, worst " +
                      to_string(params.measure) + " " + format("%.4g", r.min_quality_before) + " -> " +
                      format("%.4g", r.min_quality_after) + ", mean " + format("%.4g", r.mean_quality_before) +
@@ -296,6 +300,8 @@ void improve_in_place(const std::vector<Point>& points, std::vector<Tet>& tets, 
                      " cavities, " + std::to_string(r.nodes) + " search nodes); " + std::to_string(r.tets.size()) +
                      " tets; " + (r.valid ? "valid" : "NOT valid");
   for (const auto& [reason, n] : reasons) line += "; " + std::to_string(n) + " left: " + reason;
+  if (!r.unimproved.empty())
+    line += " (" + std::to_string(on_surface) + " of them with all four vertices on the surface)";
   out.log.push_back(line);
   tets = std::move(r.tets);
   materials = std::move(r.materials);

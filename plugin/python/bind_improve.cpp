@@ -32,10 +32,12 @@ void bind_improve(nb::module_& m) {
     std::vector<Tet> unimproved_tets;
     std::vector<double> unimproved_quality;
     std::vector<std::int32_t> unimproved_reason;  // UnimprovedReason, named by "reasons"
+    std::vector<std::uint8_t> unimproved_on_surface;
     for (const UnimprovedElement& u : r.unimproved) {
       unimproved_tets.push_back(u.vertices);
       unimproved_quality.push_back(u.quality);
       unimproved_reason.push_back(static_cast<std::int32_t>(u.reason));
+      unimproved_on_surface.push_back(u.on_surface);
     }
     nb::list reasons;
     for (int why = 0; why <= static_cast<int>(UnimprovedReason::budget); ++why)
@@ -47,6 +49,7 @@ void bind_improve(nb::module_& m) {
     d["unimproved_tets"] = to_numpy(std::move(unimproved_tets));
     d["unimproved_quality"] = to_numpy(std::move(unimproved_quality));
     d["unimproved_reason"] = to_numpy(std::move(unimproved_reason));
+    d["unimproved_on_surface"] = to_numpy(std::move(unimproved_on_surface));
     d["reasons"] = reasons;
     d["nodes"] = r.nodes;
     d["cavities"] = r.cavities;

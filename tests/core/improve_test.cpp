@@ -85,6 +85,13 @@ TEST(Improve, KeepsSurfaceAndMaterials) {
   std::set<Index> before(rec.materials.begin(), rec.materials.end());
   std::set<Index> after(r.materials.begin(), r.materials.end());
   EXPECT_EQ(before, after);
+  // The surface-only diagnosis of the elements left poor.
+  std::set<Index> surface_vertices;
+  for (const Tri& f : s.surface) surface_vertices.insert(f.begin(), f.end());
+  for (const auto& u : r.unimproved)
+    EXPECT_EQ(u.on_surface, std::all_of(u.vertices.begin(), u.vertices.end(), [&](Index v) {
+                return surface_vertices.count(v) > 0;
+              }));
 }
 
 TEST(Improve, Deterministic) {

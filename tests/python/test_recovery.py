@@ -177,3 +177,20 @@ def test_paper_cavity_threshold_decides_which_elements_get_the_vertex_stars(samp
         after[star] = result.report["quality_after"]
     assert after[-1.0]["slivers"] > 0 and after[0.05]["slivers"] == 0
     assert after[-1.0]["min"] < after[0.05]["min"] <= after[0.3]["min"]
+
+
+def test_unimproved_elements_say_whether_all_their_vertices_are_on_the_surface(samples):
+    """Elements left poor are flagged when all four vertices are surface vertices
+    (no interior vertex to reconnect to); with interior points some are not."""
+    surface_points, surface = read_surface(samples / "folded_sphere_small.ply")
+    for with_interior in (False, True):
+        points = surface_points
+        if with_interior:
+            points = np.concatenate([surface_points, auto_interior_points(surface_points, surface, seed=1)])
+        tets, materials, _ = lastresort.recover_boundary(points, lastresort.delaunay(points), surface)
+        report = lastresort.improve_quality(points, tets, surface, materials, threshold=0.3).report
+        left = report["unimproved"]
+        assert left
+        on_surface = np.isin(np.array([u["tet"] for u in left]), np.unique(surface)).all(axis=1)
+        assert [u["on_surface"] for u in left] == on_surface.tolist()
+        assert on_surface.all() if not with_interior else not on_surface.all()

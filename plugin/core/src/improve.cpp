@@ -281,6 +281,9 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
     if (!improved_any) break;
   }
 
+  std::vector<char> on_surface(static_cast<std::size_t>(points.count), 0);
+  for (const Tri& f : surface)
+    for (Index v : f) on_surface[v] = 1;
   std::vector<Index> slots;
   result.tets = mesh.live_tets(&slots);
   if (!materials.empty())
@@ -294,7 +297,9 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
       auto it = last_reason.find(mesh.tets[s]);
       UnimprovedReason why = spent() ? UnimprovedReason::budget : UnimprovedReason::no_better_fill;
       if (it != last_reason.end()) why = it->second;
-      result.unimproved.push_back({mesh.tets[s], quality[s], why});
+      const Tet& t = mesh.tets[s];
+      const bool all_on_surface = std::all_of(t.begin(), t.end(), [&](Index v) { return on_surface[v]; });
+      result.unimproved.push_back({t, quality[s], why, all_on_surface});
     }
   }
   result.mean_quality_after =

@@ -49,6 +49,10 @@ struct UnimprovedElement {
   Tet vertices;
   double quality = 0;
   UnimprovedReason reason = UnimprovedReason::no_better_fill;
+  // All four vertices are surface vertices: no vertex inside the domain is
+  // near to reconnect to, so on a flat or thin part of the surface no fill of
+  // these vertices is much better (interior points would give it room).
+  bool on_surface = false;
 };
 
 struct ImproveResult {
