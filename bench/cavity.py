@@ -9,8 +9,8 @@ sharing a vertex with it), the union of the balls of a triangle's three
 vertices, and a poor tet's ball grown by a layer of face neighbours (the
 improvement's cavity with grow=1; these make the 140-200 face group). Their
 shells are the cavities' boundaries; vertices strictly inside are free points
-that must be used. Grouped by shell faces; prints median and
-p99 time and nodes per group, per configuration.
+that must be used. Grouped by shell faces; prints median and p99 time and nodes
+per group, per configuration.
 """
 from __future__ import annotations
 
@@ -37,12 +37,14 @@ def cavities(points, tets, per_kind: int, rng):
         for v in tet:
             incident[v].append(t)
 
-    def ball(vertices):
-        chosen = sorted({t for v in vertices for t in incident[v]})
-        sub = tets[chosen]
+    def cavity(chosen):
+        """The shell of the tets `chosen` and the vertices strictly inside it."""
+        sub = tets[sorted(chosen)]
         shell, _ = lastresort.boundary_faces(sub)
-        free = np.setdiff1d(np.unique(sub), np.unique(shell))
-        return shell, free
+        return shell, np.setdiff1d(np.unique(sub), np.unique(shell))
+
+    def ball(vertices):
+        return cavity({t for v in vertices for t in incident[v]})
 
     face_tets = {}
     for t, tet in enumerate(tets.tolist()):
@@ -52,12 +54,8 @@ def cavities(points, tets, per_kind: int, rng):
     def grown(vertices):
         """The ball of `vertices` and one layer of face neighbours (improvement's grow=1)."""
         chosen = {t for v in vertices for t in incident[v]}
-        layer = {n for t in chosen for k in range(4)
-                 for n in face_tets[tuple(sorted(np.delete(tets[t], k).tolist()))]}
-        sub = tets[sorted(chosen | layer)]
-        shell, _ = lastresort.boundary_faces(sub)
-        free = np.setdiff1d(np.unique(sub), np.unique(shell))
-        return shell, free
+        return cavity(chosen | {n for t in chosen for k in range(4)
+                                for n in face_tets[tuple(sorted(np.delete(tets[t], k).tolist()))]})
 
     q = lastresort.tet_quality(points, tets)
     poor = np.argsort(q)[:per_kind]

@@ -29,6 +29,11 @@ def stats(points, tets):
             "max_dihedral": s["max_dihedral_deg"], "slivers": s["slivers"], "tets": s["count"]}
 
 
+def beats_tetgen(row, who: str) -> bool:
+    """Whether `who`'s worst and mean element are both better than TetGen's."""
+    return row[who]["min"] > row["tetgen"]["min"] and row[who]["mean"] > row["tetgen"]["mean"]
+
+
 def main() -> None:
     import lastresort
 
@@ -71,13 +76,10 @@ def main() -> None:
             s = row[key]
             print(f"{name:>16} | {who:>10} {s['min']:>7.4f} {s['mean']:>6.3f} {s['min_dihedral']:>7.2f} "
                   f"{s['max_dihedral']:>7.2f} {s['slivers']:>7} {s['tets']:>7} {secs:>8.3f}")
-        def beats_tetgen(key):
-            return row[key]["min"] > row["tetgen"]["min"] and row[key]["mean"] > row["tetgen"]["mean"]
-
-        print(f"{name:>16} | worst and mean better than TetGen: {beats_tetgen('improved')}; improvement took "
-              f"{row['improve_seconds'] / row['recovery_seconds']:.2f}x the recovery time")
+        print(f"{name:>16} | worst and mean better than TetGen: {beats_tetgen(row, 'improved')}; "
+              f"improvement took {row['improve_seconds'] / row['recovery_seconds']:.2f}x the recovery time")
         print(f"{name:>16} | budgeted to half the recovery's time: better than TetGen: "
-              f"{beats_tetgen('budgeted')}, in {row['budgeted_seconds'] / row['recovery_seconds']:.2f}x "
+              f"{beats_tetgen(row, 'budgeted')}, in {row['budgeted_seconds'] / row['recovery_seconds']:.2f}x "
               f"the recovery time")
     if args.json:
         with open(args.json, "w") as f:

@@ -57,8 +57,8 @@ TEST(StarLists, AgreesWithOneVectorPerVertex) {
   }
   expect_same(stars, oracle);
   oracle.back().clear();
-  while (!stars[static_cast<Index>(stars.size() - 1)].empty())
-    stars.remove(static_cast<Index>(stars.size() - 1), *stars[static_cast<Index>(stars.size() - 1)].begin());
+  const Index last = static_cast<Index>(stars.size() - 1);
+  while (!stars[last].empty()) stars.remove(last, *stars[last].begin());
   stars.remove_last_vertex();
   oracle.pop_back();
   expect_same(stars, oracle);

@@ -298,7 +298,8 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
       UnimprovedReason why = spent() ? UnimprovedReason::budget : UnimprovedReason::no_better_fill;
       if (it != last_reason.end()) why = it->second;
       const Tet& t = mesh.tets[s];
-      const bool all_on_surface = std::all_of(t.begin(), t.end(), [&](Index v) { return on_surface[v]; });
+      const bool all_on_surface =
+          std::all_of(t.begin(), t.end(), [&](Index v) { return on_surface[v] != 0; });
       result.unimproved.push_back({t, quality[s], why, all_on_surface});
     }
   }

@@ -31,6 +31,13 @@ bool finite_point(const double* p) {
   return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
 }
 
+// Element-wise comparison of sorted triples (std::array's < goes through memcmp).
+bool key_less(const Tri& x, const Tri& y) {
+  if (x[0] != y[0]) return x[0] < y[0];
+  if (x[1] != y[1]) return x[1] < y[1];
+  return x[2] < y[2];
+}
+
 // One surface triangle as its sorted key, with its orientation parity.
 struct SurfaceKey {
   Tri key;
@@ -56,12 +63,8 @@ std::vector<SurfaceKey> sorted_surface(PointsView points, const std::vector<Tri>
                                 std::to_string(bad.front().front());
     throw Error(ErrorCode::invalid_argument, message, ElementKind::face, std::move(bad));
   }
-  // Element-wise comparisons (std::array's == goes through memcmp).
   std::sort(keys.begin(), keys.end(), [](const SurfaceKey& x, const SurfaceKey& y) {
-    if (x.key[0] != y.key[0]) return x.key[0] < y.key[0];
-    if (x.key[1] != y.key[1]) return x.key[1] < y.key[1];
-    if (x.key[2] != y.key[2]) return x.key[2] < y.key[2];
-    return x.index < y.index;
+    return key_less(x.key, y.key) || (!key_less(y.key, x.key) && x.index < y.index);
   });
   return keys;
 }
@@ -107,23 +110,15 @@ std::vector<std::array<Index, 2>> crossings_of_subset(const internal::KnownCross
 // The crossings of `faces` taken from `known`, or nothing when some face is not
 // a known triangle (matched as vertex sets: crossing is orientation-free).
 std::optional<std::vector<std::array<Index, 2>>> crossings_from(
-    const internal::KnownCrossings& known, const std::vector<Tri>& faces) {
-  auto less = [](const std::pair<Tri, Index>& x, const std::pair<Tri, Index>& y) {
-    for (int k = 0; k < 3; ++k)
-      if (x.first[k] != y.first[k]) return x.first[k] < y.first[k];
-    return x.second < y.second;
-  };
-  std::vector<std::pair<Tri, Index>> keys;
-  keys.reserve(known.triangles.size());
-  for (std::size_t i = 0; i < known.triangles.size(); ++i)
-    keys.push_back({sorted_face(known.triangles[i]), static_cast<Index>(i)});
-  std::sort(keys.begin(), keys.end(), less);
+    PointsView points, const internal::KnownCrossings& known, const std::vector<Tri>& faces) {
+  const std::vector<SurfaceKey> keys = sorted_surface(points, known.triangles);
+  auto below = [](const SurfaceKey& k, const Tri& t) { return key_less(k.key, t); };
   std::vector<Index> known_index(faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f) {
-    const std::pair<Tri, Index> key{sorted_face(faces[f]), -1};
-    const auto it = std::lower_bound(keys.begin(), keys.end(), key, less);
-    if (it == keys.end() || it->first != key.first) return std::nullopt;
-    known_index[f] = it->second;
+    const Tri key = sorted_face(faces[f]);
+    const auto it = std::lower_bound(keys.begin(), keys.end(), key, below);
+    if (it == keys.end() || it->key != key) return std::nullopt;
+    known_index[f] = it->index;
   }
   return crossings_of_subset(known, known_index);
 }
@@ -334,7 +329,7 @@ ValidationReport internal::validate_with_adjacency(
                                 boundary_theta.end();
         crossings = boundary_on_surface && known->triangles == surface
                         ? crossings_of_subset(*known, boundary_theta)
-                        : crossings_from(*known, mesh_boundary);
+                        : crossings_from(points, *known, mesh_boundary);
       }
       if (!crossings) {
         SurfaceCheckOptions crossing;

@@ -17,7 +17,8 @@ namespace lastresort::internal {
 class ConcurrentUnionFind {
  public:
   explicit ConcurrentUnionFind(std::size_t n) : parent_(new std::atomic<Index>[n]) {
-    for (std::size_t i = 0; i < n; ++i) parent_[i].store(static_cast<Index>(i), std::memory_order_relaxed);
+    for (std::size_t i = 0; i < n; ++i)
+      parent_[i].store(static_cast<Index>(i), std::memory_order_relaxed);
   }
 
   // The smallest member of x's set (while unions run: of a set containing x).
@@ -27,7 +28,8 @@ class ConcurrentUnionFind {
       if (p == x) return x;
       const Index grandparent = parent_[p].load(std::memory_order_relaxed);
       // Path halving; a failed swap only means another thread moved x up first.
-      if (grandparent != p) parent_[x].compare_exchange_weak(p, grandparent, std::memory_order_relaxed);
+      if (grandparent != p)
+        parent_[x].compare_exchange_weak(p, grandparent, std::memory_order_relaxed);
       x = grandparent;
     }
   }
