@@ -104,7 +104,10 @@ class Search {
       // No fill beats the worst face's best tet: reaching it proves optimality.
       for (int s = 0; s < front_.face_slots(); ++s)
         root_upper_bound_ = std::min(root_upper_bound_, front_.face(s).candidates.front().quality);
-      expand(0, std::numeric_limits<double>::infinity());
+      while (expand(0, std::numeric_limits<double>::infinity()) == Outcome::restart) {
+        // Dead states stay valid: a front proven dead at a bound is dead at
+        // any higher one.
+      }
     }
     result.nodes = nodes_;
     if (found_) {
@@ -126,7 +129,9 @@ class Search {
   }
 
  private:
-  enum class Outcome { exhausted, stopped };
+  // restart: an improvement was found and the search goes back to the root
+  // (restart_due); nothing below was proven dead.
+  enum class Outcome { exhausted, stopped, restart };
 
   bool out_of_budget() {
     if (options_.node_budget > 0 && nodes_ >= options_.node_budget) return true;
@@ -135,6 +140,21 @@ class Search {
       if (elapsed.count() > options_.time_budget_seconds) return true;
     }
     return false;
+  }
+
+  // Whether to go back to the root, once per improvement, when the search
+  // below the old choices has not improved again within a few fills' worth of
+  // nodes. The faces near the root were chosen, and their candidates counted,
+  // under the old bound; a fresh descent chooses them under the new one,
+  // where the fewest-candidates rule now sees different faces. Improvements
+  // often come in runs of a few dozen nodes, so an immediate restart cost more
+  // than it saved; a search stuck in a poor subtree for thousands of nodes is
+  // the case this serves (bench/cavity.py: p99 88 -> 39 ms up to 40 points).
+  bool restart_due() const {
+    constexpr std::int64_t kRestartAfterFills = 3;
+    return restart_pending_ &&
+           nodes_ - improved_at_node_ >
+               kRestartAfterFills * static_cast<std::int64_t>(best_tets_.size());
   }
 
   // The face to expand, or -1 when the node is void: some face has no valid
@@ -222,6 +242,8 @@ class Search {
         }
       record_fill();
       conflict_set(depth).add_all_up_to(depth);
+      restart_pending_ = true;
+      improved_at_node_ = nodes_;
       return options_.optimize && !proven_ ? Outcome::exhausted : Outcome::stopped;
     }
     const int slot = choose_face(conflict_set(depth));
@@ -251,6 +273,10 @@ class Search {
         budget_hit_ = true;
         return Outcome::stopped;
       }
+      if (restart_due()) {
+        restart_pending_ = false;
+        return Outcome::restart;
+      }
       ++nodes_;
       front_.place(slot, c.apex, c.quality);
       const std::uint64_t hash = front_.hash(), check = front_.check();
@@ -278,7 +304,7 @@ class Search {
           dead_states_.insert(hash, check, bound_);
       }
       front_.undo();
-      if (outcome == Outcome::stopped) return outcome;
+      if (outcome != Outcome::exhausted) return outcome;
       if (options_.backjumping && !conflict_set(child).has(child)) {
         // The failure does not depend on this placement: its siblings fail too.
         conflict_set(depth).assign(conflict_set(child));
@@ -300,6 +326,8 @@ class Search {
   bool proven_ = false;  // the incumbent reached the root upper bound
   std::int64_t nodes_ = 0;
   bool found_ = false, budget_hit_ = false;
+  bool restart_pending_ = false;  // an improvement since the last restart
+  std::int64_t improved_at_node_ = 0;
   std::vector<Tet> best_tets_;
   double best_min_ = 0, best_mean_ = 0;
   std::chrono::steady_clock::time_point start_time_;
