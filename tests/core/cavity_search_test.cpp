@@ -397,6 +397,28 @@ TEST(CavitySearch, FeaturesDoNotChangeTheOptimum) {
   }
 }
 
+// Searches long enough to go back to the root after improvements (see
+// restart_due): the optimum is the same as without backjumping and the table,
+// whose searches take other paths.
+TEST(CavitySearch, LongSearchesAgreeOnTheOptimum) {
+  std::mt19937 rng(47);
+  int long_searches = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    const Cavity c = cavity_test::random_convex_cavity(20 + trial, 4, rng);
+    const CavityResult ref = fill(c);
+    ASSERT_EQ(ref.status, CavityStatus::optimal);
+    expect_valid_fill(c, ref);
+    long_searches += ref.nodes > 10 * static_cast<std::int64_t>(ref.tets.size());
+    CavityOptions plain;
+    plain.transposition_table = false;
+    plain.backjumping = false;
+    const CavityResult r = fill(c, plain);
+    EXPECT_EQ(r.status, CavityStatus::optimal);
+    EXPECT_EQ(r.min_quality, ref.min_quality) << "trial " << trial;
+  }
+  EXPECT_GT(long_searches, 0);  // else the test does not reach the restarts
+}
+
 TEST(CavitySearch, NodeBudgetStopsTheSearch) {
   std::mt19937 rng(3);
   const Cavity c = cavity_test::random_convex_cavity(16, 3, rng);
