@@ -102,11 +102,29 @@ class Search {
     int dead = -1;
     if (front_.start(bound_, &dead)) {
       // No fill beats the worst face's best tet: reaching it proves optimality.
-      for (int s = 0; s < front_.face_slots(); ++s)
-        root_upper_bound_ = std::min(root_upper_bound_, front_.face(s).candidates.front().quality);
+      lazy_nodes_ = kLazyNodesPerFace * front_.face_slots();
+      for (int s = 0; s < front_.face_slots(); ++s) {
+        const FrontFace& f = front_.face(s);
+        root_upper_bound_ =
+            std::min(root_upper_bound_, (f.built ? f.candidates : f.usable).front().quality);
+      }
       while (expand(0, std::numeric_limits<double>::infinity()) == Outcome::restart) {
         // Dead states stay valid: a front proven dead at a bound is dead at
         // any higher one.
+        if (eager_due_ && !built_all_) {
+          built_all_ = true;
+          if (!front_.build_all(bound_, &dead)) break;
+          // The built lists bound the optimum more tightly than usable apices.
+          root_upper_bound_ = std::numeric_limits<double>::infinity();
+          for (int s = 0; s < front_.face_slots(); ++s)
+            if (front_.face(s).active)
+              root_upper_bound_ =
+                  std::min(root_upper_bound_, front_.face(s).candidates.front().quality);
+          if (found_ && best_min_ >= root_upper_bound_) {
+            proven_ = true;
+            break;
+          }
+        }
       }
     }
     result.nodes = nodes_;
@@ -118,6 +136,7 @@ class Search {
       result.mean_quality = best_mean_;
     } else {
       result.status = budget_hit_ ? CavityStatus::budget : CavityStatus::infeasible;
+      if (dead < 0) dead = root_dead_;
       if (dead >= 0) {
         // Front faces face the unfilled side: a shell triangle is its reverse.
         const auto& v = front_.face(dead).v;
@@ -158,44 +177,54 @@ class Search {
   }
 
   // The face to expand, or -1 when the node is void: some face has no valid
-  // candidate. (A free point that no current front face can take as an apex
-  // proves nothing: a face made by later tets may reach it, e.g. once a
-  // nearer free point shielding it is used. Pruning on that was unsound.)
-  int choose_face(LevelSet& conflict) {
-    int best = -1, best_count = 0;
-    double best_top = 0;  // the chosen face's best candidate quality
-    std::uint64_t best_key = 0;
-    for (int s = 0; s < front_.face_slots(); ++s) {
-      const FrontFace& f = front_.face(s);
-      if (!f.active) continue;
-      int count = 0;
-      double top = 0;
-      for (const Candidate& c : f.candidates) {
-        if (c.quality <= bound_) break;
-        if (!c.alive) continue;
-        if (count++ == 0) top = c.quality;
+  // candidate (its slot in `dead`). (A free point that no current front face
+  // can take as an apex proves nothing: a face made by later tets may reach
+  // it, e.g. once a nearer free point shielding it is used. Pruning on that
+  // was unsound.) A face not built yet counts its usable apices, as many as
+  // its candidates or more: when it would be chosen it is built and the choice
+  // made again, so the face chosen is built, and no built face has fewer
+  // candidates nor any other face fewer usable apices.
+  int choose_face(LevelSet& conflict, int* dead) {
+    for (;;) {
+      int best = -1, best_count = 0;
+      double best_top = 0;  // the chosen face's best candidate quality
+      std::uint64_t best_key = 0;
+      for (int s = 0; s < front_.face_slots(); ++s) {
+        const FrontFace& f = front_.face(s);
+        if (!f.active) continue;
+        int count = 0;
+        double top = 0;
+        for (const Candidate& c : f.built ? f.candidates : f.usable) {
+          if (c.quality <= bound_) break;
+          if (!c.alive) continue;
+          if (count++ == 0) top = c.quality;
+        }
+        if (count == 0) {
+          add_reasons(f, conflict);
+          *dead = s;
+          return -1;
+        }
+        // Fewest candidates; among equals the face whose best tet is worst (the
+        // bottleneck of branch and bound); then the key, for determinism.
+        const bool better =
+            options_.fail_first
+                ? best < 0 || count < best_count ||
+                      (count == best_count &&
+                       (top < best_top || (top == best_top && f.key < best_key)))
+                : best < 0;
+        if (better) best = s, best_count = count, best_top = top, best_key = f.key;
       }
-      if (count == 0) {
-        add_reasons(f, conflict);
-        return -1;
-      }
-      // Fewest candidates; among equals the face whose best tet is worst (the
-      // bottleneck of branch and bound); then the key, for determinism.
-      const bool better =
-          options_.fail_first
-              ? best < 0 || count < best_count ||
-                    (count == best_count && (top < best_top || (top == best_top && f.key < best_key)))
-              : best < 0;
-      if (better) best = s, best_count = count, best_top = top, best_key = f.key;
+      if (best < 0 || front_.face(best).built) return best;
+      front_.build(best, bound_);
     }
-    return best;
   }
 
   // Why face f lacks candidates: its creation, what blocked apices then, and
   // the placements that killed candidates still above the bound.
   void add_reasons(const FrontFace& f, LevelSet& conflict) const {
     conflict.add(f.created_level);
-    if (f.blocked_by_all) conflict.add_all_up_to(f.created_level);
+    if (!f.built) return;  // only the bound excluded its usable apices
+    if (f.blocked_by_all) conflict.add_all_up_to(f.built_level);
     for (int l : f.blockers) conflict.add(l);
     for (const Candidate& c : f.candidates) {
       if (c.quality <= bound_) break;
@@ -246,13 +275,17 @@ class Search {
       improved_at_node_ = nodes_;
       return options_.optimize && !proven_ ? Outcome::exhausted : Outcome::stopped;
     }
-    const int slot = choose_face(conflict_set(depth));
-    if (slot < 0) return Outcome::exhausted;
+    int dead = -1;
+    const int slot = choose_face(conflict_set(depth), &dead);
+    if (slot < 0) {
+      if (depth == 0) root_dead_ = dead;
+      return Outcome::exhausted;
+    }
     {
       const FrontFace& f = front_.face(slot);
       LevelSet& conflict = conflict_set(depth);
       conflict.add(f.created_level);
-      if (f.blocked_by_all) conflict.add_all_up_to(f.created_level);
+      if (f.blocked_by_all) conflict.add_all_up_to(f.built_level);
       for (int l : f.blockers) conflict.add(l);
     }
     const std::size_t candidate_count = front_.face(slot).candidates.size();
@@ -275,6 +308,10 @@ class Search {
       }
       if (restart_due()) {
         restart_pending_ = false;
+        return Outcome::restart;
+      }
+      if (!eager_due_ && (nodes_ >= lazy_nodes_ || nodes_ - depth > kLazyBacktracks)) {
+        eager_due_ = true;
         return Outcome::restart;
       }
       ++nodes_;
@@ -326,6 +363,19 @@ class Search {
   bool proven_ = false;  // the incumbent reached the root upper bound
   std::int64_t nodes_ = 0;
   bool found_ = false, budget_hit_ = false;
+  int root_dead_ = -1;  // a face of the initial front found without candidates
+  // Lazy builds (Front::start) save most of a first fill's work, which takes
+  // about as many placements as the cavity has faces and little backtracking.
+  // A longer search needs the dead faces that only built lists reveal (the
+  // root's often prove a cavity infeasible at once), so past a few times that
+  // many placements, or a few dozen placements undone, it goes back to the
+  // root and builds every face. (A 320k-triangle surface took 100 s to recover
+  // with lazy builds throughout, 4.6 s so.)
+  static constexpr std::int64_t kLazyNodesPerFace = 4;
+  static constexpr std::int64_t kLazyBacktracks = 32;
+  std::int64_t lazy_nodes_ = 0;
+  bool eager_due_ = false;  // every face is to be built at the root
+  bool built_all_ = false;
   bool restart_pending_ = false;  // an improvement since the last restart
   std::int64_t improved_at_node_ = 0;
   std::vector<Tet> best_tets_;

@@ -52,6 +52,7 @@ void Front::reset() {
   levels_.clear();
   placed_.clear();
   kills_.clear();
+  lazy_builds_.clear();
   uses_.assign(problem_.size(), 0);
   hash_ = check_ = 0;
 }
@@ -72,6 +73,9 @@ int Front::add_face(const std::array<Index, 3>& v, int level) {
   f.active = true;
   f.two_sided = false;
   f.created_level = level;
+  f.built = false;
+  f.built_level = level;
+  f.usable.clear();
   f.blockers.clear();
   f.blocked_by_all = false;
   f.candidates.clear();
@@ -100,33 +104,57 @@ bool Front::start(double bound, int* failed) {
     const auto& v = faces_[s].v;
     faces_[s].two_sided = active_.find(oriented_key(v[0], v[2], v[1])) != nullptr;
   }
-  // One face without a candidate proves the cavity unfillable, so the faces
-  // likeliest to have none are built first: constraint sides, then the faces
-  // with the fewest apexes of quality above the bound (counted without the
-  // conflict tests, which cost most; the qualities are memoized for the build).
-  // Most searches that improve quality end here, at a face with none at all.
-  std::vector<std::pair<int, int>> order;  // (sort key, slot)
-  order.reserve(face_count_);
+  // The usable apices come without the conflict tests, which cost most; a face
+  // with none proves the cavity unfillable. (The qualities are memoized for
+  // the builds.)
   for (int s = 0; s < face_count_; ++s) {
-    const FrontFace& f = faces_[s];
-    int usable = 0;
-    for (Index apex = 0; apex < problem_.size(); ++apex)
-      usable += f.side[apex] > 0 && geometry_.shape_quality(f.v[0], f.v[1], f.v[2], apex) > bound;
-    if (usable == 0) {
+    FrontFace& f = faces_[s];
+    for (Index apex = 0; apex < problem_.size(); ++apex) {
+      if (f.side[apex] <= 0) continue;
+      const double q = geometry_.shape_quality(f.v[0], f.v[1], f.v[2], apex);
+      if (q > bound) f.usable.push_back({apex, true, 0, q});
+    }
+    if (f.usable.empty()) {
       *failed = s;
       return false;
     }
-    order.push_back({f.two_sided ? 0 : usable, s});
+    std::sort(f.usable.begin(), f.usable.end(), [](const Candidate& x, const Candidate& y) {
+      return x.quality != y.quality ? x.quality > y.quality : x.apex < y.apex;
+    });
   }
+  // Constraint sides, fewest usable apices first: most often some has no
+  // candidate at all when a search that improves quality ends here.
+  std::vector<std::pair<std::size_t, int>> order;  // (usable apices, slot)
+  for (int s = 0; s < face_count_; ++s)
+    if (faces_[s].two_sided) order.push_back({faces_[s].usable.size(), s});
   std::sort(order.begin(), order.end());
-  for (const auto& [key, s] : order) {
-    build_candidates(s, bound);
-    if (!has_candidate_above(faces_[s], bound)) {
+  for (const auto& [usable, s] : order)
+    if (!build(s, bound)) {
       *failed = s;
       return false;
     }
-  }
   return true;
+}
+
+bool Front::build_all(double bound, int* failed) {
+  std::vector<std::pair<std::size_t, int>> order;  // (usable apices, slot)
+  for (int s = 0; s < face_count_; ++s)
+    if (faces_[s].active && !faces_[s].built) order.push_back({faces_[s].usable.size(), s});
+  std::sort(order.begin(), order.end());
+  for (const auto& [usable, s] : order)
+    if (!build(s, bound)) {
+      *failed = s;
+      return false;
+    }
+  return true;
+}
+
+bool Front::build(int slot, double bound) {
+  build_candidates(slot, bound);
+  FrontFace& f = faces_[slot];
+  f.built_level = static_cast<int>(placed_.size());
+  if (!levels_.empty()) lazy_builds_.push_back(slot);
+  return has_candidate_above(f, bound);
 }
 
 bool Front::has_candidate_above(const FrontFace& f, double bound) const {
@@ -162,6 +190,7 @@ Front::Block Front::tet_conflicts_with_face(TetProbe& probe, const FrontFace& h)
 
 void Front::build_candidates(int slot, double bound) {
   FrontFace& f = faces_[slot];
+  f.built = true;
   const Index a = f.v[0], b = f.v[1], c = f.v[2];
   int last_blocker = -1;
   f.reach = f.box;
@@ -251,7 +280,7 @@ void Front::place(int face, Index apex, double quality) {
   const FrontFace& base = faces_[face];
   const Tet tet{base.v[0], base.v[1], base.v[2], apex};
   const int placement = static_cast<int>(placed_.size()) + 1;
-  Level level{face_count_, {}, 0, kills_.size(), hash_, check_};
+  Level level{face_count_, lazy_builds_.size(), {}, 0, kills_.size(), hash_, check_};
   for (const auto& lf : kTetFaces) {
     const std::array<Index, 3> g{tet[lf[0]], tet[lf[1]], tet[lf[2]]};
     const std::uint64_t twin_key = oriented_key(g[0], g[2], g[1]);
@@ -297,7 +326,7 @@ bool Front::refresh(double bound, int* failed) {
     tet_planes[plane_count++] = {faces_[level.retired[r]].side, -1};
   for (int s = 0; s < level.first_new_face; ++s) {
     FrontFace& f = faces_[s];
-    if (!f.active || f.reach.disjoint(placed_box)) continue;
+    if (!f.active || !f.built || f.reach.disjoint(placed_box)) continue;
     // A plane of the new tet with f's vertices on its closed outer side
     // separates each candidate whose apex is there too: the candidate's open
     // interior and its faces through the apex lie strictly beyond the plane,
@@ -358,6 +387,14 @@ void Front::undo() {
   for (std::size_t k = level.first_kill; k < kills_.size(); ++k)
     faces_[kills_[k].first].candidates[kills_[k].second].alive = true;
   kills_.resize(level.first_kill);
+  for (std::size_t k = level.first_lazy_build; k < lazy_builds_.size(); ++k) {
+    FrontFace& f = faces_[lazy_builds_[k]];
+    f.built = false;
+    f.candidates.clear();
+    f.blockers.clear();
+    f.blocked_by_all = false;
+  }
+  lazy_builds_.resize(level.first_lazy_build);
   for (int s = face_count_ - 1; s >= level.first_new_face; --s) active_.erase(faces_[s].key);
   while (!active_list_.empty() && active_list_.back().slot >= level.first_new_face)
     active_list_.pop_back();

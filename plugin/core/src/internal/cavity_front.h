@@ -29,13 +29,24 @@ struct FrontFace {
   bool active;
   bool two_sided;     // an initial constraint side whose reverse is also a front face
   int created_level;  // the placement (1-based) that created it; 0 for the initial front
-  // Why apices were excluded at creation: levels of the faces that blocked them
+  // Whether `candidates` (and the fields about it below) are built, and at
+  // which placement. Faces made by placements are built at once; the initial
+  // front's faces only when the search needs their exact candidates (see
+  // Front::start), and such a build is undone with its placement.
+  bool built;
+  int built_level;
+  // Until built (initial faces only): every apex strictly on the positive side
+  // whose tet has quality above the bound of start(), best first; the
+  // candidates are those of these that no front face blocks and no point
+  // spoils, so the count is an upper bound on theirs.
+  std::vector<Candidate> usable;
+  // Why apices were excluded at the build: levels of the faces that blocked them
   // (a conflict with a face persists while the tet that created it stays), or
-  // every level up to created_level when the reason depends on the whole front.
+  // every level up to built_level when the reason depends on the whole front.
   std::vector<int> blockers;
   bool blocked_by_all;
-  // Every apex forming a valid tet with this face when the face was created,
-  // best quality first (ties by apex id); entries die as tets are placed.
+  // Every apex forming a valid tet with this face when it was built, best
+  // quality first (ties by apex id); entries die as tets are placed.
   std::vector<Candidate> candidates;
 };
 
@@ -51,9 +62,21 @@ class Front {
   // object, refilled; the geometry reset first), keeping its memory.
   void reset();
 
-  // Builds the initial front with candidates of quality above `bound`; false
-  // when some face has none (then no fill exists), its slot in `failed`.
+  // Builds the initial front: each face's usable apices above `bound`, and the
+  // candidates of the constraint sides (the likeliest to have none); the other
+  // faces are built by build() when the search asks. A cavity of 150 faces
+  // spent most of its first fill building candidate lists of faces that a
+  // neighbour's tet closed before they were ever expanded. False when some
+  // face has none (then no fill exists), its slot in `failed`.
   bool start(double bound, int* failed);
+  // Builds the candidates of an initial face not built yet, against the front
+  // as it is now: undone with the last placement (none: for good). Whether it
+  // has a candidate above `bound`.
+  bool build(int slot, double bound);
+  // Builds every face of the initial front still unbuilt (with no tet placed),
+  // fewest usable apices first; false at the first without a candidate above
+  // `bound`, its slot in `failed`.
+  bool build_all(double bound, int* failed);
 
   // Places the tet (face, apex): retires each of its faces whose reverse is
   // active and activates the others. Only the face set and hash change here;
@@ -79,6 +102,7 @@ class Front {
  private:
   struct Level {
     int first_new_face;
+    std::size_t first_lazy_build;  // in lazy_builds_
     std::array<int, 4> retired;
     int retired_count;
     std::size_t first_kill;
@@ -125,6 +149,7 @@ class Front {
   std::vector<Level> levels_;
   std::vector<PlacedTet> placed_;
   std::vector<std::pair<int, int>> kills_;  // (slot, candidate index), undone per level
+  std::vector<int> lazy_builds_;            // slots built by build(), undone per level
   std::vector<int> uses_;
   std::uint64_t hash_ = 0, check_ = 0;
 };
