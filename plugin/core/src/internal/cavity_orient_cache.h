@@ -154,8 +154,12 @@ class OrientCache {
     const std::size_t triples = un >= 3 ? un * (un - 1) * (un - 2) / 6 : 0;
     return triples <= kMaxDenseTriples ? triples : 0;
   }
-  // Cavities up to 74 points index their planes directly (C(74, 3) < 2^16).
-  static constexpr std::size_t kMaxDenseTriples = std::size_t{1} << 16;
+  // Cavities up to 117 points index their planes directly (C(117, 3) < 2^18;
+  // 2 MB of row pointers, cleared per cavity). The larger cavities of
+  // recovery at 320k triangles (100-200 points) spent a tenth of their time
+  // hashing planes at 2^16; their searches were 5% faster at 2^18, and only
+  // 1% more at 2^20 (8 MB).
+  static constexpr std::size_t kMaxDenseTriples = std::size_t{1} << 18;
 
   const double* p(Index i) const { return xyz_ + 3 * static_cast<std::size_t>(i); }
   const double* xyz_;
