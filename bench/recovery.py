@@ -1,4 +1,4 @@
-"""Boundary recovery: lastresort (Delaunay + LAST RESORT recovery) against TetGen -pYQ, same surfaces, one run.
+"""Boundary recovery: lastresort (Delaunay + LAST RESORT recovery, recover_delaunay) against TetGen -pYQ, same surfaces, one run.
 
     python bench/recovery.py [--sizes 4 5 6] [--repeat 3] [--json out.json]
 
@@ -23,14 +23,17 @@ from peers import gmsh_recover, tetgen_recover
 def ours(points, triangles, repeat: int = 1):
     import lastresort
 
+    # In total: one call (Delaunay and recovery, recover_delaunay), as TetGen -p is
+    # one; recovery alone: recover_boundary on a Delaunay mesh computed before.
     best, best_recovery = float("inf"), float("inf")
     for _ in range(repeat):
         start = time.perf_counter()
+        new_tets, materials, report = lastresort.recover_delaunay(points, triangles)
+        best = min(best, time.perf_counter() - start)
         tets = lastresort.delaunay(points)
-        middle = time.perf_counter()
-        new_tets, materials, report = lastresort.recover_boundary(points, tets, triangles)
-        end = time.perf_counter()
-        best, best_recovery = min(best, end - start), min(best_recovery, end - middle)
+        start = time.perf_counter()
+        lastresort.recover_boundary(points, tets, triangles)
+        best_recovery = min(best_recovery, time.perf_counter() - start)
     missing_before = report["missing_faces_before"]
     valid = lastresort.validate(points, new_tets, triangles).valid
     q = lastresort.tet_quality(points, new_tets)

@@ -13,7 +13,7 @@ from .analysis import (QUALITY_MEASURES, SurfaceReport, ValidationReport, bounda
 from .errors import (InputError, InternalError, LastResortError, MeshError, MeshFileError,
                      SurfaceError, UnmatchedVertexError)
 from .meshing import (CavityFill, ImproveResult, RecoveryResult, carve, delaunay, fill_cavity,
-                      improve_quality, recover_boundary)
+                      improve_quality, recover_boundary, recover_delaunay)
 from .tetmesh import TetMesh
 
 __version__ = "0.1.0"
@@ -36,6 +36,7 @@ __all__ = [
     "missing_faces",
     "quality_stats",
     "recover_boundary",
+    "recover_delaunay",
     "tet_quality",
     "validate",
     "InputError",

@@ -166,6 +166,11 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
     out = _core.recover_boundary(points, tets, surface, material_ids, path, float(threshold),
                                  measure, int(cavity_budget), int(max_growth), int(total_budget),
                                  float(time_budget), bool(allow_steiner), bool(optimize), int(threads))
+    return _recovery_result(out)
+
+
+def _recovery_result(out: dict) -> RecoveryResult:
+    """The binding's dict as the RecoveryResult of recover_boundary and recover_delaunay."""
     new_points = out.pop("points")
     new_tets = out.pop("tets")
     new_materials = out.pop("materials")
@@ -187,6 +192,43 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         "points": new_points,
     }
     return RecoveryResult(new_tets, new_materials, report)
+
+
+def recover_delaunay(points, surface, seed: int = 0, path: str = "auto", threshold: float = 0.0,
+                     measure: str = "volume_ratio", cavity_budget: int = 100000, max_growth: int = 3,
+                     total_budget: int = 0, time_budget: float = 0.0, allow_steiner: bool = False,
+                     optimize: bool = False, threads: int = 0) -> RecoveryResult:
+    """Delaunay tetrahedralization of ``points`` and recovery of ``surface`` in it, in one call.
+
+    The same result as ``recover_boundary(points, delaunay(points, seed), surface, ...)``,
+    in less time: the triangulation is valid by construction and knows its
+    adjacency, so the input mesh is not checked again, and surface triangles that
+    are already faces of it are not tested for crossings with each other (faces of
+    one valid mesh meet only where they share). The output is validated as always.
+
+    Parameters
+    ----------
+    points : (n, 3) float array
+        The surface's vertices and any interior points.
+    surface : (f, 3) int array
+        Closed shells, outward oriented; material interfaces listed once.
+    seed : int
+        The Delaunay insertion order's seed (see ``delaunay``).
+    path, threshold, measure, cavity_budget, max_growth, total_budget, time_budget, allow_steiner,
+    optimize, threads
+        As for ``recover_boundary``.
+
+    Returns
+    -------
+    RecoveryResult
+        As ``recover_boundary``'s; regions are numbered 1, 2, ...
+    """
+    points = as_points(points)
+    surface = as_surface(surface, len(points))
+    out = _core.recover_delaunay(points, surface, int(seed), path, float(threshold), measure,
+                                 int(cavity_budget), int(max_growth), int(total_budget),
+                                 float(time_budget), bool(allow_steiner), bool(optimize), int(threads))
+    return _recovery_result(out)
 
 
 def carve(points, tets, surface) -> np.ndarray:

@@ -6,23 +6,70 @@
 
 namespace lastresort::python {
 
+namespace {
+
+RecoveryOptions recovery_options(const std::string& path, double threshold,
+                                 const std::string& measure, std::int64_t cavity_node_budget,
+                                 int max_growth, std::int64_t total_node_budget,
+                                 double time_budget_seconds, bool allow_steiner, bool optimize,
+                                 int threads) {
+  RecoveryOptions options;
+  options.path = parse_recovery_path(path);
+  options.threshold = threshold;
+  options.measure = parse_quality_measure(measure);
+  options.cavity_node_budget = cavity_node_budget;
+  options.max_growth = max_growth;
+  options.total_node_budget = total_node_budget;
+  options.time_budget_seconds = time_budget_seconds;
+  options.allow_steiner = allow_steiner;
+  options.optimize = optimize;
+  options.threads = threads;
+  return options;
+}
+
+nb::dict recovery_dict(RecoveryResult r) {
+  nb::list unrecovered;
+  for (const UnrecoveredFace& u : r.unrecovered) {
+    nb::dict entry;
+    entry["face"] = u.face;
+    entry["vertices"] = nb::make_tuple(u.vertices[0], u.vertices[1], u.vertices[2]);
+    entry["reason"] = to_string(u.reason);
+    nb::list others;
+    for (Index f : u.intersecting_faces) others.append(f);
+    entry["intersecting_faces"] = others;
+    unrecovered.append(entry);
+  }
+  nb::dict d;
+  d["points"] = to_numpy(std::move(r.points));
+  d["tets"] = to_numpy(std::move(r.tets));
+  d["materials"] = to_numpy(std::move(r.materials));
+  d["path"] = to_string(r.path_used);
+  d["missing_faces_before"] = r.missing_faces_before;
+  d["missing_faces_after"] = r.missing_faces_after;
+  d["recovered_faces"] = r.recovered_faces;
+  d["steiner_points"] = r.steiner_points;
+  d["unrecovered"] = unrecovered;
+  d["nodes"] = r.nodes;
+  d["cavities"] = r.cavities;
+  d["flips"] = r.flips;
+  d["valid"] = r.valid;
+  d["quality_before"] = stats_dict(r.quality_before);
+  d["quality_after"] = stats_dict(r.quality_after);
+  d["reversed_faces"] = to_numpy(std::move(r.reversed_faces));
+  return d;
+}
+
+}  // namespace
+
 void bind_recovery(nb::module_& m) {
   m.def("recover_boundary", [](const PointsArray& points, const TetsArray& tets, const TrisArray& surface,
                                const IndexArray& materials, const std::string& path, double threshold,
                                const std::string& measure, std::int64_t cavity_node_budget, int max_growth,
                                std::int64_t total_node_budget, double time_budget_seconds,
                                bool allow_steiner, bool optimize, int threads) {
-    RecoveryOptions options;
-    options.path = parse_recovery_path(path);
-    options.threshold = threshold;
-    options.measure = parse_quality_measure(measure);
-    options.cavity_node_budget = cavity_node_budget;
-    options.max_growth = max_growth;
-    options.total_node_budget = total_node_budget;
-    options.time_budget_seconds = time_budget_seconds;
-    options.allow_steiner = allow_steiner;
-    options.optimize = optimize;
-    options.threads = threads;
+    const RecoveryOptions options =
+        recovery_options(path, threshold, measure, cavity_node_budget, max_growth,
+                         total_node_budget, time_budget_seconds, allow_steiner, optimize, threads);
     RecoveryResult r;
     {
       nb::gil_scoped_release release;  // the copies too: large meshes take a while
@@ -31,35 +78,25 @@ void bind_recovery(nb::module_& m) {
       const auto material_ids = indices(materials);
       r = recover_boundary(points_view(points), tet_rows, surface_rows, material_ids, options);
     }
-    nb::list unrecovered;
-    for (const UnrecoveredFace& u : r.unrecovered) {
-      nb::dict entry;
-      entry["face"] = u.face;
-      entry["vertices"] = nb::make_tuple(u.vertices[0], u.vertices[1], u.vertices[2]);
-      entry["reason"] = to_string(u.reason);
-      nb::list others;
-      for (Index f : u.intersecting_faces) others.append(f);
-      entry["intersecting_faces"] = others;
-      unrecovered.append(entry);
+    return recovery_dict(std::move(r));
+  });
+  m.def("recover_delaunay", [](const PointsArray& points, const TrisArray& surface, unsigned seed,
+                               const std::string& path, double threshold, const std::string& measure,
+                               std::int64_t cavity_node_budget, int max_growth,
+                               std::int64_t total_node_budget, double time_budget_seconds,
+                               bool allow_steiner, bool optimize, int threads) {
+    const RecoveryOptions options =
+        recovery_options(path, threshold, measure, cavity_node_budget, max_growth,
+                         total_node_budget, time_budget_seconds, allow_steiner, optimize, threads);
+    DelaunayOptions delaunay_options;
+    delaunay_options.seed = seed;
+    RecoveryResult r;
+    {
+      nb::gil_scoped_release release;
+      const auto surface_rows = rows<3>(surface);
+      r = recover_delaunay(points_view(points), surface_rows, options, delaunay_options);
     }
-    nb::dict d;
-    d["points"] = to_numpy(std::move(r.points));
-    d["tets"] = to_numpy(std::move(r.tets));
-    d["materials"] = to_numpy(std::move(r.materials));
-    d["path"] = to_string(r.path_used);
-    d["missing_faces_before"] = r.missing_faces_before;
-    d["missing_faces_after"] = r.missing_faces_after;
-    d["recovered_faces"] = r.recovered_faces;
-    d["steiner_points"] = r.steiner_points;
-    d["unrecovered"] = unrecovered;
-    d["nodes"] = r.nodes;
-    d["cavities"] = r.cavities;
-    d["flips"] = r.flips;
-    d["valid"] = r.valid;
-    d["quality_before"] = stats_dict(r.quality_before);
-    d["quality_after"] = stats_dict(r.quality_after);
-    d["reversed_faces"] = to_numpy(std::move(r.reversed_faces));
-    return d;
+    return recovery_dict(std::move(r));
   });
   m.def("carve_by_centroid", [](const PointsArray& points, const TetsArray& tets, const TrisArray& surface) {
     const auto tet_rows = rows<4>(tets);

@@ -18,7 +18,9 @@
 #include <set>
 #include <vector>
 
+#include "internal/delaunay_mesh.h"
 #include "internal/delaunay_predicates.h"
+#include "internal/input_mesh.h"
 #include "internal/delaunay_triangulation.h"
 #include "internal/spatial_sort.h"
 #include "lastresort/errors.h"
@@ -152,6 +154,23 @@ TEST(Delaunay, RandomPointsAreValidDelaunay) {
   const DelaunayResult r = delaunay(view(pts));
   EXPECT_TRUE(r.duplicates.empty());
   expect_valid_delaunay(pts, r);
+}
+
+// The triangulation's own adjacency is the one the validator's face table
+// finds, on points in general position and on a lattice (cospherical sets).
+TEST(Delaunay, AdjacencyIsTheFaceTables) {
+  std::vector<Point> lattice;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 5; ++k) lattice.push_back({double(i), double(j), double(k)});
+  for (const auto& pts : {random_points(3000, 7), lattice}) {
+    std::vector<std::array<Index, 4>> from_triangulation, from_table;
+    const DelaunayResult d =
+        internal::delaunay_with_adjacency(view(pts), DelaunayOptions{}, &from_triangulation);
+    EXPECT_EQ(d.tets, delaunay(view(pts)).tets);
+    internal::require_conforming_mesh(view(pts), d.tets, "test", &from_table);
+    EXPECT_EQ(from_triangulation, from_table);
+  }
 }
 
 TEST(Delaunay, MatchesBruteForceOnSmallGenericInput) {

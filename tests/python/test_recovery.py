@@ -121,6 +121,25 @@ def test_self_intersecting_cow_recovers_the_rest_and_names_the_crossings(pymeshl
     assert report["missing_faces_after"] == len(still_missing) and not report["valid"]
 
 
+@pytest.mark.parametrize("name", ["folded_sphere.ply", "nested_shells.ply", "twin_boxes.ply", "cow.obj"])
+def test_recover_delaunay_is_delaunay_then_recover_boundary(samples, pymeshlab_samples, name):
+    path = pymeshlab_samples / name if name == "cow.obj" else samples / name
+    points, surface = read_surface(path)
+    unique, inverse = np.unique(points, axis=0, return_inverse=True)
+    points, surface = unique, inverse.reshape(-1)[surface]
+    two = lastresort.recover_boundary(points, lastresort.delaunay(points, seed=5), surface)
+    one = lastresort.recover_delaunay(points, surface, seed=5)
+    np.testing.assert_array_equal(one.tets, two.tets)
+    np.testing.assert_array_equal(one.materials, two.materials)
+    for key in ("missing_faces_before", "missing_faces_after", "valid", "unrecovered",
+                "reversed_faces", "quality_before", "quality_after"):
+        assert one.report[key] == two.report[key], key
+    if name == "cow.obj":  # crossings found although faces already in the mesh are not paired
+        assert one.report["unrecovered"]
+    else:
+        check_recovered(points, surface, one.tets, one.report)
+
+
 def test_recovery_is_deterministic(samples):
     points, surface = read_surface(samples / "folded_sphere_small.ply")
     tets = lastresort.delaunay(points)

@@ -17,6 +17,8 @@
 #include "internal/quality_stats.h"
 #include "internal/winding.h"
 #include "internal/carving.h"
+#include "internal/delaunay_mesh.h"
+#include "internal/surface_crossings.h"
 #include "internal/recovery_faces.h"
 #include "internal/recovery_hull.h"
 #include "internal/recovery_regions.h"
@@ -91,11 +93,13 @@ void check_tets(PointsView points, const std::vector<Tet>& tets,
                 "recover_boundary: materials must have one entry per tet");
 }
 
-// Topological checks of Θ (throws); returns the self-intersecting pairs.
-std::vector<std::array<Index, 2>> check_theta(PointsView points, const std::vector<Tri>& surface) {
+// Topological checks of Θ (throws); returns the self-intersecting pairs when
+// `crossings` (else none: the caller finds them).
+std::vector<std::array<Index, 2>> check_theta(PointsView points, const std::vector<Tri>& surface,
+                                              bool crossings = true) {
   if (surface.empty()) throw Error(ErrorCode::invalid_argument, "recover_boundary: empty surface");
   SurfaceCheckOptions so;
-  so.self_intersections = true;
+  so.self_intersections = crossings;
   so.allow_interfaces = true;
   SurfaceReport r = check_surface(points, surface, so);
   if (!r.out_of_range_triangles.empty())
@@ -382,42 +386,42 @@ QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
   return run;
 }
 
-}  // namespace
+// Θ's self-intersecting pairs: all of them, or, when not `known`, found by
+// recover_checked, which leaves out the pairs of two Θ triangles that are
+// faces of the (valid) input mesh: such faces meet only where they share.
+struct ThetaCrossings {
+  bool known = false;
+  std::vector<std::array<Index, 2>> pairs;
+};
 
-RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>& tets,
-                                const std::vector<Tri>& given_surface,
-                                const std::vector<Index>& materials,
-                                const RecoveryOptions& options) {
-  // Decisions are made on coordinates in the predicates' exact range; the output
-  // carries the caller's own coordinates (Steiner points scaled back exactly).
-  const internal::ExactRangePoints in_range(caller_points, "recover_boundary");
+// recover_boundary after its input checks: `tets` is a valid mesh of
+// `in_range`'s points with `adjacency`; Θ passed its topological checks.
+RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
+                               PointsView caller_points, const std::vector<Tet>& tets,
+                               std::vector<std::array<Index, 4>> adjacency,
+                               const std::vector<Tri>& given_surface,
+                               const std::vector<Index>& materials,
+                               const RecoveryOptions& options, ThetaCrossings theta) {
   const PointsView points = in_range.view();
-  check_tets(points, tets, materials);
-  // The surface check on a second thread while the mesh is checked: they are
-  // independent, and each leaves a core idle for much of its time.
-  auto theta_check =
-      in_background([points, &given_surface] { return check_theta(points, given_surface); });
-  // Inverted, flat, non-conforming or overlapping input tets would be carried
-  // along silently: name them. (The surface's error comes first when both
-  // fail: it names non-finite vertices, for instance.)
-  std::vector<std::array<Index, 4>> adjacency;
-  std::exception_ptr mesh_error;
-  try {
-    internal::require_conforming_mesh(points, tets, "recover_boundary", &adjacency);
-  } catch (...) {
-    mesh_error = std::current_exception();
-  }
-  const auto intersecting = theta_check.get();
-  if (mesh_error) std::rethrow_exception(mesh_error);
   // The input's statistics on a second thread while the recovery runs: its
   // next phases (the work mesh, the flood) leave a core idle, where the checks
-  // above use both. (Joined before any return; on an exception, the future's
+  // use both. (Joined before any return; on an exception, the future's
   // destructor waits for it.)
   auto quality_before = stats_in_background(caller_points, tets, options);
   const Index F = static_cast<Index>(given_surface.size());
 
   WorkMesh mesh(points, tets, materials, std::move(adjacency));
   check_vertices_used(mesh, given_surface);
+  if (!theta.known) {
+    std::vector<char> in_mesh(F, 0);
+    for (Index f = 0; f < F; ++f) {
+      const Tri& t = given_surface[f];
+      in_mesh[f] = mesh.find_face(t[0], t[1], t[2]).tet >= 0;
+    }
+    theta.pairs = internal::surface_crossings(points, given_surface, std::vector<char>(F, 1),
+                                              &in_mesh);
+  }
+  const std::vector<std::array<Index, 2>>& intersecting = theta.pairs;
 
   RecoveryResult result;
   result.path_used = options.path;
@@ -576,6 +580,61 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   result.quality_before = quality_before.get();
   result.quality_after = quality_after.get();
   return result;
+}
+
+}  // namespace
+
+RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>& tets,
+                                const std::vector<Tri>& given_surface,
+                                const std::vector<Index>& materials,
+                                const RecoveryOptions& options) {
+  // Decisions are made on coordinates in the predicates' exact range; the output
+  // carries the caller's own coordinates (Steiner points scaled back exactly).
+  const internal::ExactRangePoints in_range(caller_points, "recover_boundary");
+  const PointsView points = in_range.view();
+  check_tets(points, tets, materials);
+  // The surface check on a second thread while the mesh is checked: they are
+  // independent, and each leaves a core idle for much of its time.
+  auto theta_check =
+      in_background([points, &given_surface] { return check_theta(points, given_surface); });
+  // Inverted, flat, non-conforming or overlapping input tets would be carried
+  // along silently: name them. (The surface's error comes first when both
+  // fail: it names non-finite vertices, for instance.)
+  std::vector<std::array<Index, 4>> adjacency;
+  std::exception_ptr mesh_error;
+  try {
+    internal::require_conforming_mesh(points, tets, "recover_boundary", &adjacency);
+  } catch (...) {
+    mesh_error = std::current_exception();
+  }
+  ThetaCrossings theta{true, theta_check.get()};
+  if (mesh_error) std::rethrow_exception(mesh_error);
+  return recover_checked(in_range, caller_points, tets, std::move(adjacency), given_surface,
+                         materials, options, std::move(theta));
+}
+
+RecoveryResult recover_delaunay(PointsView caller_points, const std::vector<Tri>& surface,
+                                const RecoveryOptions& options,
+                                const DelaunayOptions& delaunay_options) {
+  const internal::ExactRangePoints in_range(caller_points, "recover_delaunay");
+  const PointsView points = in_range.view();
+  // Θ's topology on a second thread while the (sequential) Delaunay runs. The
+  // mesh needs no check: the triangulation is valid by construction, and it
+  // gives its adjacency. (The surface's error comes first, as in
+  // recover_boundary.)
+  auto theta_check = in_background([points, &surface] { return check_theta(points, surface, false); });
+  std::vector<std::array<Index, 4>> adjacency;
+  DelaunayResult triangulation;
+  std::exception_ptr delaunay_error;
+  try {
+    triangulation = internal::delaunay_with_adjacency(caller_points, delaunay_options, &adjacency);
+  } catch (...) {
+    delaunay_error = std::current_exception();
+  }
+  theta_check.get();
+  if (delaunay_error) std::rethrow_exception(delaunay_error);
+  return recover_checked(in_range, caller_points, triangulation.tets, std::move(adjacency), surface,
+                         {}, options, ThetaCrossings{});
 }
 
 std::vector<Tet> carve_by_centroid(PointsView caller_points, const std::vector<Tet>& tets,

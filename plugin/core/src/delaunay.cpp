@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "internal/exact_range.h"
+#include "internal/delaunay_mesh.h"
 #include "internal/delaunay_predicates.h"
 #include "internal/delaunay_triangulation.h"
 #include "internal/spatial_sort.h"
@@ -104,6 +105,11 @@ void choose_first_tet(PointsView points, std::vector<Index>& order) {
 }  // namespace
 
 DelaunayResult delaunay(PointsView points, const DelaunayOptions& options) {
+  return internal::delaunay_with_adjacency(points, options, nullptr);
+}
+
+DelaunayResult internal::delaunay_with_adjacency(PointsView points, const DelaunayOptions& options,
+                                                 std::vector<std::array<Index, 4>>* adjacency) {
   if (points.count < 4 || points.data == nullptr)
     throw Error(ErrorCode::invalid_argument,
                 "delaunay: at least 4 points are needed, got " + std::to_string(points.count));
@@ -125,7 +131,7 @@ DelaunayResult delaunay(PointsView points, const DelaunayOptions& options) {
   internal::DelaunayTriangulation triangulation(
       points, order, internal::filters_are_safe(points.data, 3 * std::int64_t{points.count}));
   triangulation.build();
-  result.tets = triangulation.finite_tets();
+  result.tets = triangulation.finite_tets(adjacency);
   return result;
 }
 

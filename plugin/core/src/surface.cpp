@@ -10,6 +10,7 @@
 #include "internal/exact_range.h"
 #include "internal/parallel.h"
 #include "internal/bvh.h"
+#include "internal/surface_crossings.h"
 #include "internal/surface_edges.h"
 #include "lastresort/errors.h"
 #include "lastresort/intersections.h"
@@ -165,9 +166,11 @@ bool improper_contact(PointsView points, const Tri& s, const Tri& t) {
   return false;  // same vertex triple: reported as a duplicate instead
 }
 
-std::vector<std::array<Index, 2>> find_intersections(PointsView points,
-                                                     const std::vector<Tri>& surface,
-                                                     const std::vector<char>& solid) {
+}  // namespace
+
+std::vector<std::array<Index, 2>> internal::surface_crossings(
+    PointsView points, const std::vector<Tri>& surface, const std::vector<char>& solid,
+    const std::vector<char>* faces_of_valid_mesh) {
   std::vector<Index> ids;
   std::vector<internal::Box> boxes;
   const auto count = static_cast<std::size_t>(std::count(solid.begin(), solid.end(), 1));
@@ -179,26 +182,50 @@ std::vector<std::array<Index, 2>> find_intersections(PointsView points,
     ids.push_back(static_cast<Index>(f));
     boxes.push_back(internal::Box::of_points(points[t[0]], points[t[1]], points[t[2]]));
   }
-  const internal::BoxTree tree(std::move(boxes));
-  // Parts of the pair search on every core; the pairs are sorted at the end,
-  // so the answer does not depend on the split. (From a few thousand
-  // triangles the search takes milliseconds, far more than starting threads.)
-  const std::vector<std::array<Index, 2>> tasks = tree.pair_tasks(count > 2000 ? 256 : 1);
-  std::vector<std::vector<std::array<Index, 2>>> found(tasks.size());
-  const int n = static_cast<int>(tasks.size());
-  internal::parallel_for(n, internal::worker_count(n, 0), [&](int k, int) {
-    tree.for_each_overlapping_pair(tasks[k], [&](Index i, Index j) {
-      const Index s = ids[i], t = ids[j];  // ids ascend with items, so s < t
-      if (improper_contact(points, surface[s], surface[t])) found[k].push_back({s, t});
+  // (The restricted search queries with the boxes: it keeps a copy.)
+  const internal::BoxTree tree(faces_of_valid_mesh != nullptr ? boxes : std::move(boxes));
+  std::vector<std::vector<std::array<Index, 2>>> found;
+  if (faces_of_valid_mesh != nullptr) {
+    // Only the triangles that are not faces of the mesh look for partners,
+    // in fixed chunks on every core; a pair of two of them is reported by its
+    // first, a pair with a face of the mesh by the other.
+    const std::vector<char>& mesh_face = *faces_of_valid_mesh;
+    std::vector<Index> seekers;
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      if (!mesh_face[ids[i]]) seekers.push_back(static_cast<Index>(i));
+    constexpr std::size_t kChunk = 256;
+    const int n = static_cast<int>((seekers.size() + kChunk - 1) / kChunk);
+    found.resize(n);
+    internal::parallel_for(n, internal::worker_count(n, 0), [&](int k, int) {
+      const std::size_t end = std::min(seekers.size(), (k + 1) * kChunk);
+      for (std::size_t q = k * kChunk; q < end; ++q) {
+        const Index i = seekers[q];
+        tree.for_each_overlapping(boxes[i], [&](Index j) {
+          if (j == i || (!mesh_face[ids[j]] && j < i)) return;
+          const Index s = std::min(ids[i], ids[j]), t = std::max(ids[i], ids[j]);
+          if (improper_contact(points, surface[s], surface[t])) found[k].push_back({s, t});
+        });
+      }
     });
-  });
+  } else {
+    // Parts of the pair search on every core; the pairs are sorted at the end,
+    // so the answer does not depend on the split. (From a few thousand
+    // triangles the search takes milliseconds, far more than starting threads.)
+    const std::vector<std::array<Index, 2>> tasks = tree.pair_tasks(count > 2000 ? 256 : 1);
+    found.resize(tasks.size());
+    const int n = static_cast<int>(tasks.size());
+    internal::parallel_for(n, internal::worker_count(n, 0), [&](int k, int) {
+      tree.for_each_overlapping_pair(tasks[k], [&](Index i, Index j) {
+        const Index s = ids[i], t = ids[j];  // ids ascend with items, so s < t
+        if (improper_contact(points, surface[s], surface[t])) found[k].push_back({s, t});
+      });
+    });
+  }
   std::vector<std::array<Index, 2>> pairs;
   for (const auto& part : found) pairs.insert(pairs.end(), part.begin(), part.end());
   std::sort(pairs.begin(), pairs.end());
   return pairs;
 }
-
-}  // namespace
 
 SurfaceReport check_surface(PointsView points, const std::vector<Tri>& surface,
                             const SurfaceCheckOptions& options) {
@@ -237,7 +264,7 @@ SurfaceReport check_surface(PointsView points, const std::vector<Tri>& surface,
   for (Index f : report.duplicate_triangles) solid[f] = 0;
 
   check_edges(points.count, surface, usable, options.allow_interfaces, report);
-  if (options.self_intersections) report.intersecting_pairs = find_intersections(points, surface, solid);
+  if (options.self_intersections) report.intersecting_pairs = internal::surface_crossings(points, surface, solid);
   return report;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lastresort/cavity_search.h"
+#include "lastresort/delaunay.h"
 #include "lastresort/quality.h"
 #include "lastresort/types.h"
 
@@ -131,6 +132,19 @@ RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
                                 const std::vector<Tri>& surface,
                                 const std::vector<Index>& materials = {},
                                 const RecoveryOptions& options = {});
+
+// Delaunay tetrahedralization of `points` (delaunay.h) and recovery of
+// `surface` in it, in one call: the same result as
+// recover_boundary(points, delaunay(points, delaunay_options).tets, surface,
+// {}, options), in less time. The triangulation is valid by construction and
+// knows its adjacency, so the mesh check is not needed, and Θ triangles that
+// are faces of it (faces of one valid mesh meet only where they share) are
+// not tested for intersections with each other; the output is validated as
+// always. Throws what delaunay() and recover_boundary() throw (a surface error
+// first). Regions are numbered 1, 2, ... (no input materials).
+RecoveryResult recover_delaunay(PointsView points, const std::vector<Tri>& surface,
+                                const RecoveryOptions& options = {},
+                                const DelaunayOptions& delaunay_options = {});
 
 // The paper's preliminary carve (§3.2) made exact: keeps the tets inside Θ. The
 // centroid itself is not representable, so each tet is classified from a

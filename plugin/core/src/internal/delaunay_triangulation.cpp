@@ -413,13 +413,25 @@ void DelaunayTriangulation::build() {
     build_impl<false>();
 }
 
-std::vector<Tet> DelaunayTriangulation::finite_tets() const {
+std::vector<Tet> DelaunayTriangulation::finite_tets(
+    std::vector<std::array<Index, 4>>* adjacency) const {
   std::vector<Tet> tets;
   tets.reserve(cells_.size());
-  for (const Cell& c : cells_) {
+  // Output index of each finite cell; -1 for ghosts and free slots.
+  std::vector<Index> output(adjacency != nullptr ? cells_.size() : 0, -1);
+  for (std::size_t k = 0; k < cells_.size(); ++k) {
+    const Cell& c = cells_[k];
     if (is_ghost(c)) continue;  // ghost or free
+    if (adjacency != nullptr) output[k] = static_cast<Index>(tets.size());
     tets.push_back({vertices_[c.v[0]].id, vertices_[c.v[1]].id, vertices_[c.v[2]].id,
                     vertices_[c.v[3]].id});
+  }
+  if (adjacency != nullptr) {
+    adjacency->resize(tets.size());
+    for (std::size_t k = 0; k < cells_.size(); ++k) {
+      if (output[k] < 0) continue;
+      for (int i = 0; i < 4; ++i) (*adjacency)[output[k]][i] = output[cells_[k].n[i] >> 2];
+    }
   }
   return tets;
 }

@@ -26,6 +26,7 @@
 // than the extra stores.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -45,8 +46,10 @@ class DelaunayTriangulation {
   // Inserts every vertex (0..3 form the first tet, the others in order).
   void build();
 
-  // The finite tets, vertices given by their ids, positively oriented.
-  std::vector<Tet> finite_tets() const;
+  // The finite tets, vertices given by their ids, positively oriented. With
+  // `adjacency`, also each tet's neighbours: entry i is the finite tet across
+  // the face opposite vertex i, or -1 on the convex hull.
+  std::vector<Tet> finite_tets(std::vector<std::array<Index, 4>>* adjacency = nullptr) const;
 
   Index slot_count() const { return static_cast<Index>(cells_.size()); }
 

@@ -1,0 +1,83 @@
+// recover_delaunay: one call, the same result as delaunay() then
+// recover_boundary(), whatever the surface (folded, nested, self-intersecting).
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "expect_error.h"
+#include "lastresort/boundary_recovery.h"
+#include "lastresort/delaunay.h"
+#include "lastresort/errors.h"
+#include "lastresort/validate.h"
+#include "recovery_test_shapes.h"
+
+namespace {
+
+using namespace lastresort;
+using recovery_shapes::Shape;
+using lastresort::testing::expect_error;
+
+void expect_same_as_two_calls(const Shape& s, const char* what) {
+  SCOPED_TRACE(what);
+  const std::vector<Tet> tets = delaunay(view(s.points)).tets;
+  const RecoveryResult two = recover_boundary(view(s.points), tets, s.surface);
+  const RecoveryResult one = recover_delaunay(view(s.points), s.surface);
+  EXPECT_EQ(one.tets, two.tets);
+  EXPECT_EQ(one.materials, two.materials);
+  EXPECT_EQ(one.points, two.points);
+  EXPECT_EQ(one.valid, two.valid);
+  EXPECT_EQ(one.missing_faces_before, two.missing_faces_before);
+  EXPECT_EQ(one.missing_faces_after, two.missing_faces_after);
+  EXPECT_EQ(one.reversed_faces, two.reversed_faces);
+  ASSERT_EQ(one.unrecovered.size(), two.unrecovered.size());
+  for (std::size_t i = 0; i < one.unrecovered.size(); ++i) {
+    EXPECT_EQ(one.unrecovered[i].face, two.unrecovered[i].face);
+    EXPECT_EQ(one.unrecovered[i].reason, two.unrecovered[i].reason);
+    EXPECT_EQ(one.unrecovered[i].intersecting_faces, two.unrecovered[i].intersecting_faces);
+  }
+  EXPECT_EQ(one.quality_before.min, two.quality_before.min);
+  EXPECT_EQ(one.quality_before.count, two.quality_before.count);
+}
+
+TEST(RecoverDelaunay, FoldedSphereAsTwoCalls) {
+  const Shape s = recovery_shapes::bumpy_sphere(3, 1.0, 0.3);
+  const RecoveryResult r = recover_delaunay(view(s.points), s.surface);
+  EXPECT_GT(r.missing_faces_before, 0) << "the test needs missing faces";
+  EXPECT_EQ(r.missing_faces_after, 0);
+  EXPECT_TRUE(r.valid);
+  EXPECT_TRUE(validate(view(r.points), r.tets, s.surface, r.materials).valid());
+  expect_same_as_two_calls(s, "folded sphere");
+}
+
+TEST(RecoverDelaunay, NestedShellsAsTwoCalls) {
+  Shape s = recovery_shapes::bumpy_sphere(3, 1.0, 0.3);
+  recovery_shapes::append(s, recovery_shapes::bumpy_sphere(2, 0.5, 0.3));
+  expect_same_as_two_calls(s, "nested shells");
+}
+
+// Crossing triangles are found though the pairs of faces already in the mesh
+// are not tested: every crossing pair has a triangle missing from it.
+TEST(RecoverDelaunay, SelfIntersectingSurfaceAsTwoCalls) {
+  Shape s = recovery_shapes::bumpy_sphere(2, 1.0, 0.1);
+  recovery_shapes::append(s, recovery_shapes::bumpy_sphere(2, 0.8, 0.1, {0.9, 0.1, 0.05}));
+  const RecoveryResult r = recover_delaunay(view(s.points), s.surface);
+  ASSERT_FALSE(r.unrecovered.empty());
+  for (const auto& u : r.unrecovered) {
+    EXPECT_EQ(u.reason, UnrecoveredReason::intersecting_input);
+    EXPECT_FALSE(u.intersecting_faces.empty());
+  }
+  expect_same_as_two_calls(s, "two crossing spheres");
+}
+
+TEST(RecoverDelaunay, SurfaceAndPointErrorsAreNamed) {
+  Shape s = recovery_shapes::unit_icosphere(1);
+  std::vector<Tri> open = s.surface;
+  open.pop_back();
+  expect_error([&] { recover_delaunay(view(s.points), open); }, ErrorCode::open_surface);
+  s.points[3][1] = std::numeric_limits<double>::quiet_NaN();
+  const Error e = expect_error([&] { recover_delaunay(view(s.points), s.surface); },
+                               ErrorCode::non_finite);
+  EXPECT_EQ(e.elements(), (std::vector<std::vector<Index>>{{3}}));
+}
+
+}  // namespace
