@@ -71,15 +71,24 @@ def _parser() -> argparse.ArgumentParser:
                        "Duplicate vertex positions are merged.")
     p.add_argument("surface", help="surface file pymeshlab reads (.ply .obj .off .stl ...)")
     p.add_argument("-o", "--output", required=True, help="tet mesh (.mesh .vtu .vtk .msh .node)")
-    p.add_argument("--interior-points", metavar="FILE|auto",
-                   help="extra points: a text file of x y z rows, any mesh file whose points are "
-                   "used, or 'auto' for a seeded jittered lattice inside the surface at its mean "
-                   "edge length, kept at least half a spacing away from the surface vertices")
-    p.add_argument("--seed", type=int, default=0, help="seed of the insertion order and of 'auto'")
+    _interior_options(p)
     p.add_argument("--carve", action="store_true",
                    help="keep only the tets whose centroid is inside the surface (the paper's "
                    "preliminary carve, decided exactly): the input of 'recover --path carved'")
     p.set_defaults(run=_tetrahedralize)
+
+    p = sub.add_parser("mesh", help="surface in, boundary-conforming tet mesh out (one step)",
+                       description="Delaunay tetrahedralization of the surface's vertices (plus "
+                       "interior points) and recovery of every surface triangle in it, in one "
+                       "step: the same mesh as 'tetrahedralize' then 'recover', faster. Duplicate "
+                       "vertex positions are merged; the output carries per-tet material ids.")
+    p.add_argument("surface", help="surface file pymeshlab reads (.ply .obj .off .stl ...)")
+    p.add_argument("-o", "--output", required=True, help="tet mesh (.mesh .vtu .vtk .msh .node)")
+    p.add_argument("--report", metavar="R.json")
+    _interior_options(p)
+    _quality_options(p)
+    _improve_options(p)
+    p.set_defaults(run=_mesh)
 
     p = sub.add_parser("check", help="what a tet mesh lacks of a surface",
                        description="Missing surface faces and edges, surface problems, "
@@ -103,9 +112,7 @@ def _parser() -> argparse.ArgumentParser:
                    help="hull: the mesh covers the convex hull (any Delaunay); carved: it is "
                    "already the volume inside the surface; auto: decided from the mesh")
     _quality_options(p)
-    p.add_argument("--improve", action="store_true",
-                   help="then improve quality (see 'improve'); its threshold is --improve-threshold")
-    p.add_argument("--improve-threshold", type=float, default=0.3)
+    _improve_options(p)
     p.set_defaults(run=_recover)
 
     p = sub.add_parser("improve", help="raise the worst elements (LAST RESORT cavity refills)",
@@ -129,6 +136,20 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default="demo_out", help="output folder (default: demo_out)")
     p.set_defaults(run=_demo)
     return parser
+
+
+def _interior_options(p) -> None:
+    p.add_argument("--interior-points", metavar="FILE|auto",
+                   help="extra points: a text file of x y z rows, any mesh file whose points are "
+                   "used, or 'auto' for a seeded jittered lattice inside the surface at its mean "
+                   "edge length, kept at least half a spacing away from the surface vertices")
+    p.add_argument("--seed", type=int, default=0, help="seed of the insertion order and of 'auto'")
+
+
+def _improve_options(p) -> None:
+    p.add_argument("--improve", action="store_true",
+                   help="then improve quality (see 'improve'); its threshold is --improve-threshold")
+    p.add_argument("--improve-threshold", type=float, default=0.3)
 
 
 def _quality_options(p) -> None:
@@ -166,22 +187,38 @@ def _check_outputs(args) -> None:
             require_writable(path)
 
 
-def _tetrahedralize(args) -> int:
-    _check_outputs(args)
+def _surface_and_points(args):
+    """The surface's triangles on the points to tetrahedralize: the surface vertices first
+    (duplicate positions merged), then the interior points; and the number of the latter."""
     surface_points, triangles = read_surface(args.surface)
     interior = np.empty((0, 3))
     if args.interior_points == "auto":
         interior = auto_interior_points(surface_points, triangles, seed=args.seed)
     elif args.interior_points:
         interior = read_points(args.interior_points)
-    # Surface vertices first (duplicate positions merged), then the interior points.
     points = unique_rows(np.concatenate([surface_points, interior]))
+    return points, match_vertices(surface_points, points)[triangles], len(interior)
+
+
+def _tetrahedralize(args) -> int:
+    _check_outputs(args)
+    points, surface, interior = _surface_and_points(args)
     tets = meshing.delaunay(points, seed=args.seed)
     if args.carve:
-        tets = meshing.carve(points, tets, match_vertices(surface_points, points)[triangles])
+        tets = meshing.carve(points, tets, surface)
     write_tetmesh(args.output, TetMesh(points, tets))
-    print(f"{len(points)} points ({len(interior)} interior), {len(tets)} tets -> {args.output}")
+    print(f"{len(points)} points ({interior} interior), {len(tets)} tets -> {args.output}")
     return EXIT_OK
+
+
+def _mesh(args) -> int:
+    _check_outputs(args)
+    start = time.perf_counter()
+    points, surface, interior = _surface_and_points(args)
+    tets, materials, report = meshing.recover_delaunay(
+        points, surface, seed=args.seed, threshold=args.threshold, measure=args.measure)
+    report["interior_points"] = interior
+    return _finish_recovery(args, surface, tets, materials, report, start)
 
 
 def _load_pair(surface_path: str, tetmesh_path: str):
@@ -245,6 +282,11 @@ def _recover(args) -> int:
     tets, materials, report = meshing.recover_boundary(
         mesh.points, mesh.tets, surface, None if np.all(mesh.materials == 0) else mesh.materials,
         path=args.path, threshold=args.threshold, measure=args.measure)
+    return _finish_recovery(args, surface, tets, materials, report, start)
+
+
+def _finish_recovery(args, surface, tets, materials, report, start) -> int:
+    """recover's and mesh's last steps: the optional improvement, the output, the report."""
     points = report.pop("points")
     if args.improve:
         tets, materials, improvement = meshing.improve_quality(

@@ -163,6 +163,20 @@ def test_cli_recover_keeps_points_and_writes_materials_and_report(samples, tmp_p
     assert report["valid"] and report["missing_faces_after"] == 0
 
 
+def test_cli_mesh_is_tetrahedralize_then_recover(samples, tmp_path):
+    surface_path = str(samples / "nested_shells.ply")
+    raw, two, one = tmp_path / "raw.mesh", tmp_path / "two.mesh", tmp_path / "one.mesh"
+    report_path = tmp_path / "r.json"
+    assert main(["tetrahedralize", surface_path, "-o", str(raw), "--interior-points", "auto"]) == 0
+    assert main(["recover", surface_path, str(raw), "-o", str(two)]) == 0
+    assert main(["mesh", surface_path, "-o", str(one), "--interior-points", "auto",
+                 "--report", str(report_path)]) == 0
+    assert one.read_bytes() == two.read_bytes()
+    report = json.loads(report_path.read_text())
+    assert report["valid"] and report["missing_faces_after"] == 0 and report["interior_points"] > 0
+    assert set(np.unique(meshio.read(one).cell_data["medit:ref"][0])) == {1, 2}
+
+
 def test_cli_byte_identical_outputs(samples, tmp_path):
     surface_path = samples / "folded_sphere_small.ply"
     raw = tmp_path / "raw.mesh"
