@@ -310,7 +310,8 @@ class Search {
         restart_pending_ = false;
         return Outcome::restart;
       }
-      if (!eager_due_ && (nodes_ >= lazy_nodes_ || nodes_ - depth > kLazyBacktracks)) {
+      const bool backtracked = !found_ && nodes_ - depth > kLazyBacktracks;
+      if (!eager_due_ && (nodes_ >= lazy_nodes_ || backtracked)) {
         eager_due_ = true;
         return Outcome::restart;
       }
@@ -366,12 +367,15 @@ class Search {
   int root_dead_ = -1;  // a face of the initial front found without candidates
   // Lazy builds (Front::start) save most of a first fill's work, which takes
   // about as many placements as the cavity has faces and little backtracking.
-  // A longer search needs the dead faces that only built lists reveal (the
-  // root's often prove a cavity infeasible at once), so past a few times that
-  // many placements, or a few dozen placements undone, it goes back to the
-  // root and builds every face. (A 320k-triangle surface took 100 s to recover
-  // with lazy builds throughout, 4.6 s so.)
-  static constexpr std::int64_t kLazyNodesPerFace = 4;
+  // A search that backtracks before its first fill needs the dead faces that
+  // only built lists reveal (the root's often prove a cavity infeasible at
+  // once), so after a few dozen placements undone it goes back to the root and
+  // builds every face; so does any search past many placements per face.
+  // Branch and bound after the first fill stays lazy that long: on
+  // bench/cavity.py's cavities of <= 40 points, median 3.7 -> 2.6 ms, p99
+  // 40 -> 33 ms. (Lazy throughout, a 320k-triangle surface took 100 s to
+  // recover instead of 4.6 s.)
+  static constexpr std::int64_t kLazyNodesPerFace = 16;
   static constexpr std::int64_t kLazyBacktracks = 32;
   std::int64_t lazy_nodes_ = 0;
   bool eager_due_ = false;  // every face is to be built at the root
