@@ -102,7 +102,7 @@ class Search {
     int dead = -1;
     if (front_.start(bound_, &dead)) {
       // No fill beats the worst face's best tet: reaching it proves optimality.
-      lazy_nodes_ = kLazyNodesPerFace * front_.face_slots();
+      lazy_nodes_ = std::min(kLazyNodesPerFace * front_.face_slots(), kLazyNodesMax);
       for (int s = 0; s < front_.face_slots(); ++s) {
         const FrontFace& f = front_.face(s);
         root_upper_bound_ =
@@ -373,9 +373,11 @@ class Search {
   // builds every face; so does any search past many placements per face.
   // Branch and bound after the first fill stays lazy that long: on
   // bench/cavity.py's cavities of <= 40 points, median 3.7 -> 2.6 ms, p99
-  // 40 -> 33 ms. (Lazy throughout, a 320k-triangle surface took 100 s to
-  // recover instead of 4.6 s.)
+  // 40 -> 33 ms; the cap keeps large cavities from long lazy searches (its
+  // 140-200 face cavities: median 68 ms without it, 34 ms with it). (Lazy
+  // throughout, a 320k-triangle surface took 100 s to recover instead of 4.6 s.)
   static constexpr std::int64_t kLazyNodesPerFace = 16;
+  static constexpr std::int64_t kLazyNodesMax = 512;
   static constexpr std::int64_t kLazyBacktracks = 32;
   std::int64_t lazy_nodes_ = 0;
   bool eager_due_ = false;  // every face is to be built at the root
