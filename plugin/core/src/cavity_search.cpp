@@ -13,6 +13,7 @@
 #include "internal/cavity_geometry.h"
 #include "internal/cavity_input.h"
 #include "internal/cavity_transposition.h"
+#include "internal/mesh_cavity.h"
 
 namespace lastresort {
 
@@ -391,14 +392,32 @@ class Search {
 
 }  // namespace
 
-CavityResult fill_cavity(PointsView points, const std::vector<Tri>& shell,
-                         const std::vector<Tri>& constraints, const std::vector<Index>& free_points,
-                         const CavityOptions& options) {
+namespace {
+
+CavityResult fill(PointsView points, const std::vector<Tri>& shell,
+                  const std::vector<Tri>& constraints, const std::vector<Index>& free_points,
+                  const CavityOptions& options, bool shell_of_mesh) {
   // Only tets come out, and quality is scale-free: the problem's scaled copy of
   // the cavity's points changes nothing.
   thread_local Workspace ws;
-  internal::make_cavity_problem(points, shell, constraints, free_points, ws.problem);
+  internal::make_cavity_problem(points, shell, constraints, free_points, ws.problem,
+                                shell_of_mesh);
   return Search(ws, options).run();
+}
+
+}  // namespace
+
+CavityResult fill_cavity(PointsView points, const std::vector<Tri>& shell,
+                         const std::vector<Tri>& constraints, const std::vector<Index>& free_points,
+                         const CavityOptions& options) {
+  return fill(points, shell, constraints, free_points, options, false);
+}
+
+CavityResult internal::fill_mesh_cavity(PointsView points, const std::vector<Tri>& shell,
+                                        const std::vector<Tri>& constraints,
+                                        const std::vector<Index>& free_points,
+                                        const CavityOptions& options) {
+  return fill(points, shell, constraints, free_points, options, true);
 }
 
 }  // namespace lastresort

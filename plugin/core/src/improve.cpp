@@ -8,6 +8,7 @@
 #include "internal/batches.h"
 #include "internal/exact_range.h"
 #include "internal/input_mesh.h"
+#include "internal/mesh_cavity.h"
 #include "internal/carving.h"
 #include "lastresort/cavity_search.h"
 #include "lastresort/errors.h"
@@ -182,7 +183,8 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
       }
       CavityResult r;
       try {
-        r = fill_cavity(mesh.view(), cavity.shell, constraints, cavity.free_points, co);
+        r = internal::fill_mesh_cavity(mesh.view(), cavity.shell, constraints,
+                                       cavity.free_points, co);
       } catch (const Error& e) {
         if (e.code() != ErrorCode::invalid_argument) throw;
         r = CavityResult{};

@@ -231,6 +231,9 @@ Cavity CavityBuilder::extract() const {
     if (j - i > 2) c.nonmanifold_edges.push_back(edges[i]);
     i = j;
   }
+  // Around an edge, each run of cavity tets adds two shell faces: an edge in at
+  // most two is in exactly two.
+  c.closed_manifold = c.nonmanifold_edges.empty();
   return c;
 }
 

@@ -96,6 +96,10 @@ struct Cavity {
   std::vector<Index> shell_vertices;  // sorted
   std::vector<Index> free_points;     // vertices not on the shell, sorted
   std::vector<Edge> nonmanifold_edges;  // shell edges in more than two shell faces
+  // Set by CavityBuilder::extract when no shell edge is in more than two shell
+  // faces: the boundary of tets of a valid mesh is then closed, edge-manifold
+  // and consistently oriented, and no triangle repeats (fill_mesh_cavity).
+  bool closed_manifold = false;
 };
 
 // Scratch marks reused across cavities so that extraction is O(cavity size).

@@ -110,7 +110,8 @@ void check_closed_manifold(const std::vector<Tri>& shell) {
 
 void make_cavity_problem(PointsView points, const std::vector<Tri>& shell,
                          const std::vector<Tri>& constraints,
-                         const std::vector<Index>& free_points, CavityProblem& problem) {
+                         const std::vector<Index>& free_points, CavityProblem& problem,
+                         bool shell_of_mesh) {
   problem.global.clear();
   problem.xyz.clear();
   problem.faces.clear();
@@ -129,8 +130,10 @@ void make_cavity_problem(PointsView points, const std::vector<Tri>& shell,
                   "fill_cavity: free point " + std::to_string(v) + " is outside [0, " +
                       std::to_string(points.count) + ")",
                   ElementKind::vertex, {{v}});
-  check_duplicates(shell, constraints);
-  check_closed_manifold(shell);
+  if (!shell_of_mesh) {
+    check_duplicates(shell, constraints);
+    check_closed_manifold(shell);
+  }
 
   std::vector<Index>& g = problem.global;
   for (const Tri& t : shell) g.insert(g.end(), t.begin(), t.end());

@@ -27,10 +27,13 @@ struct CavityProblem {
 // Checks indices, degenerate and duplicate triangles, and that the shell is a
 // closed, edge-manifold, consistently oriented surface; throws
 // Error(invalid_argument) naming the offending faces or edges otherwise.
+// `shell_of_mesh`: the caller vouches for the last two (a cavity cut from a
+// valid mesh, Cavity::closed_manifold), whose checks are skipped.
 // Fills `problem` in place (its vectors keep their memory: one per thread serves
 // every search).
 void make_cavity_problem(PointsView points, const std::vector<Tri>& shell,
                          const std::vector<Tri>& constraints,
-                         const std::vector<Index>& free_points, CavityProblem& problem);
+                         const std::vector<Index>& free_points, CavityProblem& problem,
+                         bool shell_of_mesh = false);
 
 }  // namespace lastresort::internal

@@ -4,6 +4,7 @@
 
 #include "internal/batches.h"
 #include "internal/flips.h"
+#include "internal/mesh_cavity.h"
 #include "internal/recovery_contacts.h"
 #include "lastresort/errors.h"
 #include "lastresort/intersections.h"
@@ -196,7 +197,11 @@ CavityOptions FaceRecoverer::fill_options() const {
 CavityResult FaceRecoverer::search(const Cavity& cavity, const std::vector<Tri>& constraints,
                                    const std::vector<Index>& free_points) const {
   try {
-    return fill_cavity(mesh_.view(), cavity.shell, constraints, free_points, fill_options());
+    // The stitched shells of open cavities get fill_cavity's checks.
+    return cavity.closed_manifold ? fill_mesh_cavity(mesh_.view(), cavity.shell, constraints,
+                                                     free_points, fill_options())
+                                  : fill_cavity(mesh_.view(), cavity.shell, constraints,
+                                                free_points, fill_options());
   } catch (const Error& e) {
     // A cavity the search refuses (e.g. a constraint it cannot place) is a
     // failed attempt, not a failed run; anything else is a bug.
