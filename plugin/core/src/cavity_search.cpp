@@ -193,12 +193,15 @@ class Search {
       for (int s = 0; s < front_.face_slots(); ++s) {
         const FrontFace& f = front_.face(s);
         if (!f.active) continue;
+        // Counting past the best face's count cannot make this face the best.
+        const int enough = best < 0 ? std::numeric_limits<int>::max() : best_count;
         int count = 0;
         double top = 0;
         for (const Candidate& c : f.built ? f.candidates : f.usable) {
           if (c.quality <= bound_) break;
           if (!c.alive) continue;
           if (count++ == 0) top = c.quality;
+          if (count > enough) break;
         }
         if (count == 0) {
           add_reasons(f, conflict);
