@@ -11,6 +11,7 @@
 #include <set>
 
 #include "internal/input_mesh.h"
+#include "work_mesh_fixture.h"
 #include "lastresort/delaunay.h"
 #include "lastresort/predicates.h"
 #include "lastresort/tet_mesh.h"
@@ -24,9 +25,7 @@ using internal::Flip;
 using internal::WorkMesh;
 
 WorkMesh work_mesh(const std::vector<Point>& points, const std::vector<Tet>& tets) {
-  std::vector<std::array<Index, 4>> adjacency;
-  internal::require_conforming_mesh(view(points), tets, "flips_test", &adjacency);
-  return WorkMesh(view(points), tets, {}, std::move(adjacency));
+  return lastresort::testing::work_mesh_of(points, tets);
 }
 
 Tet positive(const std::vector<Point>& p, Tet t) {

@@ -8,8 +8,8 @@
 #include <random>
 
 #include "internal/carving.h"
-#include "internal/input_mesh.h"
 #include "lastresort/delaunay.h"
+#include "work_mesh_fixture.h"
 
 namespace {
 
@@ -22,10 +22,7 @@ TEST(MeshCavity, SameFillsAsTheCheckedSearchOnVertexStars) {
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<Point> points(400);
   for (Point& p : points) p = {u(rng), u(rng), u(rng)};
-  const std::vector<Tet> tets = delaunay(view(points)).tets;
-  std::vector<std::array<Index, 4>> adjacency;
-  internal::require_conforming_mesh(view(points), tets, "mesh_cavity_test", &adjacency);
-  WorkMesh mesh(view(points), tets, {}, std::move(adjacency));
+  WorkMesh mesh = lastresort::testing::work_mesh_of(points, delaunay(view(points)).tets);
   CavityBuilder builder(mesh);
   int compared = 0;
   for (Index v = 0; v < static_cast<Index>(points.size()); v += 11) {
@@ -56,9 +53,7 @@ TEST(MeshCavity, ShellWithANonManifoldEdgeIsNotClosedManifold) {
   const std::vector<Point> points = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, 0.5, 1},
                                      {0.5, -1, 0}, {0.5, -0.5, -1}};
   const std::vector<Tet> tets = delaunay(view(points)).tets;
-  std::vector<std::array<Index, 4>> adjacency;
-  internal::require_conforming_mesh(view(points), tets, "mesh_cavity_test", &adjacency);
-  WorkMesh mesh(view(points), tets, {}, std::move(adjacency));
+  WorkMesh mesh = lastresort::testing::work_mesh_of(points, tets);
   // Two tets of the edge (0, 1) that share no face.
   std::vector<Index> ring;
   for (Index t = 0; t < static_cast<Index>(tets.size()); ++t) {
