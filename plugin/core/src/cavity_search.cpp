@@ -149,8 +149,9 @@ class Search {
   }
 
  private:
-  // restart: an improvement was found and the search goes back to the root
-  // (restart_due); nothing below was proven dead.
+  // restart: the search goes back to the root, after an improvement
+  // (restart_due) or to build every face (eager_due_); nothing below was
+  // proven dead.
   enum class Outcome { exhausted, stopped, restart };
 
   bool out_of_budget() {
