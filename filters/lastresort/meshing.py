@@ -312,8 +312,7 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
                                 int(cavity_budget), int(max_passes), int(total_budget),
                                 float(time_budget), int(grow), float(star_threshold),
                                 int(threads))
-    before = _stats(points, tets, measure, threshold)
-    after = _stats(points, out["tets"], measure, threshold)
+    before, after = out["quality_before"], out["quality_after"]
     report = {
         "improved_elements": out["improved_elements"],
         "unimproved": [{"tet": tet, "quality": quality, "reason": out["reasons"][why],
@@ -332,11 +331,6 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     }
     new_materials = out["materials"] if len(out["materials"]) else np.zeros(len(out["tets"]), np.int32)
     return ImproveResult(out["tets"], new_materials, report)
-
-
-def _stats(points: np.ndarray, tets: np.ndarray, measure: str, threshold: float) -> dict:
-    """quality_stats of arrays already checked (or made by the core): no second check."""
-    return _core.quality_stats(points, tets, measure, float(threshold), 10)
 
 
 def _summary(stats: dict) -> dict:

@@ -1,6 +1,7 @@
 #include <nanobind/stl/string.h>
 
 #include "arrays.h"
+#include "reports.h"
 #include "lastresort/improve.h"
 
 namespace lastresort::python {
@@ -54,6 +55,8 @@ void bind_improve(nb::module_& m) {
     d["nodes"] = r.nodes;
     d["cavities"] = r.cavities;
     d["valid"] = r.valid;
+    d["quality_before"] = stats_dict(r.quality_before);
+    d["quality_after"] = stats_dict(r.quality_after);
     return d;
   });
 }

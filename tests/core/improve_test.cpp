@@ -10,6 +10,7 @@
 #include "lastresort/boundary_recovery.h"
 #include "lastresort/delaunay.h"
 #include "lastresort/errors.h"
+#include "lastresort/quality.h"
 #include "lastresort/tet_mesh.h"
 #include "lastresort/validate.h"
 #include "recovery_test_shapes.h"
@@ -62,6 +63,29 @@ TEST(Improve, WorstQualityRisesAndBoundaryStays) {
   for (const Tet& t : r.tets) used.insert(t.begin(), t.end());
   EXPECT_EQ(used.size(), pts.size());
   for (const auto& u : r.unimproved) EXPECT_LE(u.quality, o.threshold);
+}
+
+// The report's statistics are quality_stats of the input and of the output,
+// in the options' measure and threshold.
+TEST(Improve, StatisticsAreThoseOfInputAndOutput) {
+  const std::vector<Point> pts = jittered_points(60, 3);
+  const std::vector<Tet> tets = delaunay(view(pts)).tets;
+  ImproveOptions o;
+  o.threshold = 0.2;
+  o.measure = QualityMeasure::radius_ratio;
+  const ImproveResult r = improve_quality(view(pts), tets, {}, {}, o);
+  ASSERT_GT(r.improved_elements, 0);
+  for (const auto& [got, of] : {std::pair{&r.quality_before, &tets}, std::pair{&r.quality_after, &r.tets}}) {
+    const QualityStats want = quality_stats(view(pts), *of, o.measure, o.threshold);
+    EXPECT_EQ(got->measure, QualityMeasure::radius_ratio);
+    EXPECT_EQ(got->count, want.count);
+    EXPECT_EQ(got->min, want.min);
+    EXPECT_EQ(got->mean, want.mean);
+    EXPECT_EQ(got->below_threshold, want.below_threshold);
+    EXPECT_EQ(got->slivers, want.slivers);
+    EXPECT_EQ(got->histogram, want.histogram);
+  }
+  EXPECT_EQ(r.quality_after.min, r.min_quality_after);
 }
 
 TEST(Improve, KeepsSurfaceAndMaterials) {

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <map>
 
+#include "internal/background.h"
 #include "internal/batches.h"
 #include "internal/exact_range.h"
 #include "internal/input_mesh.h"
@@ -236,24 +237,12 @@ struct QueueRun {
   Index flips = 0;
 };
 
-// work() on a thread of its own; its predicate counts join the totals.
-template <class Work>
-auto in_background(Work work) {
-  return std::async(std::launch::async, [work] {
-    auto result = work();
-    internal::flush_predicate_counts();
-    return result;
-  });
-}
+using internal::in_background;
 
-// quality_stats in the background, on that one thread: the recovery's own
-// phases keep the other cores. `tets` must outlive the future and stay unchanged.
+// The options' measure and threshold.
 std::future<QualityStats> stats_in_background(PointsView points, const std::vector<Tet>& tets,
                                               const RecoveryOptions& options) {
-  return in_background([points, &tets, measure = options.measure, threshold = options.threshold] {
-    return internal::quality_stats_on(points, tets, measure, threshold,
-                                      kDefaultHistogramBins, 1);
-  });
+  return internal::stats_in_background(points, tets, options.measure, options.threshold);
 }
 
 QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,

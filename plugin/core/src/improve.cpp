@@ -5,6 +5,7 @@
 #include <chrono>
 #include <map>
 
+#include "internal/background.h"
 #include "internal/batches.h"
 #include "internal/exact_range.h"
 #include "internal/input_mesh.h"
@@ -69,6 +70,7 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
                               const std::vector<Index>& materials,
                               const ImproveOptions& options) {
   check_input(points, tets, surface, materials);
+  const PointsView caller_points = points;  // the statistics use the caller's coordinates
   const internal::ExactRangePoints in_range(points, "improve_quality");
   points = in_range.view();
   std::vector<std::array<Index, 4>> adjacency;
@@ -76,6 +78,10 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
   internal::KnownCrossings boundary;
   internal::require_conforming_mesh(points, tets, "improve_quality", &adjacency, &boundary);
   ImproveResult result;
+  // The input's statistics on a second thread while the improvement runs
+  // (joined before any return; on an exception, the future's destructor waits).
+  auto stats_before =
+      internal::stats_in_background(caller_points, tets, options.measure, options.threshold);
   WorkMesh mesh(points, tets, materials, std::move(adjacency));  // labels: materials, or -1 everywhere
   const internal::FaceIndex faces = internal::index_faces(surface);
 
@@ -307,9 +313,14 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
   }
   result.mean_quality_after =
       result.tets.empty() ? 0 : sum / static_cast<double>(result.tets.size());
+  // The output's statistics beside its validation (which reads only the result).
+  auto stats_after =
+      internal::stats_in_background(caller_points, result.tets, options.measure, options.threshold);
   result.valid = internal::validate_with_adjacency(points, result.tets, surface, result.materials,
                                                   nullptr, &boundary)
                      .valid();
+  result.quality_before = stats_before.get();
+  result.quality_after = stats_after.get();
   return result;
 }
 

@@ -62,6 +62,9 @@ struct ImproveResult {
   std::vector<UnimprovedElement> unimproved;  // targets left at the end
   double min_quality_before = 0, min_quality_after = 0;
   double mean_quality_before = 0, mean_quality_after = 0;
+  // Of the input and of the output tets (options.measure; below_threshold
+  // counts q <= options.threshold; 10 histogram bins), as quality_stats gives.
+  QualityStats quality_before, quality_after;
   std::int64_t nodes = 0;  // cavity search nodes
   Index cavities = 0;      // cavity searches run
   bool valid = false;      // the exact validator's verdict (against `surface` when given)
