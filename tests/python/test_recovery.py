@@ -227,3 +227,16 @@ def test_unimproved_elements_say_whether_all_their_vertices_are_on_the_surface(s
         on_surface = np.isin(np.array([u["tet"] for u in left]), np.unique(surface)).all(axis=1)
         assert [u["on_surface"] for u in left] == on_surface.tolist()
         assert on_surface.all() if not with_interior else not on_surface.all()
+
+
+def test_improvement_report_statistics_are_quality_stats_of_input_and_output(samples):
+    points, surface = read_surface(samples / "nested_shells.ply")
+    tets, materials, _ = lastresort.recover_boundary(points, lastresort.delaunay(points), surface)
+    result = lastresort.improve_quality(points, tets, surface, materials, threshold=0.25,
+                                        measure="mean_ratio")
+    assert result.report["improved_elements"] > 0
+    for key, mesh in (("quality_before", tets), ("quality_after", result.tets)):
+        want = lastresort.quality_stats(points, mesh, "mean_ratio", 0.25)
+        got = result.report[key]
+        assert got == {k: want[k] for k in got}, key
+    assert result.report["slivers_after"] == result.report["quality_after"]["slivers"]
