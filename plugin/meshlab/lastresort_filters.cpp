@@ -296,7 +296,9 @@ void improve_in_place(const std::vector<Point>& points, std::vector<Tet>& tets, 
   std::string line = "quality improvement: " + std::to_string(r.improved_elements) + " elements improved, worst " +
                      to_string(params.measure) + " " + format("%.4g", r.min_quality_before) + " -> " +
                      format("%.4g", r.min_quality_after) + ", mean " + format("%.4g", r.mean_quality_before) +
-                     " -> " + format("%.4g", r.mean_quality_after) + " (" + std::to_string(r.cavities) +
+                     " -> " + format("%.4g", r.mean_quality_after) + ", slivers " +
+                     std::to_string(r.quality_before.slivers) + " -> " +
+                     std::to_string(r.quality_after.slivers) + " (" + std::to_string(r.cavities) +
                      " cavities, " + std::to_string(r.nodes) + " search nodes); " + std::to_string(r.tets.size()) +
                      " tets; " + (r.valid ? "valid" : "NOT valid");
   for (const auto& [reason, n] : reasons) line += "; " + std::to_string(n) + " left: " + reason;

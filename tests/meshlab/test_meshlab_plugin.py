@@ -349,6 +349,8 @@ def test_recovery_with_improve_after(meshlab, sample):
     line = next(l for l in run.stdout.splitlines() if "quality improvement: " in l)
     before, after = map(float, re.search(r"worst volume_ratio (\S+) -> (\S+),", line).groups())
     assert after >= before
+    slivers_before, slivers_after = map(int, re.search(r"slivers (\d+) -> (\d+)", line).groups())
+    assert slivers_after <= slivers_before
     core_worst = min(float(q) for _, q in (l.split() for l in core_tool("quality", d / "both.mesh", 2.0)))
     assert core_worst == pytest.approx(after, rel=1e-3)
 
