@@ -14,8 +14,6 @@
 #include "internal/batches.h"
 #include "internal/exact_range.h"
 #include "internal/input_mesh.h"
-#include "internal/predicates_inline.h"
-#include "internal/quality_stats.h"
 #include "internal/winding.h"
 #include "internal/carving.h"
 #include "internal/delaunay_mesh.h"
@@ -238,12 +236,7 @@ struct QueueRun {
 };
 
 using internal::in_background;
-
-// The options' measure and threshold.
-std::future<QualityStats> stats_in_background(PointsView points, const std::vector<Tet>& tets,
-                                              const RecoveryOptions& options) {
-  return internal::stats_in_background(points, tets, options.measure, options.threshold);
-}
+using internal::stats_in_background;
 
 QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
                               std::vector<char>& present, const std::vector<char>& excluded,
@@ -396,20 +389,22 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   // next phases (the work mesh, the flood) leave a core idle, where the checks
   // use both. (Joined before any return; on an exception, the future's
   // destructor waits for it.)
-  auto quality_before = stats_in_background(caller_points, tets, options);
+  auto quality_before =
+      stats_in_background(caller_points, tets, options.measure, options.threshold);
   const Index F = static_cast<Index>(given_surface.size());
 
   WorkMesh mesh(points, tets, materials, std::move(adjacency));
   check_vertices_used(mesh, given_surface);
-  if (!theta.known) {
-    std::vector<char> in_mesh(F, 0);
-    for (Index f = 0; f < F; ++f) {
-      const Tri& t = given_surface[f];
-      in_mesh[f] = mesh.find_face(t[0], t[1], t[2]).tet >= 0;
-    }
-    theta.pairs = internal::surface_crossings(points, given_surface, std::vector<char>(F, 1),
-                                              &in_mesh);
+  // Θ triangles already faces of the mesh (by vertex set; the ghost pyramids
+  // added below give no Θ triangle a tet it did not have).
+  std::vector<char> present(F, 0);
+  for (Index f = 0; f < F; ++f) {
+    const Tri& t = given_surface[f];
+    present[f] = mesh.find_face(t[0], t[1], t[2]).tet >= 0;
   }
+  if (!theta.known)
+    theta.pairs = internal::surface_crossings(points, given_surface, std::vector<char>(F, 1),
+                                              &present);
   const std::vector<std::array<Index, 2>>& intersecting = theta.pairs;
 
   RecoveryResult result;
@@ -438,9 +433,6 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
     partners[p[1]].push_back(p[0]);
   }
 
-  std::vector<char> present(F, 0);
-  for (Index f = 0; f < F; ++f)
-    present[f] = mesh.find_face(surface[f][0], surface[f][1], surface[f][2]).tet >= 0;
   result.missing_faces_before =
       static_cast<Index>(std::count(present.begin(), present.end(), 0));
 
@@ -542,7 +534,8 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   // The validator's face table also gives the missing triangles (the same ones
   // missing_faces would find: every output tet has distinct in-range vertices).
   // The output's statistics alongside its validation (which reads only the result).
-  auto quality_after = stats_in_background(view(result.points), result.tets, options);
+  auto quality_after = stats_in_background(view(result.points), result.tets, options.measure,
+                                           options.threshold);
   // Θ's crossings were found exactly above: where the output's boundary is made
   // of Θ triangles, they are its crossings too.
   const internal::KnownCrossings theta_crossings{surface, intersecting};
