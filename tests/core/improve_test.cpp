@@ -141,6 +141,67 @@ TEST(Improve, BudgetIsHonoured) {
   EXPECT_TRUE(r.valid);
 }
 
+// recover_boundary with options.improve: the same mesh as recover_boundary
+// then improve_quality, with the improvement's report, in one call.
+TEST(Improve, InRecoveryEqualsRecoveryThenImprovement) {
+  recovery_shapes::Shape s = recovery_shapes::bumpy_sphere(2, 1.0, 0.2);
+  recovery_shapes::append(s, recovery_shapes::bumpy_sphere(1, 0.5, 0.1));
+  const std::vector<Tet> tets = delaunay(view(s.points)).tets;
+  ImproveOptions io;
+  io.threshold = 0.2;
+  io.cavity_node_budget = 300;
+  const RecoveryResult rec = recover_boundary(view(s.points), tets, s.surface);
+  ASSERT_TRUE(rec.valid);
+  const ImproveResult two_calls =
+      improve_quality(view(rec.points), rec.tets, s.surface, rec.materials, io);
+  RecoveryOptions ro;
+  ro.improve = true;
+  ro.improvement = io;
+  const RecoveryResult one_call = recover_boundary(view(s.points), tets, s.surface, {}, ro);
+  ASSERT_TRUE(one_call.improved);
+  EXPECT_GT(two_calls.improved_elements, 0);
+  EXPECT_EQ(one_call.tets, two_calls.tets);
+  EXPECT_EQ(one_call.materials, two_calls.materials);
+  EXPECT_EQ(one_call.improvement.improved_elements, two_calls.improved_elements);
+  EXPECT_EQ(one_call.improvement.nodes, two_calls.nodes);
+  EXPECT_TRUE(one_call.improvement.tets.empty());
+  EXPECT_TRUE(one_call.valid);
+  EXPECT_EQ(one_call.missing_faces_after, 0);
+  // Statistics: the recovered mesh's before the improvement, the output's after.
+  EXPECT_EQ(one_call.improvement.quality_before.min, rec.quality_after.min);
+  EXPECT_EQ(one_call.improvement.quality_before.mean, rec.quality_after.mean);
+  EXPECT_EQ(one_call.quality_after.min, two_calls.quality_after.min);
+  EXPECT_EQ(one_call.quality_before.min, rec.quality_before.min);
+  EXPECT_GT(one_call.quality_after.min, rec.quality_after.min);
+  const ValidationReport v = validate(view(s.points), one_call.tets, s.surface, one_call.materials);
+  EXPECT_TRUE(v.valid()) << v.summary();
+  // Without the option nothing changes.
+  const RecoveryResult plain = recover_boundary(view(s.points), tets, s.surface, {}, {});
+  EXPECT_FALSE(plain.improved);
+  EXPECT_EQ(plain.tets, rec.tets);
+}
+
+// A node budget that ends the run early: the worst elements come first (the
+// small cavities' sweeps, and a refill's own poor tets in its pass), so a
+// small fraction of the full run's nodes already gives most of its rise of
+// the worst element.
+TEST(Improve, BudgetedRunRaisesTheWorstElementFirst) {
+  std::vector<Point> pts = jittered_points(150, 5);
+  const std::vector<Tet> tets = delaunay(view(pts)).tets;
+  ImproveOptions o;
+  o.threshold = 0.3;
+  const ImproveResult full = improve_quality(view(pts), tets, {}, {}, o);
+  ImproveOptions budgeted = o;
+  budgeted.total_node_budget = full.nodes / 10;
+  const ImproveResult quick = improve_quality(view(pts), tets, {}, {}, budgeted);
+  std::printf("worst element: %.4f, after a tenth of the nodes %.4f, after all %.4f\n",
+              full.min_quality_before, quick.min_quality_after, full.min_quality_after);
+  EXPECT_TRUE(quick.valid);
+  EXPECT_LT(quick.nodes, full.nodes);
+  EXPECT_GT(quick.min_quality_after - full.min_quality_before,
+            0.5 * (full.min_quality_after - full.min_quality_before));
+}
+
 TEST(Improve, BadInputThrows) {
   std::vector<Point> pts = jittered_points(10, 1);
   std::vector<Tet> tets = delaunay(view(pts)).tets;

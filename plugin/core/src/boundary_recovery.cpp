@@ -13,6 +13,7 @@
 #include "internal/background.h"
 #include "internal/batches.h"
 #include "internal/exact_range.h"
+#include "internal/improve_checked.h"
 #include "internal/input_mesh.h"
 #include "internal/winding.h"
 #include "internal/carving.h"
@@ -376,6 +377,36 @@ struct ThetaCrossings {
   std::vector<std::array<Index, 2>> pairs;
 };
 
+// options.improve: the improvement of the validated output (`check`, with its
+// adjacency and boundary crossings), in place of the output.
+void improve_output(RecoveryResult& result, const ValidationReport& check,
+                    std::vector<std::array<Index, 4>> adjacency,
+                    const internal::KnownCrossings& boundary, const std::vector<Tri>& surface,
+                    const RecoveryOptions& options) {
+  const bool conforming = check.out_of_range_tets.empty() && check.non_positive_tets.empty() &&
+                          check.overshared_faces.empty() && check.misoriented_faces.empty() &&
+                          check.overlapping_tets.empty();
+  if (!conforming) {  // never from the recovery; the output is returned unimproved
+    result.quality_after = internal::quality_stats_on(view(result.points), result.tets,
+                                                      options.measure, options.threshold,
+                                                      kDefaultHistogramBins, 0);
+    return;
+  }
+  const internal::ExactRangePoints in_range(view(result.points), "recover_boundary");
+  ImproveResult improved =
+      internal::improve_checked(in_range.view(), view(result.points), result.tets,
+                                std::move(adjacency), boundary, surface, result.materials,
+                                options.improvement);
+  result.tets = std::move(improved.tets);
+  result.materials = std::move(improved.materials);
+  improved.tets.clear();
+  improved.materials.clear();
+  result.quality_after = improved.quality_after;
+  result.valid = improved.valid;
+  result.improved = true;
+  result.improvement = std::move(improved);
+}
+
 // recover_boundary after its input checks: `tets` is a valid mesh of
 // `in_range`'s points with `adjacency`; Θ passed its topological checks.
 RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
@@ -534,13 +565,20 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   // The validator's face table also gives the missing triangles (the same ones
   // missing_faces would find: every output tet has distinct in-range vertices).
   // The output's statistics alongside its validation (which reads only the result).
-  auto quality_after = stats_in_background(view(result.points), result.tets, options.measure,
-                                           options.threshold);
+  // (An improvement computes these statistics as its input's.)
+  std::future<QualityStats> quality_after;
+  if (!options.improve)
+    quality_after = stats_in_background(view(result.points), result.tets, options.measure,
+                                        options.threshold);
   // Θ's crossings were found exactly above: where the output's boundary is made
   // of Θ triangles, they are its crossings too.
   const internal::KnownCrossings theta_crossings{surface, intersecting};
+  std::vector<std::array<Index, 4>> output_adjacency;
+  internal::KnownCrossings output_boundary;
   ValidationReport check = internal::validate_with_adjacency(
-      view(result.points), result.tets, surface, result.materials, nullptr, &theta_crossings);
+      view(result.points), result.tets, surface, result.materials,
+      options.improve ? &output_adjacency : nullptr, &theta_crossings,
+      options.improve ? &output_boundary : nullptr);
   const std::vector<Index>& still_missing = check.missing_surface_faces;
   result.missing_faces_after = static_cast<Index>(still_missing.size());
   result.recovered_faces = result.missing_faces_before - result.missing_faces_after;
@@ -560,7 +598,11 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   }
   result.valid = check.valid();
   result.quality_before = quality_before.get();
-  result.quality_after = quality_after.get();
+  if (options.improve) {
+    improve_output(result, check, std::move(output_adjacency), output_boundary, surface, options);
+  } else {
+    result.quality_after = quality_after.get();
+  }
   return result;
 }
 

@@ -8,6 +8,7 @@
 #include "internal/background.h"
 #include "internal/batches.h"
 #include "internal/exact_range.h"
+#include "internal/improve_checked.h"
 #include "internal/input_mesh.h"
 #include "internal/mesh_cavity.h"
 #include "internal/carving.h"
@@ -65,18 +66,17 @@ bool is_sliver(const WorkMesh& m, const Tet& t) {
 
 }  // namespace
 
-ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
-                              const std::vector<Tri>& surface,
-                              const std::vector<Index>& materials,
-                              const ImproveOptions& options) {
-  check_input(points, tets, surface, materials);
-  const PointsView caller_points = points;  // the statistics use the caller's coordinates
-  const internal::ExactRangePoints in_range(points, "improve_quality");
-  points = in_range.view();
-  std::vector<std::array<Index, 4>> adjacency;
-  // The boundary stays as it is: its crossings, found here, serve the final validation.
-  internal::KnownCrossings boundary;
-  internal::require_conforming_mesh(points, tets, "improve_quality", &adjacency, &boundary);
+namespace internal {
+
+ImproveResult improve_checked(PointsView points, PointsView caller_points,
+                              const std::vector<Tet>& tets,
+                              std::vector<std::array<Index, 4>> adjacency,
+                              const KnownCrossings& boundary, const std::vector<Tri>& surface,
+                              const std::vector<Index>& materials, const ImproveOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   ImproveResult result;
   // The input's statistics on a second thread while the improvement runs
   // (joined before any return; on an exception, the future's destructor waits).
@@ -95,10 +95,6 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
   }
   result.mean_quality_before = tets.empty() ? 0 : sum / static_cast<double>(tets.size());
 
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
   auto spent = [&] {
     return (options.total_node_budget > 0 && result.nodes >= options.total_node_budget) ||
            (options.time_budget_seconds > 0 && elapsed() >= options.time_budget_seconds);
@@ -125,7 +121,7 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
     Index cavities = 0;
     std::vector<std::pair<std::vector<Index>, CavityStatus>> rejected;
   };
-  auto plan_target = [&](Index t, CavityBuilder& builder) {
+  auto plan_target = [&](Index t, CavityBuilder& builder, bool small_only) {
     Plan p;
     p.target = t;
     const Tet target = mesh.tets[t];
@@ -139,7 +135,7 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
     builder.restrict_to_label(mesh.labels[t]);
     builder.add(t);
     for (int i = 0; i < 4; ++i) builder.add(mesh.adjacent[t][i]);
-    const int levels = q0 <= options.star_cavity_threshold ? 3 : 2;
+    const int levels = q0 <= options.star_cavity_threshold && !small_only ? 3 : 2;
     for (int level = 0; level < levels && !spent(); ++level) {
       if (level == 1) {
         builder.grow_layer();
@@ -213,7 +209,15 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
         return std::count_if(cavity.tets.begin(), cavity.tets.end(),
                              [&](Index c) { return is_sliver(mesh, mesh.tets[c]); });
       };
-      if (found && r.min_quality > worst &&
+      // The search counts a near-flat tet (computed quality 0 or below) as the
+      // smallest positive double; the mesh counts it as computed, and so does
+      // "strictly better" (else flat tets could replace flat tets forever).
+      auto fill_worst = [&] {
+        double w = 1e300;
+        for (const Tet& x : r.tets) w = std::min(w, quality_of(mesh, x, options.measure));
+        return w;
+      };
+      if (found && r.min_quality > worst && fill_worst() > worst &&
           (r.mean_quality >= mean || slivers_in_fill() <= slivers_in_cavity())) {
         p.accepted = true;
         p.cavity = std::move(cavity);
@@ -231,7 +235,14 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
   for (int w = 0; w < threads; ++w) builders.emplace_back(mesh);
   internal::BatchSeparation separation(mesh);
   internal::ReplacementClock clock;  // for plans made before an earlier refill of their batch
-  for (int pass = 0; pass < std::max(1, options.max_passes) && !spent(); ++pass) {
+  // First sweeps with the small cavities only, until they improve nothing:
+  // they fix most of the worst elements in microseconds, where one star
+  // cavity's search takes milliseconds (on a 20k-triangle folded surface,
+  // tens), so a budgeted run raises the worst element sooner. Then the passes
+  // with every cavity level. (Each sweep kind at most max_passes times.)
+  const int max_passes = std::max(1, options.max_passes);
+  bool small_only = true;
+  for (int small_sweeps = 0, passes = 0; !spent();) {
     // Targets, worst first (ties by slot, so the order is deterministic).
     std::vector<std::pair<double, Index>> pending;
     for (Index t = 0; t < static_cast<Index>(mesh.tets.size()); ++t)
@@ -253,7 +264,9 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
       const std::uint64_t planned_at = clock.now();
       std::vector<Plan> plans(batch.size());
       internal::parallel_for(static_cast<int>(batch.size()), std::min<int>(threads, batch.size()),
-                             [&](int i, int w) { plans[i] = plan_target(batch[i], builders[w]); });
+                             [&](int i, int w) {
+                               plans[i] = plan_target(batch[i], builders[w], small_only);
+                             });
       for (Plan& p : plans) {
         const Index t = p.target;
         result.nodes += p.nodes;
@@ -270,7 +283,12 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
           if (internal::replace_cavity(mesh, p.cavity, p.fill, mesh.labels[t], &ids)) {
             clock.replaced(p.cavity, ids);
             if (quality.size() < mesh.tets.size()) quality.resize(mesh.tets.size());
-            for (Index id : ids) quality[id] = quality_of(mesh, mesh.tets[id], options.measure);
+            // The refill's own poor tets join this pass, in quality order: the
+            // worst element now is always the next target.
+            for (Index id : ids) {
+              quality[id] = quality_of(mesh, mesh.tets[id], options.measure);
+              if (quality[id] <= options.threshold) rest.push_back({quality[id], id});
+            }
             accepted = true;
           }
         }
@@ -286,7 +304,11 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
       std::sort(rest.begin(), rest.end());
       pending = std::move(rest);
     }
-    if (!improved_any) break;
+    if (small_only) {
+      small_only = improved_any && ++small_sweeps < max_passes;
+    } else if (!improved_any || ++passes >= max_passes) {
+      break;
+    }
   }
 
   std::vector<char> on_surface(static_cast<std::size_t>(points.count), 0);
@@ -321,6 +343,29 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
                      .valid();
   result.quality_before = stats_before.get();
   result.quality_after = stats_after.get();
+  result.seconds = elapsed();
+  return result;
+}
+
+}  // namespace internal
+
+ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
+                              const std::vector<Tri>& surface,
+                              const std::vector<Index>& materials,
+                              const ImproveOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  check_input(points, tets, surface, materials);
+  const internal::ExactRangePoints in_range(points, "improve_quality");
+  std::vector<std::array<Index, 4>> adjacency;
+  // The boundary stays as it is: its crossings, found here, serve the final validation.
+  internal::KnownCrossings boundary;
+  internal::require_conforming_mesh(in_range.view(), tets, "improve_quality", &adjacency,
+                                    &boundary);
+  ImproveResult result = internal::improve_checked(in_range.view(), points, tets,
+                                                   std::move(adjacency), boundary, surface,
+                                                   materials, options);
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

@@ -8,6 +8,7 @@
 
 #include "lastresort/cavity_search.h"
 #include "lastresort/delaunay.h"
+#include "lastresort/improve.h"
 #include "lastresort/quality.h"
 #include "lastresort/types.h"
 
@@ -51,6 +52,12 @@ struct RecoveryOptions {
   // Opt-in: for a cavity proven infeasible, add one Steiner point strictly
   // inside it (never on Θ). Off by default; every point added is reported.
   bool allow_steiner = false;
+  // Then raise the recovered mesh's quality in the same call: improve_quality
+  // with `improvement`, without checking the mesh again (the recovery's
+  // validation did, and gives the adjacency and the boundary's crossings that
+  // the improvement needs). Off by default.
+  bool improve = false;
+  ImproveOptions improvement;
 };
 
 enum class UnrecoveredReason {
@@ -87,6 +94,13 @@ struct RecoveryResult {
   // Θ triangles of shells given inward oriented (every triangle reversed), which
   // the recovery reversed: the output is validated against Θ with them reversed.
   std::vector<Index> reversed_faces;
+  // With options.improve: whether the improvement ran (it needs a conforming
+  // output, which the recovery always gives) and its result, whose tets and
+  // materials are `tets` and `materials` above (left empty here). Then
+  // `quality_after` and `valid` are the improved mesh's, and
+  // improvement.quality_before is the recovered mesh's.
+  bool improved = false;
+  ImproveResult improvement;
 };
 
 // Recovers every triangle of `surface` (Θ, indices into points; closed shells,

@@ -20,9 +20,15 @@ struct ImproveOptions {
   // Search nodes per cavity (the fill is optimizing: the best fill found within
   // this budget is used).
   std::int64_t cavity_node_budget = 2000;
-  // Passes over the targets; a pass that improves nothing ends the run.
+  // Passes over the targets, worst first; a pass that improves nothing ends
+  // the run. Before them, up to as many sweeps with the two small cavities
+  // only (see star_cavity_threshold), while they improve something: they fix
+  // most of the worst elements in a fraction of the time, so a run that hits
+  // its budget has raised the worst element the most. A refill's own elements
+  // below the threshold join the pass they were made in.
   int max_passes = 3;
-  // Whole-run budgets; <= 0 means unlimited.
+  // Whole-run budgets; <= 0 means unlimited. The time budget counts from the
+  // end of the input checks; what was improved by then is kept.
   std::int64_t total_node_budget = 0;
   double time_budget_seconds = 0.0;
   // The first cavity is the element and its face neighbours, the second adds
@@ -68,6 +74,7 @@ struct ImproveResult {
   std::int64_t nodes = 0;  // cavity search nodes
   Index cavities = 0;      // cavity searches run
   bool valid = false;      // the exact validator's verdict (against `surface` when given)
+  double seconds = 0;      // wall time of the improvement, its checks and validation included
 };
 
 // Improves the elements of (points, tets) whose quality is <= threshold. A
