@@ -47,31 +47,29 @@ def main() -> None:
           f"{'slivers':>7} {'tets':>7} {'seconds':>8}")
     for name, points, triangles in standard_inputs(args.sizes):
         start = time.perf_counter()
-        tets, recovered_materials, report = lastresort.recover_boundary(
-            points, lastresort.delaunay(points), triangles)
-        recovered = time.perf_counter()
-        improved, _, improve_report = lastresort.improve_quality(
-            points, tets, triangles, recovered_materials, threshold=args.threshold)
-        done = time.perf_counter()
+        tets, _, report = lastresort.recover_delaunay(points, triangles)
+        recovery_seconds = time.perf_counter() - start
+        # The improvement in the recovery's call (as `lastresort mesh --improve` runs
+        # it): its own time, checks and validation included, is in its report.
+        improved, _, full = lastresort.recover_delaunay(points, triangles,
+                                                        improve={"threshold": args.threshold})
         assert lastresort.validate(points, improved, triangles).valid
         # The improvement is anytime (worst elements first): the same run given
-        # half the recovery's time as its search budget, timed whole (its checks too).
-        budget_start = time.perf_counter()
-        quick, _, _ = lastresort.improve_quality(points, tets, triangles, recovered_materials,
-                                                 threshold=args.threshold,
-                                                 time_budget=0.5 * (recovered - start))
-        quick_seconds = time.perf_counter() - budget_start
+        # half the recovery's time as its budget.
+        quick, _, budgeted = lastresort.recover_delaunay(
+            points, triangles, improve={"threshold": args.threshold,
+                                        "time_budget": 0.5 * recovery_seconds})
         assert lastresort.validate(points, quick, triangles).valid
         nodes, elems, tg_seconds = tetgen_mesh(points, triangles)
         row = {"input": name, "recovered": stats(points, tets), "improved": stats(points, improved),
                "tetgen": stats(nodes, elems), "tetgen_steiner": int(len(nodes) - len(points)),
-               "budgeted": stats(points, quick), "recovery_seconds": recovered - start,
-               "improve_seconds": done - recovered, "budgeted_seconds": quick_seconds,
-               "tetgen_seconds": tg_seconds}
+               "budgeted": stats(points, quick), "recovery_seconds": recovery_seconds,
+               "improve_seconds": full["improvement"]["seconds"],
+               "budgeted_seconds": budgeted["improvement"]["seconds"], "tetgen_seconds": tg_seconds}
         rows.append(row)
-        for who, key, secs in (("recovered", "recovered", recovered - start),
-                               ("improved", "improved", done - recovered),
-                               ("budgeted", "budgeted", quick_seconds),
+        for who, key, secs in (("recovered", "recovered", recovery_seconds),
+                               ("improved", "improved", row["improve_seconds"]),
+                               ("budgeted", "budgeted", row["budgeted_seconds"]),
                                ("TetGen", "tetgen", tg_seconds)):
             s = row[key]
             print(f"{name:>16} | {who:>10} {s['min']:>7.4f} {s['mean']:>6.3f} {s['min_dihedral']:>7.2f} "

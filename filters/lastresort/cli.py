@@ -216,9 +216,10 @@ def _mesh(args) -> int:
     start = time.perf_counter()
     points, surface, interior = _surface_and_points(args)
     tets, materials, report = meshing.recover_delaunay(
-        points, surface, seed=args.seed, threshold=args.threshold, measure=args.measure)
+        points, surface, seed=args.seed, threshold=args.threshold, measure=args.measure,
+        improve=_improvement(args))
     report["interior_points"] = interior
-    return _finish_recovery(args, surface, tets, materials, report, start)
+    return _finish_recovery(args, tets, materials, report, start)
 
 
 def _load_pair(surface_path: str, tetmesh_path: str):
@@ -281,19 +282,20 @@ def _recover(args) -> int:
     mesh, surface = _load_pair(args.surface, args.tetmesh)
     tets, materials, report = meshing.recover_boundary(
         mesh.points, mesh.tets, surface, None if np.all(mesh.materials == 0) else mesh.materials,
-        path=args.path, threshold=args.threshold, measure=args.measure)
-    return _finish_recovery(args, surface, tets, materials, report, start)
+        path=args.path, threshold=args.threshold, measure=args.measure,
+        improve=_improvement(args))
+    return _finish_recovery(args, tets, materials, report, start)
 
 
-def _finish_recovery(args, surface, tets, materials, report, start) -> int:
-    """recover's and mesh's last steps: the optional improvement, the output, the report."""
+def _improvement(args):
+    """--improve as recover_*'s ``improve``: the improvement runs in the recovery's call
+    (its report under "improvement"; quality_after and valid are the improved mesh's)."""
+    return {"threshold": args.improve_threshold, "measure": args.measure} if args.improve else None
+
+
+def _finish_recovery(args, tets, materials, report, start) -> int:
+    """recover's and mesh's last steps: the output and the report."""
     points = report.pop("points")
-    if args.improve:
-        tets, materials, improvement = meshing.improve_quality(
-            points, tets, surface, materials, threshold=args.improve_threshold, measure=args.measure)
-        report["improvement"] = improvement
-        report["quality_after"] = improvement["quality_after"]
-        report["valid"] = report["valid"] and improvement["valid"]
     write_tetmesh(args.output, TetMesh(points, tets, materials))
     report["seconds"] = time.perf_counter() - start
     if args.report:

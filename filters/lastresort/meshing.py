@@ -117,7 +117,8 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
                      threshold: float = 0.0, measure: str = "volume_ratio",
                      cavity_budget: int = 100000, max_growth: int = 3, total_budget: int = 0,
                      time_budget: float = 0.0, allow_steiner: bool = False,
-                     optimize: bool = False, threads: int = 0) -> RecoveryResult:
+                     optimize: bool = False, threads: int = 0,
+                     improve: bool | dict = False) -> RecoveryResult:
     """Recovers every surface triangle as a face of the tet mesh, adding no vertex.
 
     Parameters
@@ -145,6 +146,12 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
     threads : int
         Threads searching the cavities of far-apart faces at once (0: every
         core). The result is the same for every thread count.
+    improve : bool or dict
+        Then raise the recovered mesh's quality in the same call: ``True``, or a
+        dict of ``improve_quality``'s options (``threshold``, ``time_budget``, ...;
+        ``threads`` defaults to this call's). The same mesh as ``improve_quality``
+        on the result, in less time: the recovery has just validated the mesh,
+        so it is not checked again.
 
     Returns
     -------
@@ -158,6 +165,9 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         ``flips`` (smallest cavities, 2-3 and 3-2 flips, refilled without a search),
         ``nodes`` (search nodes),
         ``points`` (the output points; equal to the input unless Steiner points were allowed).
+        With ``improve``: the tets and materials are the improved ones,
+        ``quality_after`` and ``valid`` are theirs, and ``improvement`` is
+        ``improve_quality``'s report (its ``quality_before`` is the recovered mesh's).
     """
     points = as_points(points)
     tets = as_tets(tets, len(points))
@@ -165,7 +175,8 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
     material_ids = as_materials(materials, len(tets))
     out = _core.recover_boundary(points, tets, surface, material_ids, path, float(threshold),
                                  measure, int(cavity_budget), int(max_growth), int(total_budget),
-                                 float(time_budget), bool(allow_steiner), bool(optimize), int(threads))
+                                 float(time_budget), bool(allow_steiner), bool(optimize), int(threads),
+                                 _improve_request(improve, threads))
     return _recovery_result(out)
 
 
@@ -191,13 +202,16 @@ def _recovery_result(out: dict) -> RecoveryResult:
         "nodes": out["nodes"],
         "points": new_points,
     }
+    if "improvement" in out:
+        report["improvement"] = _improve_report(out["improvement"])
     return RecoveryResult(new_tets, new_materials, report)
 
 
 def recover_delaunay(points, surface, seed: int = 0, path: str = "auto", threshold: float = 0.0,
                      measure: str = "volume_ratio", cavity_budget: int = 100000, max_growth: int = 3,
                      total_budget: int = 0, time_budget: float = 0.0, allow_steiner: bool = False,
-                     optimize: bool = False, threads: int = 0) -> RecoveryResult:
+                     optimize: bool = False, threads: int = 0,
+                     improve: bool | dict = False) -> RecoveryResult:
     """Delaunay tetrahedralization of ``points`` and recovery of ``surface`` in it, in one call.
 
     The same result as ``recover_boundary(points, delaunay(points, seed), surface, ...)``,
@@ -215,7 +229,7 @@ def recover_delaunay(points, surface, seed: int = 0, path: str = "auto", thresho
     seed : int
         The Delaunay insertion order's seed (see ``delaunay``).
     path, threshold, measure, cavity_budget, max_growth, total_budget, time_budget, allow_steiner,
-    optimize, threads
+    optimize, threads, improve
         As for ``recover_boundary``.
 
     Returns
@@ -227,7 +241,8 @@ def recover_delaunay(points, surface, seed: int = 0, path: str = "auto", thresho
     surface = as_surface(surface, len(points))
     out = _core.recover_delaunay(points, surface, int(seed), path, float(threshold), measure,
                                  int(cavity_budget), int(max_growth), int(total_budget),
-                                 float(time_budget), bool(allow_steiner), bool(optimize), int(threads))
+                                 float(time_budget), bool(allow_steiner), bool(optimize), int(threads),
+                                 _improve_request(improve, threads))
     return _recovery_result(out)
 
 
@@ -308,12 +323,20 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     tets = as_tets(tets, len(points))
     surface = as_surface(np.empty((0, 3), np.int32) if surface is None else surface, len(points))
     material_ids = as_materials(materials, len(tets))
-    out = _core.improve_quality(points, tets, surface, material_ids, float(threshold), measure,
-                                int(cavity_budget), int(max_passes), int(total_budget),
-                                float(time_budget), int(grow), float(star_threshold),
-                                int(threads))
+    options = {"threshold": float(threshold), "measure": measure, "cavity_budget": int(cavity_budget),
+               "max_passes": int(max_passes), "total_budget": int(total_budget),
+               "time_budget": float(time_budget), "grow": int(grow),
+               "star_threshold": float(star_threshold), "threads": int(threads)}
+    out = _core.improve_quality(points, tets, surface, material_ids, options)
+    report = _improve_report(out)
+    new_materials = out["materials"] if len(out["materials"]) else np.zeros(len(out["tets"]), np.int32)
+    return ImproveResult(out["tets"], new_materials, report)
+
+
+def _improve_report(out: dict) -> dict:
+    """The binding's improvement dict as improve_quality's report."""
     before, after = out["quality_before"], out["quality_after"]
-    report = {
+    return {
         "improved_elements": out["improved_elements"],
         "unimproved": [{"tet": tet, "quality": quality, "reason": out["reasons"][why],
                         "on_surface": bool(on_surface)}
@@ -328,9 +351,29 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
         "valid": out["valid"],
         "cavities": out["cavities"],
         "nodes": out["nodes"],
+        "seconds": out["seconds"],
     }
-    new_materials = out["materials"] if len(out["materials"]) else np.zeros(len(out["tets"]), np.int32)
-    return ImproveResult(out["tets"], new_materials, report)
+
+
+def _improve_request(improve, threads: int):
+    """recover_*'s ``improve`` as the binding's improvement options, or None."""
+    if improve is None or improve is False:
+        return None
+    import inspect
+
+    defaults = {name: p.default for name, p in inspect.signature(improve_quality).parameters.items()
+                if p.default is not inspect.Parameter.empty and name not in ("surface", "materials")}
+    given = {} if improve is True else dict(improve)
+    unknown = sorted(set(given) - set(defaults))
+    if unknown:
+        raise TypeError(f"improve: unknown improve_quality options {unknown}; "
+                        f"known: {sorted(defaults)}")
+    options = {**defaults, "threads": int(threads), **given}
+    return {"threshold": float(options["threshold"]), "measure": options["measure"],
+            "cavity_budget": int(options["cavity_budget"]), "max_passes": int(options["max_passes"]),
+            "total_budget": int(options["total_budget"]), "time_budget": float(options["time_budget"]),
+            "grow": int(options["grow"]), "star_threshold": float(options["star_threshold"]),
+            "threads": int(options["threads"])}
 
 
 def _summary(stats: dict) -> dict:

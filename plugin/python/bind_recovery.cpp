@@ -1,4 +1,7 @@
+#include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
+
+#include <optional>
 
 #include "arrays.h"
 #include "reports.h"
@@ -12,7 +15,7 @@ RecoveryOptions recovery_options(const std::string& path, double threshold,
                                  const std::string& measure, std::int64_t cavity_node_budget,
                                  int max_growth, std::int64_t total_node_budget,
                                  double time_budget_seconds, bool allow_steiner, bool optimize,
-                                 int threads) {
+                                 int threads, const std::optional<nb::dict>& improve) {
   RecoveryOptions options;
   options.path = parse_recovery_path(path);
   options.threshold = threshold;
@@ -24,6 +27,9 @@ RecoveryOptions recovery_options(const std::string& path, double threshold,
   options.allow_steiner = allow_steiner;
   options.optimize = optimize;
   options.threads = threads;
+  // None, or improve_quality's options: the improvement in the same call.
+  options.improve = improve.has_value();
+  if (options.improve) options.improvement = improve_options(*improve);
   return options;
 }
 
@@ -56,6 +62,7 @@ nb::dict recovery_dict(RecoveryResult r) {
   d["quality_before"] = stats_dict(r.quality_before);
   d["quality_after"] = stats_dict(r.quality_after);
   d["reversed_faces"] = to_numpy(std::move(r.reversed_faces));
+  if (r.improved) d["improvement"] = improve_dict(std::move(r.improvement));
   return d;
 }
 
@@ -66,10 +73,11 @@ void bind_recovery(nb::module_& m) {
                                const IndexArray& materials, const std::string& path, double threshold,
                                const std::string& measure, std::int64_t cavity_node_budget, int max_growth,
                                std::int64_t total_node_budget, double time_budget_seconds,
-                               bool allow_steiner, bool optimize, int threads) {
+                               bool allow_steiner, bool optimize, int threads, const std::optional<nb::dict>& improve) {
     const RecoveryOptions options =
         recovery_options(path, threshold, measure, cavity_node_budget, max_growth,
-                         total_node_budget, time_budget_seconds, allow_steiner, optimize, threads);
+                         total_node_budget, time_budget_seconds, allow_steiner, optimize, threads,
+                         improve);
     RecoveryResult r;
     {
       nb::gil_scoped_release release;  // the copies too: large meshes take a while
@@ -84,10 +92,11 @@ void bind_recovery(nb::module_& m) {
                                const std::string& path, double threshold, const std::string& measure,
                                std::int64_t cavity_node_budget, int max_growth,
                                std::int64_t total_node_budget, double time_budget_seconds,
-                               bool allow_steiner, bool optimize, int threads) {
+                               bool allow_steiner, bool optimize, int threads, const std::optional<nb::dict>& improve) {
     const RecoveryOptions options =
         recovery_options(path, threshold, measure, cavity_node_budget, max_growth,
-                         total_node_budget, time_budget_seconds, allow_steiner, optimize, threads);
+                         total_node_budget, time_budget_seconds, allow_steiner, optimize, threads,
+                         improve);
     DelaunayOptions delaunay_options;
     delaunay_options.seed = seed;
     RecoveryResult r;

@@ -240,3 +240,32 @@ def test_improvement_report_statistics_are_quality_stats_of_input_and_output(sam
         got = result.report[key]
         assert got == {k: want[k] for k in got}, key
     assert result.report["slivers_after"] == result.report["quality_after"]["slivers"]
+
+
+@pytest.mark.parametrize("name", ["nested_shells.ply", "twin_boxes.ply"])
+def test_improve_in_the_recovery_call_is_recovery_then_improve_quality(samples, name):
+    points, surface = read_surface(samples / name)
+    options = {"threshold": 0.25, "measure": "mean_ratio", "cavity_budget": 500}
+    recovered = lastresort.recover_delaunay(points, surface)
+    two = lastresort.improve_quality(points, recovered.tets, surface, recovered.materials, **options)
+    one = lastresort.recover_delaunay(points, surface, improve=options)
+    np.testing.assert_array_equal(one.tets, two.tets)
+    np.testing.assert_array_equal(one.materials, two.materials)
+    improvement = one.report["improvement"]
+    for key in ("improved_elements", "unimproved", "quality_after", "slivers_after", "valid", "nodes"):
+        assert improvement[key] == two.report[key], key
+    want = lastresort.quality_stats(points, recovered.tets, "mean_ratio", 0.25)  # the recovered mesh
+    assert improvement["quality_before"] == {k: want[k] for k in improvement["quality_before"]}
+    assert one.report["quality_after"] == two.report["quality_after"]
+    assert one.report["valid"] and improvement["seconds"] > 0
+    assert improvement["improved_elements"] > 0
+    check_recovered(points, surface, one.tets, one.report)
+    boundary = lastresort.recover_boundary(points, lastresort.delaunay(points), surface, improve=options)
+    np.testing.assert_array_equal(boundary.tets, one.tets)
+    assert "improvement" not in recovered.report
+
+
+def test_improve_option_names_unknown_keys(samples):
+    points, surface = read_surface(samples / "twin_boxes.ply")
+    with pytest.raises(TypeError, match="treshold"):
+        lastresort.recover_delaunay(points, surface, improve={"treshold": 0.2})
