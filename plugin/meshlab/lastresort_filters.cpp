@@ -280,13 +280,16 @@ void write_output(const FilterParams& params, const std::vector<Point>& points, 
   out.log.push_back("wrote " + std::to_string(tets.size()) + " tets to " + params.output_file);
 }
 
-// Runs the core's quality improvement on (points, tets, materials) in place, keeping `surface`.
-void improve_in_place(const std::vector<Point>& points, std::vector<Tet>& tets, std::vector<Index>& materials,
-                      const std::vector<Tri>& surface, const FilterParams& params, Outcome& out) {
+ImproveOptions improve_options(const FilterParams& params) {
   ImproveOptions options;
   options.threshold = params.threshold;
   options.measure = params.measure;
-  ImproveResult r = improve_quality(view(points), tets, surface, materials, options);
+  return options;
+}
+
+// The log line of an improvement: elements improved, worst and mean quality and
+// slivers before and after, what was left and why.
+void log_improvement(const ImproveResult& r, std::size_t tets, const FilterParams& params, Outcome& out) {
   std::map<std::string, Index> reasons;
   Index on_surface = 0;
   for (const UnimprovedElement& u : r.unimproved) {
@@ -299,12 +302,19 @@ void improve_in_place(const std::vector<Point>& points, std::vector<Tet>& tets, 
                      " -> " + format("%.4g", r.mean_quality_after) + ", slivers " +
                      std::to_string(r.quality_before.slivers) + " -> " +
                      std::to_string(r.quality_after.slivers) + " (" + std::to_string(r.cavities) +
-                     " cavities, " + std::to_string(r.nodes) + " search nodes); " + std::to_string(r.tets.size()) +
+                     " cavities, " + std::to_string(r.nodes) + " search nodes); " + std::to_string(tets) +
                      " tets; " + (r.valid ? "valid" : "NOT valid");
   for (const auto& [reason, n] : reasons) line += "; " + std::to_string(n) + " left: " + reason;
   if (!r.unimproved.empty())
     line += " (" + std::to_string(on_surface) + " of them with all four vertices on the surface)";
   out.log.push_back(line);
+}
+
+// Runs the core's quality improvement on (points, tets, materials) in place, keeping `surface`.
+void improve_in_place(const std::vector<Point>& points, std::vector<Tet>& tets, std::vector<Index>& materials,
+                      const std::vector<Tri>& surface, const FilterParams& params, Outcome& out) {
+  ImproveResult r = improve_quality(view(points), tets, surface, materials, improve_options(params));
+  log_improvement(r, r.tets.size(), params, out);
   tets = std::move(r.tets);
   materials = std::move(r.materials);
 }
@@ -342,9 +352,15 @@ double default_threshold(FilterKind kind) {
 Outcome recover_boundary_filter(const SurfaceLayer& layer, const TetSource& source, const FilterParams& params) {
   return run("Tetrahedral Boundary Recovery", layer, [&](Prepared& p, Outcome& out) {
     prepare(layer, source, true, p);
+    // The improvement's threshold picks its targets, and the tets shown as low quality.
+    FilterParams improve = params;
+    improve.threshold = params.improve_threshold;
     RecoveryOptions options;
     options.threshold = params.threshold;
     options.measure = params.measure;
+    // In the recovery's call: the recovered mesh is not checked again.
+    options.improve = params.improve_after;
+    options.improvement = improve_options(improve);
     RecoveryResult r = recover_boundary(view(p.mesh.points), p.mesh.tets, p.surface, p.mesh.materials, options);
     out.log.push_back(mesh_summary(p));
     std::vector<Index> unrecovered;
@@ -365,15 +381,12 @@ Outcome recover_boundary_filter(const SurfaceLayer& layer, const TetSource& sour
     for (const auto& [reason, n] : reasons) line += "; " + std::to_string(n) + " unrecovered: " + reason;
     out.log.push_back(line);
     const QualityStats& qb = r.quality_before;
-    const QualityStats& qa = r.quality_after;
+    const QualityStats& qa = r.improved ? r.improvement.quality_before : r.quality_after;  // recovered
     out.log.push_back("quality (" + std::string(to_string(qb.measure)) + ") min " + format("%.4g", qb.min) +
                       " -> " + format("%.4g", qa.min) + ", mean " + format("%.4g", qb.mean) + " -> " +
                       format("%.4g", qa.mean) + ", slivers " + std::to_string(qb.slivers) + " -> " +
                       std::to_string(qa.slivers));
-    // The improvement's threshold picks its targets, and the tets shown as low quality.
-    FilterParams improve = params;
-    improve.threshold = params.improve_threshold;
-    if (params.improve_after) improve_in_place(r.points, r.tets, r.materials, p.surface, improve, out);
+    if (r.improved) log_improvement(r.improvement, r.tets.size(), improve, out);
     out.layers.push_back(boundary_layer("boundary before", p.mesh.points, p.mesh.tets));
     out.layers.push_back(boundary_layer("boundary after", r.points, r.tets));
     out.layers.push_back(low_quality_layer(r.points, r.tets, improve, out));
