@@ -285,7 +285,9 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     refilled by the search that maximizes the worst quality; a refill is kept
     only when the cavity's worst element strictly improves (and, when its mean
     drops, it adds no sliver). Surface triangles and material interfaces are
-    kept as faces.
+    kept as faces. Sweeps with the two small cavities come before any pass with
+    the paper's cavity, and a refill's own poor tets join the pass they were made
+    in, so a run cut short by ``time_budget`` has raised the worst elements most.
 
     Parameters
     ----------

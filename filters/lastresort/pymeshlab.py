@@ -124,8 +124,9 @@ def meshing_tetrahedral_boundary_recovery(ms: pymeshlab.MeshSet, tetmesh, thresh
         Quality floor for the tets the search builds.
     path : {"auto", "hull", "carved"}
     improve : bool
-        Run the quality improvement afterwards (see
-        ``meshing_tetrahedral_quality_improvement``).
+        Then run the quality improvement (see ``meshing_tetrahedral_quality_improvement``),
+        in the recovery's call; the report's ``improvement`` is its report, and
+        ``quality_after`` and ``valid`` are the improved mesh's.
 
     Returns
     -------
@@ -138,14 +139,9 @@ def meshing_tetrahedral_boundary_recovery(ms: pymeshlab.MeshSet, tetmesh, thresh
     _add_boundary_layer(ms, mesh, LAYER_BOUNDARY_BEFORE, measure)
     tets, materials, report = meshing.recover_boundary(
         mesh.points, mesh.tets, surface, None if not mesh.materials.any() else mesh.materials,
-        path=path, threshold=threshold, measure=measure)
+        path=path, threshold=threshold, measure=measure,
+        improve={"threshold": improve_threshold, "measure": measure} if improve else False)
     result = TetMesh(report.pop("points"), tets, materials)
-    if improve:
-        tets, materials, improve_report = meshing.improve_quality(result.points, result.tets, surface,
-                                                          result.materials, threshold=improve_threshold,
-                                                          measure=measure)
-        result = TetMesh(result.points, tets, materials)
-        report["improvement"] = improve_report
     _add_boundary_layer(ms, result, LAYER_BOUNDARY_AFTER, measure)
     ms.set_current_mesh(surface_id)
     _select(ms, faces=analysis.missing_faces(result.tets, surface))

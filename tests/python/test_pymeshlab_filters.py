@@ -99,3 +99,16 @@ def test_quality_improvement_filter(surface_and_tets):
     poor = np.flatnonzero(lastresort.tet_quality(improved.points, improved.tets) <= 0.3)
     assert ms.mesh(ms.mesh_number() - 1).face_number() == 4 * len(poor)
     assert ms.current_mesh_id() == 0
+
+
+def test_recovery_filter_with_improvement_is_recovery_then_improvement_filter(surface_and_tets):
+    ms, tetmesh = surface_and_tets
+    both, report = lrm.meshing_tetrahedral_boundary_recovery(ms, tetmesh, improve=True,
+                                                             improve_threshold=0.3)
+    ms.set_current_mesh(0)
+    recovered, _ = lrm.meshing_tetrahedral_boundary_recovery(ms, tetmesh)
+    ms.set_current_mesh(0)
+    improved, improvement = lrm.meshing_tetrahedral_quality_improvement(ms, recovered, threshold=0.3)
+    assert np.array_equal(both.tets, improved.tets) and np.array_equal(both.materials, improved.materials)
+    assert report["improvement"]["improved_elements"] == improvement["improved_elements"] > 0
+    assert report["quality_after"] == improvement["quality_after"] and report["valid"]
