@@ -30,7 +30,23 @@ struct TetGeometry {
   bool finite;     // all coordinates finite; otherwise every measure is NaN
 };
 
-TetGeometry load(const double* a, const double* b, const double* c, const double* d) {
+// The vertices' coordinates in lexicographic order (a sorting network: five
+// compare-exchanges; distinct tets give the same value for any vertex order).
+void sort_vertices(const double* v[4]) {
+  auto exchange = [&](int i, int j) {
+    if (std::lexicographical_compare(v[j], v[j] + 3, v[i], v[i] + 3)) std::swap(v[i], v[j]);
+  };
+  exchange(0, 1);
+  exchange(2, 3);
+  exchange(0, 2);
+  exchange(1, 3);
+  exchange(1, 2);
+}
+
+// `sign`: orient3d(a, b, c, d) when the caller knows it (then the coordinates
+// are finite), or 0 to compute it here.
+TetGeometry load(const double* a, const double* b, const double* c, const double* d,
+                 int sign = 0) {
   TetGeometry g;
   // Every measure is a symmetric function of the vertices (up to the exact sign
   // below), so compute it in one canonical order: lexicographic by coordinates.
@@ -38,12 +54,15 @@ TetGeometry load(const double* a, const double* b, const double* c, const double
   // vertex is an extreme one, which keeps the differences well conditioned for
   // needles (a far apex taken as base makes the edge vectors nearly parallel).
   const double* v[4] = {a, b, c, d};
-  std::sort(v, v + 4, [](const double* x, const double* y) {
-    return std::lexicographical_compare(x, x + 3, y, y + 3);
-  });
+  sort_vertices(v);
   for (int i = 0; i < 4; ++i) g.p[i] = Vec3::of(v[i]);
   g.volume6 = std::fabs(
       internal::dot(g.p[1] - g.p[0], internal::cross(g.p[2] - g.p[0], g.p[3] - g.p[0])));
+  if (sign != 0) {
+    g.finite = true;
+    g.sign = sign;
+    return g;
+  }
   // The sign is exact so that "q > 0" agrees with the validator's orientation
   // test even for nearly flat tets, where the rounded determinant may lie.
   g.finite = true;
@@ -225,6 +244,11 @@ QualityMeasure parse_quality_measure(const std::string& name) {
 double tet_quality(const double* a, const double* b, const double* c, const double* d,
                    QualityMeasure measure) {
   return quality_of(load(a, b, c, d), measure);
+}
+
+double internal::positive_tet_quality(const double* a, const double* b, const double* c,
+                                      const double* d, QualityMeasure measure) {
+  return quality_of(load(a, b, c, d, 1), measure);
 }
 
 std::vector<double> tet_qualities(PointsView points, const std::vector<Tet>& tets,

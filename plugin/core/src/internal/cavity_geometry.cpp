@@ -4,6 +4,7 @@
 #include <limits>
 #include <utility>
 
+#include "internal/quality_stats.h"
 #include "lastresort/intersections.h"
 #include "lastresort/predicates.h"
 
@@ -14,16 +15,30 @@ namespace {
 // needed again (bounded memory on long searches; the answers are the same).
 constexpr std::size_t kMemoCapacity = std::size_t{1} << 22;
 
-// Sorts four distinct ids and returns the parity of the permutation (+1 even).
+// Sorts four distinct ids and returns the parity of the permutation (+1 even):
+// the five compare-exchanges of a sorting network, without branches (the
+// order of a tet's ids is as good as random, so branches mispredict).
 int sort_with_parity(Tet& t) {
-  int parity = 1;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j + 1 < 4 - i; ++j)
-      if (t[j] > t[j + 1]) {
-        std::swap(t[j], t[j + 1]);
-        parity = -parity;
-      }
-  return parity;
+  int swaps = 0;
+  auto exchange = [&](int i, int j) {
+    const Index a = t[i], b = t[j];
+    const bool swap = a > b;
+    t[i] = swap ? b : a;
+    t[j] = swap ? a : b;
+    swaps += swap;
+  };
+  exchange(0, 1);
+  exchange(2, 3);
+  exchange(0, 2);
+  exchange(1, 3);
+  exchange(1, 2);
+  return swaps % 2 == 0 ? 1 : -1;
+}
+
+// The rank of a sorted 4-subset among all 4-subsets (combinatorial number system).
+std::size_t tet_rank(const Tet& s) {
+  const std::size_t a = s[0], b = s[1], c = s[2], d = s[3];
+  return d * (d - 1) * (d - 2) * (d - 3) / 24 + c * (c - 1) * (c - 2) / 6 + b * (b - 1) / 2 + a;
 }
 
 std::uint64_t tet_key(const Tet& sorted_ids) {
@@ -42,12 +57,38 @@ CavityGeometry::CavityGeometry(const CavityProblem& problem, QualityMeasure meas
       orient_(problem.xyz.data(), problem.size()),
       side_rows_(problem.size() + 1) {  // the signs, then the inert flag
   sort_by_x();
+  start_tets();
+}
+
+void CavityGeometry::start_tets() {
+  dense_ = problem_.size() <= kDenseTetPoints;
+  if (!dense_) return;
+  const std::size_t n = static_cast<std::size_t>(problem_.size());
+  const std::size_t entries = n >= 4 ? n * (n - 1) * (n - 2) * (n - 3) / 24 : 0;
+  if (dense_tets_.size() < entries) dense_tets_.resize(entries, TetInfo{0, -1, false, 0, kUnusable});
+  if (++dense_stamp_ == 0) {  // wrapped: forget every stamp
+    for (TetInfo& t : dense_tets_) t.stamp = 0;
+    dense_stamp_ = 1;
+  }
+}
+
+CavityGeometry::TetInfo* CavityGeometry::find_info(const Tet& s) {
+  return const_cast<TetInfo*>(static_cast<const CavityGeometry&>(*this).find_info(s));
+}
+
+const CavityGeometry::TetInfo* CavityGeometry::find_info(const Tet& s) const {
+  if (dense_) {
+    const TetInfo& t = dense_tets_[tet_rank(s)];
+    return t.stamp == dense_stamp_ ? &t : nullptr;
+  }
+  return tets_.find(tet_key(s));
 }
 
 void CavityGeometry::reset(QualityMeasure measure, double threshold) {
   measure_ = measure;
   threshold_ = threshold;
   tets_.clear();
+  start_tets();
   orient_.reset(problem_.xyz.data(), problem_.size());
   overlap_memo_.clear();
   sides_.clear();
@@ -103,14 +144,14 @@ bool CavityGeometry::empty_of_other_points(const Tet& t) {
 }
 
 CavityGeometry::TetInfo CavityGeometry::compute(const Tet& s) {
-  TetInfo info{0, -1, false, kUnusable};
+  TetInfo info{0, -1, false, dense_stamp_, kUnusable};
   info.sorted_sign = static_cast<std::int8_t>(orient_(s[0], s[1], s[2], s[3]));
   if (info.sorted_sign == 0) return info;
   const Tet c = info.sorted_sign > 0 ? s : Tet{s[1], s[0], s[2], s[3]};
   // Near-flat tets stay usable, so that any valid mesh of the cavity (e.g. the
   // tets it was cut from) is a fill the search finds.
   const double q =
-      fill_quality(tet_quality(point(c[0]), point(c[1]), point(c[2]), point(c[3]), measure_));
+      fill_quality(positive_tet_quality(point(c[0]), point(c[1]), point(c[2]), point(c[3]), measure_));
   if (q > threshold_) info.quality = q;
   return info;
 }
@@ -118,9 +159,14 @@ CavityGeometry::TetInfo CavityGeometry::compute(const Tet& s) {
 CavityGeometry::TetInfo* CavityGeometry::info(Index a, Index b, Index c, Index d, int* parity) {
   Tet s{a, b, c, d};
   *parity = sort_with_parity(s);
+  if (TetInfo* found = find_info(s)) return found;
+  if (dense_) {
+    TetInfo& slot = dense_tets_[tet_rank(s)];
+    slot = compute(s);
+    return &slot;
+  }
   const std::uint64_t key = tet_key(s);
   // Sorted distinct ids: the key is never 0 (the empty-slot marker).
-  if (TetInfo* found = tets_.find(key)) return found;
   tets_.insert(key, compute(s));
   return tets_.find(key);
 }
@@ -147,7 +193,7 @@ bool CavityGeometry::empty(Index a, Index b, Index c, Index d) {
 Tet CavityGeometry::canonical_order(Index a, Index b, Index c, Index d) const {
   Tet s{a, b, c, d};
   sort_with_parity(s);
-  const TetInfo* info = tets_.find(tet_key(s));
+  const TetInfo* info = find_info(s);
   if (info != nullptr && info->sorted_sign < 0) std::swap(s[0], s[1]);
   return s;
 }

@@ -112,13 +112,13 @@ class CavityGeometry {
   bool inert(const std::int8_t* sides_row) const { return sides_row[problem_.size()] != 0; }
   int orient(Index a, Index b, Index c, Index d) { return orient_(a, b, c, d); }
 
-  std::int64_t cached_tets() const { return static_cast<std::int64_t>(tets_.size()); }
 
  private:
   struct TetInfo {
     std::int8_t sorted_sign;  // orient3d of the sorted vertex order
     std::int8_t empty;        // no other cavity point in the closed tet: 1, 0, or -1 unknown
     bool unfillable;          // see mark_unfillable
+    std::uint32_t stamp;      // in dense_tets_: the cavity it was computed for
     double quality;           // kUnusable when flat or too poor
   };
   void sort_by_x();
@@ -130,6 +130,17 @@ class CavityGeometry {
   QualityMeasure measure_;
   double threshold_;
   FlatKeyMap<TetInfo> tets_{8};  // by sorted ids; grows (small cavities stay cheap)
+  // Cavities of up to kDenseTetPoints points index their tets directly by the
+  // combinatorial number of the sorted ids, with no hashing (a tenth of an
+  // improvement's search time went to the hash table); an entry is valid when
+  // its stamp is this cavity's, so a new cavity clears nothing.
+  static constexpr Index kDenseTetPoints = 32;  // C(32, 4) = 35,960 entries
+  std::vector<TetInfo> dense_tets_;
+  std::uint32_t dense_stamp_ = 0;
+  bool dense_ = false;
+  TetInfo* find_info(const Tet& sorted_ids);
+  const TetInfo* find_info(const Tet& sorted_ids) const;
+  void start_tets();
   OrientCache orient_;
   struct PairKey {
     std::uint64_t a, b;
