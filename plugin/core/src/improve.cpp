@@ -248,19 +248,25 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
     for (Index t = 0; t < static_cast<Index>(mesh.tets.size()); ++t)
       if (mesh.alive(t) && quality[t] <= options.threshold) pending.push_back({quality[t], t});
     std::sort(pending.begin(), pending.end());
+    internal::TargetQueue queue;
+    queue.reset(std::move(pending));
     bool improved_any = false;
-    while (!pending.empty() && !spent()) {
+    while (!spent()) {
       // A batch: targets in order whose vertices' stars meet no batch member's.
       separation.start_batch();
       std::vector<Index> batch;
-      std::vector<std::pair<double, Index>> rest;
-      for (const auto& [q0, t] : pending) {
+      std::vector<internal::TargetQueue::Entry> skipped;
+      internal::TargetQueue::Entry next;
+      while (static_cast<int>(batch.size()) < kBatch && queue.pop(&next)) {
+        const auto [q0, t] = next;
         if (!mesh.alive(t) || quality[t] != q0 || quality[t] > options.threshold) continue;
-        if (static_cast<int>(batch.size()) < kBatch && separation.take(mesh.tets[t].data(), 4))
+        if (separation.take(mesh.tets[t].data(), 4))
           batch.push_back(t);
         else
-          rest.push_back({q0, t});
+          skipped.push_back(next);
       }
+      for (const auto& e : skipped) queue.push(e);
+      if (batch.empty()) break;  // the pass is done
       const std::uint64_t planned_at = clock.now();
       std::vector<Plan> plans(batch.size());
       internal::parallel_for(static_cast<int>(batch.size()), std::min<int>(threads, batch.size()),
@@ -276,7 +282,7 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
         bool accepted = false;
         if (p.accepted) {
           if (clock.changed_since(p.cavity, planned_at)) {  // an earlier refill did: plan again
-            rest.push_back({quality[t], t});
+            queue.push({quality[t], t});
             continue;
           }
           std::vector<Index> ids;
@@ -287,7 +293,7 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
             // worst element now is always the next target.
             for (Index id : ids) {
               quality[id] = quality_of(mesh, mesh.tets[id], options.measure);
-              if (quality[id] <= options.threshold) rest.push_back({quality[id], id});
+              if (quality[id] <= options.threshold) queue.push({quality[id], id});
             }
             accepted = true;
           }
@@ -301,8 +307,6 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
                                                                  : UnimprovedReason::no_better_fill;
         }
       }
-      std::sort(rest.begin(), rest.end());
-      pending = std::move(rest);
     }
     if (small_only) {
       small_only = improved_any && ++small_sweeps < max_passes;

@@ -41,4 +41,23 @@ bool ReplacementClock::changed_since(const Cavity& cavity, std::uint64_t t) cons
   return false;
 }
 
+void TargetQueue::reset(std::vector<Entry> sorted) {
+  sorted_ = std::move(sorted);
+  next_ = 0;
+  arrivals_ = {};
+}
+
+bool TargetQueue::pop(Entry* e) {
+  const bool from_sorted =
+      next_ < sorted_.size() && (arrivals_.empty() || !(arrivals_.top() < sorted_[next_]));
+  if (from_sorted) {
+    *e = sorted_[next_++];
+    return true;
+  }
+  if (arrivals_.empty()) return false;
+  *e = arrivals_.top();
+  arrivals_.pop();
+  return true;
+}
+
 }  // namespace lastresort::internal

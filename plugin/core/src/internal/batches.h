@@ -3,6 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <queue>
+#include <utility>
 #include <vector>
 
 #include "internal/carving.h"
@@ -42,6 +45,23 @@ class ReplacementClock {
   }
   std::uint64_t now_ = 0;
   std::vector<std::uint64_t> at_;
+};
+
+// A pass's targets, smallest (quality, slot) first: the pass's initial list,
+// sorted once and read from the front, and the later arrivals (targets a
+// batch skipped, stale plans, a refill's poor tets) in a heap. Sorting the
+// whole remaining list after every batch cost a seventh of an improvement's time.
+class TargetQueue {
+ public:
+  using Entry = std::pair<double, Index>;
+  void reset(std::vector<Entry> sorted);
+  void push(const Entry& e) { arrivals_.push(e); }
+  bool pop(Entry* e);
+
+ private:
+  std::vector<Entry> sorted_;
+  std::size_t next_ = 0;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> arrivals_;
 };
 
 }  // namespace lastresort::internal
