@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <unordered_map>
 
 #include "internal/background.h"
 #include "internal/batches.h"
@@ -119,23 +120,27 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
     CavityStatus status = CavityStatus::infeasible;
     std::int64_t nodes = 0;
     Index cavities = 0;
+    int levels = 0;  // cavity levels tried (the cavity above is the largest when not accepted)
     std::vector<std::pair<std::vector<Index>, CavityStatus>> rejected;
+  };
+  // Level 0: the element and its face neighbours (cheap, like a flip);
+  // level 1: one more layer of face neighbours; level 2, for the worst
+  // elements only: the paper's cavity (every tet sharing a vertex with it),
+  // grown by `grow` layers. Its searches cost milliseconds each, ten to a
+  // hundred times the smaller ones, and most targets need no more.
+  auto levels_for = [&](double q0, bool small_only) {
+    return q0 <= options.star_cavity_threshold && !small_only ? 3 : 2;
   };
   auto plan_target = [&](Index t, CavityBuilder& builder, bool small_only) {
     Plan p;
     p.target = t;
     const Tet target = mesh.tets[t];
     const double q0 = quality[t];
-    // Level 0: the element and its face neighbours (cheap, like a flip);
-    // level 1: one more layer of face neighbours; level 2, for the worst
-    // elements only: the paper's cavity (every tet sharing a vertex with it),
-    // grown by `grow` layers. Its searches cost milliseconds each, ten to a
-    // hundred times the smaller ones, and most targets need no more.
     builder.clear();
     builder.restrict_to_label(mesh.labels[t]);
     builder.add(t);
     for (int i = 0; i < 4; ++i) builder.add(mesh.adjacent[t][i]);
-    const int levels = q0 <= options.star_cavity_threshold && !small_only ? 3 : 2;
+    const int levels = levels_for(q0, small_only);
     for (int level = 0; level < levels && !spent(); ++level) {
       if (level == 1) {
         builder.grow_layer();
@@ -143,7 +148,11 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
         for (Index v : target) builder.add_vertex_star(v);
         for (int g = 0; g < options.grow; ++g) builder.grow_layer();
       }
-      Cavity cavity = builder.extract_manifold();
+      p.levels = level + 1;
+      // Each level's tets contain the last's: the largest tried says, for a
+      // target left as it is, whether its surroundings changed since.
+      p.cavity = builder.extract_manifold();
+      Cavity& cavity = p.cavity;
       if (!cavity.nonmanifold_edges.empty()) continue;
       double worst = 1e300, mean = 0;
       for (Index c : cavity.tets) {
@@ -220,7 +229,6 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
       if (found && r.min_quality > worst && fill_worst() > worst &&
           (r.mean_quality >= mean || slivers_in_fill() <= slivers_in_cavity())) {
         p.accepted = true;
-        p.cavity = std::move(cavity);
         p.fill = std::move(r.tets);
         return p;
       }
@@ -235,6 +243,22 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
   for (int w = 0; w < threads; ++w) builders.emplace_back(mesh);
   internal::BatchSeparation separation(mesh);
   internal::ReplacementClock clock;  // for plans made before an earlier refill of their batch
+  // Targets whose searches found nothing to accept, with their largest cavity
+  // and when it was read: while no tet of it or across its shell is replaced,
+  // the same searches would give the same answers (the memo of rejected
+  // searches says so too, but only after the cavities are cut out again), so a
+  // later sweep passes over them. Only for answers the clock cannot change.
+  struct Unimproved {
+    std::uint64_t at;
+    int levels;
+    Cavity cavity;
+  };
+  std::unordered_map<Index, Unimproved> unchanged_since;
+  auto still_unimproved = [&](Index t, double q0, bool small_only) {
+    const auto it = unchanged_since.find(t);
+    return it != unchanged_since.end() && it->second.levels >= levels_for(q0, small_only) &&
+           !clock.changed_since(it->second.cavity, it->second.at);
+  };
   // First sweeps with the small cavities only, until they improve nothing:
   // they fix most of the worst elements in microseconds, where one star
   // cavity's search takes milliseconds (on a 20k-triangle folded surface,
@@ -260,6 +284,7 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
       while (static_cast<int>(batch.size()) < kBatch && queue.pop(&next)) {
         const auto [q0, t] = next;
         if (!mesh.alive(t) || quality[t] != q0 || quality[t] > options.threshold) continue;
+        if (still_unimproved(t, q0, small_only)) continue;
         if (separation.take(mesh.tets[t].data(), 4))
           batch.push_back(t);
         else
@@ -305,6 +330,10 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
         } else {
           last_reason[target] = p.status == CavityStatus::budget ? UnimprovedReason::budget
                                                                  : UnimprovedReason::no_better_fill;
+          const bool settled = p.status == CavityStatus::optimal ||
+                               p.status == CavityStatus::infeasible;  // not cut by the clock
+          if (remember || settled)
+            unchanged_since[t] = Unimproved{planned_at, p.levels, std::move(p.cavity)};
         }
       }
     }
