@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
-#include <unordered_map>
 
 #include "internal/background.h"
 #include "internal/batches.h"
@@ -253,11 +252,21 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
     int levels;
     Cavity cavity;
   };
-  std::unordered_map<Index, Unimproved> unchanged_since;
+  std::vector<Unimproved> unimproved;
+  std::vector<int> unimproved_of;  // by slot: its entry in `unimproved`, or -1
   auto still_unimproved = [&](Index t, double q0, bool small_only) {
-    const auto it = unchanged_since.find(t);
-    return it != unchanged_since.end() && it->second.levels >= levels_for(q0, small_only) &&
-           !clock.changed_since(it->second.cavity, it->second.at);
+    if (static_cast<std::size_t>(t) >= unimproved_of.size() || unimproved_of[t] < 0) return false;
+    const Unimproved& u = unimproved[unimproved_of[t]];
+    return u.levels >= levels_for(q0, small_only) && !clock.changed_since(u.cavity, u.at);
+  };
+  auto remember_unimproved = [&](Index t, Unimproved u) {
+    if (static_cast<std::size_t>(t) >= unimproved_of.size()) unimproved_of.resize(mesh.tets.size(), -1);
+    if (unimproved_of[t] < 0) {
+      unimproved_of[t] = static_cast<int>(unimproved.size());
+      unimproved.push_back(std::move(u));
+    } else {
+      unimproved[unimproved_of[t]] = std::move(u);
+    }
   };
   // First sweeps with the small cavities only, until they improve nothing:
   // they fix most of the worst elements in microseconds, where one star
@@ -333,7 +342,7 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
           const bool settled = p.status == CavityStatus::optimal ||
                                p.status == CavityStatus::infeasible;  // not cut by the clock
           if (remember || settled)
-            unchanged_since[t] = Unimproved{planned_at, p.levels, std::move(p.cavity)};
+            remember_unimproved(t, Unimproved{planned_at, p.levels, std::move(p.cavity)});
         }
       }
     }
