@@ -73,7 +73,8 @@ void bind_recovery(nb::module_& m) {
                                const IndexArray& materials, const std::string& path, double threshold,
                                const std::string& measure, std::int64_t cavity_node_budget, int max_growth,
                                std::int64_t total_node_budget, double time_budget_seconds,
-                               bool allow_steiner, bool optimize, int threads, const std::optional<nb::dict>& improve) {
+                               bool allow_steiner, bool optimize, int threads,
+                               const std::optional<nb::dict>& improve) {
     const RecoveryOptions options =
         recovery_options(path, threshold, measure, cavity_node_budget, max_growth,
                          total_node_budget, time_budget_seconds, allow_steiner, optimize, threads,
@@ -92,7 +93,8 @@ void bind_recovery(nb::module_& m) {
                                const std::string& path, double threshold, const std::string& measure,
                                std::int64_t cavity_node_budget, int max_growth,
                                std::int64_t total_node_budget, double time_budget_seconds,
-                               bool allow_steiner, bool optimize, int threads, const std::optional<nb::dict>& improve) {
+                               bool allow_steiner, bool optimize, int threads,
+                               const std::optional<nb::dict>& improve) {
     const RecoveryOptions options =
         recovery_options(path, threshold, measure, cavity_node_budget, max_growth,
                          total_node_budget, time_budget_seconds, allow_steiner, optimize, threads,

@@ -260,7 +260,8 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
     return u.levels >= levels_for(q0, small_only) && !clock.changed_since(u.cavity, u.at);
   };
   auto remember_unimproved = [&](Index t, Unimproved u) {
-    if (static_cast<std::size_t>(t) >= unimproved_of.size()) unimproved_of.resize(mesh.tets.size(), -1);
+    if (static_cast<std::size_t>(t) >= unimproved_of.size())
+      unimproved_of.resize(mesh.tets.size(), -1);
     if (unimproved_of[t] < 0) {
       unimproved_of[t] = static_cast<int>(unimproved.size());
       unimproved.push_back(std::move(u));

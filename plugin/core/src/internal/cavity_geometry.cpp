@@ -65,7 +65,8 @@ void CavityGeometry::start_tets() {
   if (!dense_) return;
   const std::size_t n = static_cast<std::size_t>(problem_.size());
   const std::size_t entries = n >= 4 ? n * (n - 1) * (n - 2) * (n - 3) / 24 : 0;
-  if (dense_tets_.size() < entries) dense_tets_.resize(entries, TetInfo{0, -1, false, 0, kUnusable});
+  if (dense_tets_.size() < entries)
+    dense_tets_.resize(entries, TetInfo{0, -1, false, 0, kUnusable});
   if (++dense_stamp_ == 0) {  // wrapped: forget every stamp
     for (TetInfo& t : dense_tets_) t.stamp = 0;
     dense_stamp_ = 1;
@@ -151,7 +152,8 @@ CavityGeometry::TetInfo CavityGeometry::compute(const Tet& s) {
   // Near-flat tets stay usable, so that any valid mesh of the cavity (e.g. the
   // tets it was cut from) is a fill the search finds.
   const double q =
-      fill_quality(positive_tet_quality(point(c[0]), point(c[1]), point(c[2]), point(c[3]), measure_));
+      fill_quality(positive_tet_quality(point(c[0]), point(c[1]), point(c[2]), point(c[3]),
+                                        measure_));
   if (q > threshold_) info.quality = q;
   return info;
 }
