@@ -280,6 +280,32 @@ TEST(BoundaryRecovery, SchonhardtIsInfeasibleWithoutSteiner) {
   EXPECT_TRUE(used);
 }
 
+// The improvement in the recovery's call works on any output: one with a
+// face left unrecovered (it keeps the mesh's boundary, so the face stays
+// missing and is still reported) and one with a Steiner point.
+TEST(BoundaryRecovery, ImprovementInTheCallKeepsWhatTheRecoveryReports) {
+  Shape s = recovery_shapes::schonhardt();
+  std::vector<Tet> tets = delaunay_of(s.points);
+  for (bool steiner : {false, true}) {
+    RecoveryOptions o;
+    o.allow_steiner = steiner;
+    const RecoveryResult plain = recover_boundary(view(s.points), tets, s.surface, {}, o);
+    o.improve = true;
+    o.improvement.threshold = 0.5;
+    const RecoveryResult r = recover_boundary(view(s.points), tets, s.surface, {}, o);
+    ASSERT_TRUE(r.improved);
+    EXPECT_EQ(r.points.size(), plain.points.size());
+    EXPECT_EQ(r.missing_faces_after, plain.missing_faces_after);
+    EXPECT_EQ(r.unrecovered.size(), plain.unrecovered.size());
+    EXPECT_EQ(r.valid, plain.valid);
+    EXPECT_EQ(r.valid, steiner);
+    EXPECT_GE(r.quality_after.min, plain.quality_after.min);
+    // A conforming mesh of positive tets, with every recovered face still there.
+    EXPECT_TRUE(validate(view(r.points), r.tets, {}).valid());
+    EXPECT_EQ(missing_faces(r.tets, s.surface).size(), static_cast<std::size_t>(r.missing_faces_after));
+  }
+}
+
 TEST(BoundaryRecovery, ParseAndNames) {
   EXPECT_EQ(parse_recovery_path("auto"), RecoveryPath::automatic);
   EXPECT_EQ(parse_recovery_path("carved"), RecoveryPath::carved);
