@@ -430,6 +430,26 @@ TEST(CavitySearch, NodeBudgetStopsTheSearch) {
   EXPECT_TRUE(r.tets.empty());
 }
 
+// The first-fill budget ends only a search that has no fill yet: with room
+// for the first fill the result is that of the search without it.
+TEST(CavitySearch, FirstFillBudgetStopsOnlyBeforeTheFirstFill) {
+  std::mt19937 rng(3);
+  const Cavity c = cavity_test::random_convex_cavity(16, 3, rng);
+  CavityOptions o;
+  o.first_fill_node_budget = 3;
+  const CavityResult stopped = fill(c, o);
+  EXPECT_EQ(stopped.status, CavityStatus::budget);
+  EXPECT_LE(stopped.nodes, 3);
+  EXPECT_TRUE(stopped.tets.empty());
+  const CavityResult full = fill(c, CavityOptions{});
+  ASSERT_EQ(full.status, CavityStatus::optimal);
+  o.first_fill_node_budget = full.nodes;  // the first fill comes sooner; optimizing goes on past it
+  const CavityResult r = fill(c, o);
+  EXPECT_EQ(r.status, CavityStatus::optimal);
+  EXPECT_EQ(r.tets, full.tets);
+  EXPECT_EQ(r.nodes, full.nodes);
+}
+
 TEST(CavitySearch, OtherQualityMeasures) {
   const Cavity c = cavity_test::unit_cube();
   for (QualityMeasure m : {QualityMeasure::radius_ratio, QualityMeasure::mean_ratio,

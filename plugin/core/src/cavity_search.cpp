@@ -156,6 +156,8 @@ class Search {
 
   bool out_of_budget() {
     if (options_.node_budget > 0 && nodes_ >= options_.node_budget) return true;
+    if (!found_ && options_.first_fill_node_budget > 0 && nodes_ >= options_.first_fill_node_budget)
+      return true;
     if (options_.time_budget_seconds > 0 && (nodes_ & 63) == 0) {
       const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_time_;
       if (elapsed.count() > options_.time_budget_seconds) return true;

@@ -170,6 +170,8 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
       co.measure = options.measure;
       co.optimize = true;
       co.node_budget = options.cavity_node_budget;
+      // A search with no fill after a quarter of its budget seldom finds one.
+      co.first_fill_node_budget = co.node_budget / 4;
       if (options.total_node_budget > 0) {
         std::int64_t left = std::max<std::int64_t>(1, options.total_node_budget - result.nodes);
         co.node_budget = co.node_budget > 0 ? std::min(co.node_budget, left) : left;

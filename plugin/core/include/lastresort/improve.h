@@ -18,7 +18,7 @@ struct ImproveOptions {
   double threshold = 0.3;
   QualityMeasure measure = QualityMeasure::volume_ratio;
   // Search nodes per cavity (the fill is optimizing: the best fill found within
-  // this budget is used).
+  // this budget is used; a search with no fill after a quarter of it stops).
   std::int64_t cavity_node_budget = 2000;
   // Passes over the targets, worst first; a pass that improves nothing ends
   // the run. Before them, up to as many sweeps with the two small cavities
