@@ -419,30 +419,24 @@ TEST(CavitySearch, LongSearchesAgreeOnTheOptimum) {
   EXPECT_GT(long_searches, 0);  // else the test does not reach the restarts
 }
 
-TEST(CavitySearch, NodeBudgetStopsTheSearch) {
+// Both node budgets stop a search that has no fill yet; the first-fill budget
+// ends only such a search: with room for the first fill, the result is that
+// of the search without it.
+TEST(CavitySearch, NodeBudgetsStopTheSearch) {
   std::mt19937 rng(3);
   const Cavity c = cavity_test::random_convex_cavity(16, 3, rng);
-  CavityOptions o;
-  o.node_budget = 3;
-  const CavityResult r = fill(c, o);
-  EXPECT_EQ(r.status, CavityStatus::budget);
-  EXPECT_LE(r.nodes, 3);
-  EXPECT_TRUE(r.tets.empty());
-}
-
-// The first-fill budget ends only a search that has no fill yet: with room
-// for the first fill the result is that of the search without it.
-TEST(CavitySearch, FirstFillBudgetStopsOnlyBeforeTheFirstFill) {
-  std::mt19937 rng(3);
-  const Cavity c = cavity_test::random_convex_cavity(16, 3, rng);
-  CavityOptions o;
-  o.first_fill_node_budget = 3;
-  const CavityResult stopped = fill(c, o);
-  EXPECT_EQ(stopped.status, CavityStatus::budget);
-  EXPECT_LE(stopped.nodes, 3);
-  EXPECT_TRUE(stopped.tets.empty());
+  for (std::int64_t CavityOptions::*budget :
+       {&CavityOptions::node_budget, &CavityOptions::first_fill_node_budget}) {
+    CavityOptions o;
+    o.*budget = 3;
+    const CavityResult r = fill(c, o);
+    EXPECT_EQ(r.status, CavityStatus::budget);
+    EXPECT_LE(r.nodes, 3);
+    EXPECT_TRUE(r.tets.empty());
+  }
   const CavityResult full = fill(c, CavityOptions{});
   ASSERT_EQ(full.status, CavityStatus::optimal);
+  CavityOptions o;
   o.first_fill_node_budget = full.nodes;  // the first fill comes sooner; optimizing goes on past it
   const CavityResult r = fill(c, o);
   EXPECT_EQ(r.status, CavityStatus::optimal);
