@@ -173,10 +173,9 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
     tets = as_tets(tets, len(points))
     surface = as_surface(surface, len(points))
     material_ids = as_materials(materials, len(tets))
-    out = _core.recover_boundary(points, tets, surface, material_ids, path, float(threshold),
-                                 measure, int(cavity_budget), int(max_growth), int(total_budget),
-                                 float(time_budget), bool(allow_steiner), bool(optimize), int(threads),
-                                 _improve_request(improve, threads))
+    out = _core.recover_boundary(points, tets, surface, material_ids, _recovery_options(
+        path, threshold, measure, cavity_budget, max_growth, total_budget, time_budget,
+        allow_steiner, optimize, threads, improve))
     return _recovery_result(out)
 
 
@@ -239,10 +238,9 @@ def recover_delaunay(points, surface, seed: int = 0, path: str = "auto", thresho
     """
     points = as_points(points)
     surface = as_surface(surface, len(points))
-    out = _core.recover_delaunay(points, surface, int(seed), path, float(threshold), measure,
-                                 int(cavity_budget), int(max_growth), int(total_budget),
-                                 float(time_budget), bool(allow_steiner), bool(optimize), int(threads),
-                                 _improve_request(improve, threads))
+    out = _core.recover_delaunay(points, surface, int(seed), _recovery_options(
+        path, threshold, measure, cavity_budget, max_growth, total_budget, time_budget,
+        allow_steiner, optimize, threads, improve))
     return _recovery_result(out)
 
 
@@ -325,10 +323,8 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     tets = as_tets(tets, len(points))
     surface = as_surface(np.empty((0, 3), np.int32) if surface is None else surface, len(points))
     material_ids = as_materials(materials, len(tets))
-    options = {"threshold": float(threshold), "measure": measure, "cavity_budget": int(cavity_budget),
-               "max_passes": int(max_passes), "total_budget": int(total_budget),
-               "time_budget": float(time_budget), "grow": int(grow),
-               "star_threshold": float(star_threshold), "threads": int(threads)}
+    options = _improve_options(threshold, measure, cavity_budget, max_passes, total_budget,
+                               time_budget, grow, star_threshold, threads)
     out = _core.improve_quality(points, tets, surface, material_ids, options)
     report = _improve_report(out)
     new_materials = out["materials"] if len(out["materials"]) else np.zeros(len(out["tets"]), np.int32)
@@ -357,6 +353,15 @@ def _improve_report(out: dict) -> dict:
     }
 
 
+def _improve_options(threshold, measure, cavity_budget, max_passes, total_budget, time_budget,
+                     grow, star_threshold, threads) -> dict:
+    """improve_quality's options as the binding's dict."""
+    return {"threshold": float(threshold), "measure": measure, "cavity_budget": int(cavity_budget),
+            "max_passes": int(max_passes), "total_budget": int(total_budget),
+            "time_budget": float(time_budget), "grow": int(grow),
+            "star_threshold": float(star_threshold), "threads": int(threads)}
+
+
 def _improve_request(improve, threads: int):
     """recover_*'s ``improve`` as the binding's improvement options, or None."""
     if improve is None or improve is False:
@@ -370,12 +375,17 @@ def _improve_request(improve, threads: int):
     if unknown:
         raise TypeError(f"improve: unknown improve_quality options {unknown}; "
                         f"known: {sorted(defaults)}")
-    options = {**defaults, "threads": int(threads), **given}
-    return {"threshold": float(options["threshold"]), "measure": options["measure"],
-            "cavity_budget": int(options["cavity_budget"]), "max_passes": int(options["max_passes"]),
-            "total_budget": int(options["total_budget"]), "time_budget": float(options["time_budget"]),
-            "grow": int(options["grow"]), "star_threshold": float(options["star_threshold"]),
-            "threads": int(options["threads"])}
+    return _improve_options(**{**defaults, "threads": int(threads), **given})
+
+
+def _recovery_options(path, threshold, measure, cavity_budget, max_growth, total_budget,
+                      time_budget, allow_steiner, optimize, threads, improve) -> dict:
+    """recover_boundary's and recover_delaunay's options as the binding's dict."""
+    return {"path": path, "threshold": float(threshold), "measure": measure,
+            "cavity_budget": int(cavity_budget), "max_growth": int(max_growth),
+            "total_budget": int(total_budget), "time_budget": float(time_budget),
+            "allow_steiner": bool(allow_steiner), "optimize": bool(optimize),
+            "threads": int(threads), "improve": _improve_request(improve, threads)}
 
 
 def _summary(stats: dict) -> dict:

@@ -1,7 +1,4 @@
-#include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
-
-#include <optional>
 
 #include "arrays.h"
 #include "reports.h"
@@ -11,25 +8,25 @@ namespace lastresort::python {
 
 namespace {
 
-RecoveryOptions recovery_options(const std::string& path, double threshold,
-                                 const std::string& measure, std::int64_t cavity_node_budget,
-                                 int max_growth, std::int64_t total_node_budget,
-                                 double time_budget_seconds, bool allow_steiner, bool optimize,
-                                 int threads, const std::optional<nb::dict>& improve) {
+// RecoveryOptions from the Python layer's dict: path, threshold, measure,
+// cavity_budget, max_growth, total_budget, time_budget, allow_steiner,
+// optimize, threads, and improve (None, or improve_quality's options: the
+// improvement in the same call).
+RecoveryOptions recovery_options(const nb::dict& o) {
   RecoveryOptions options;
-  options.path = parse_recovery_path(path);
-  options.threshold = threshold;
-  options.measure = parse_quality_measure(measure);
-  options.cavity_node_budget = cavity_node_budget;
-  options.max_growth = max_growth;
-  options.total_node_budget = total_node_budget;
-  options.time_budget_seconds = time_budget_seconds;
-  options.allow_steiner = allow_steiner;
-  options.optimize = optimize;
-  options.threads = threads;
-  // None, or improve_quality's options: the improvement in the same call.
-  options.improve = improve.has_value();
-  if (options.improve) options.improvement = improve_options(*improve);
+  options.path = parse_recovery_path(nb::cast<std::string>(o["path"]));
+  options.threshold = nb::cast<double>(o["threshold"]);
+  options.measure = parse_quality_measure(nb::cast<std::string>(o["measure"]));
+  options.cavity_node_budget = nb::cast<std::int64_t>(o["cavity_budget"]);
+  options.max_growth = nb::cast<int>(o["max_growth"]);
+  options.total_node_budget = nb::cast<std::int64_t>(o["total_budget"]);
+  options.time_budget_seconds = nb::cast<double>(o["time_budget"]);
+  options.allow_steiner = nb::cast<bool>(o["allow_steiner"]);
+  options.optimize = nb::cast<bool>(o["optimize"]);
+  options.threads = nb::cast<int>(o["threads"]);
+  const nb::handle improve = o["improve"];
+  options.improve = !improve.is_none();
+  if (options.improve) options.improvement = improve_options(nb::cast<nb::dict>(improve));
   return options;
 }
 
@@ -69,43 +66,30 @@ nb::dict recovery_dict(RecoveryResult r) {
 }  // namespace
 
 void bind_recovery(nb::module_& m) {
-  m.def("recover_boundary", [](const PointsArray& points, const TetsArray& tets, const TrisArray& surface,
-                               const IndexArray& materials, const std::string& path, double threshold,
-                               const std::string& measure, std::int64_t cavity_node_budget, int max_growth,
-                               std::int64_t total_node_budget, double time_budget_seconds,
-                               bool allow_steiner, bool optimize, int threads,
-                               const std::optional<nb::dict>& improve) {
-    const RecoveryOptions options =
-        recovery_options(path, threshold, measure, cavity_node_budget, max_growth,
-                         total_node_budget, time_budget_seconds, allow_steiner, optimize, threads,
-                         improve);
+  m.def("recover_boundary", [](const PointsArray& points, const TetsArray& tets,
+                               const TrisArray& surface, const IndexArray& materials,
+                               const nb::dict& options) {
+    const RecoveryOptions o = recovery_options(options);
     RecoveryResult r;
     {
       nb::gil_scoped_release release;  // the copies too: large meshes take a while
       const auto tet_rows = rows<4>(tets);
       const auto surface_rows = rows<3>(surface);
       const auto material_ids = indices(materials);
-      r = recover_boundary(points_view(points), tet_rows, surface_rows, material_ids, options);
+      r = recover_boundary(points_view(points), tet_rows, surface_rows, material_ids, o);
     }
     return recovery_dict(std::move(r));
   });
   m.def("recover_delaunay", [](const PointsArray& points, const TrisArray& surface, unsigned seed,
-                               const std::string& path, double threshold, const std::string& measure,
-                               std::int64_t cavity_node_budget, int max_growth,
-                               std::int64_t total_node_budget, double time_budget_seconds,
-                               bool allow_steiner, bool optimize, int threads,
-                               const std::optional<nb::dict>& improve) {
-    const RecoveryOptions options =
-        recovery_options(path, threshold, measure, cavity_node_budget, max_growth,
-                         total_node_budget, time_budget_seconds, allow_steiner, optimize, threads,
-                         improve);
+                               const nb::dict& options) {
+    const RecoveryOptions o = recovery_options(options);
     DelaunayOptions delaunay_options;
     delaunay_options.seed = seed;
     RecoveryResult r;
     {
       nb::gil_scoped_release release;
       const auto surface_rows = rows<3>(surface);
-      r = recover_delaunay(points_view(points), surface_rows, options, delaunay_options);
+      r = recover_delaunay(points_view(points), surface_rows, o, delaunay_options);
     }
     return recovery_dict(std::move(r));
   });
