@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <map>
 
 #include "internal/background.h"
@@ -219,15 +220,12 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
         return std::count_if(cavity.tets.begin(), cavity.tets.end(),
                              [&](Index c) { return is_sliver(mesh, mesh.tets[c]); });
       };
-      // The search counts a near-flat tet (computed quality 0 or below) as the
-      // smallest positive double; the mesh counts it as computed, and so does
-      // "strictly better" (else flat tets could replace flat tets forever).
-      auto fill_worst = [&] {
-        double w = 1e300;
-        for (const Tet& x : r.tets) w = std::min(w, quality_of(mesh, x, options.measure));
-        return w;
-      };
-      if (found && r.min_quality > worst && fill_worst() > worst &&
+      // The search's qualities are the mesh's bit for bit, but for a near-flat
+      // tet (computed 0), which it counts as the smallest positive double: a
+      // fill with one is no better than a cavity whose worst is 0 (else flat
+      // tets could replace flat tets forever).
+      const double flat = std::numeric_limits<double>::denorm_min();
+      if (found && r.min_quality > std::max(worst, flat) &&
           (r.mean_quality >= mean || slivers_in_fill() <= slivers_in_cavity())) {
         p.accepted = true;
         p.fill = std::move(r.tets);
