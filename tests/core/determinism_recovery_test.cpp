@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 #include <vector>
 
 #include "lastresort/boundary_recovery.h"
@@ -11,6 +12,7 @@
 #include "lastresort/improve.h"
 #include "lastresort/tet_mesh.h"
 #include "meshcore_fixtures.h"
+#include "recovery_test_check.h"
 
 namespace {
 
@@ -59,12 +61,7 @@ TEST(DeterminismRecovery, RecoverBoundaryTwiceIsIdentical) {
   const RecoveryResult a = recover_boundary(view(in.points), in.delaunay_tets, in.surface, {}, options);
   const RecoveryResult b = recover_boundary(view(in.points), in.delaunay_tets, in.surface, {}, options);
   EXPECT_GT(a.missing_faces_before, 0);
-  EXPECT_EQ(a.tets, b.tets);
-  EXPECT_EQ(a.materials, b.materials);
-  EXPECT_EQ(a.nodes, b.nodes);
-  EXPECT_EQ(a.cavities, b.cavities);
-  EXPECT_EQ(a.missing_faces_after, b.missing_faces_after);
-  EXPECT_EQ(a.valid, b.valid);
+  recovery_check::expect_same_recovery(a, b);
 }
 
 // Cavities of far-apart faces are searched on several threads; the output may
@@ -80,10 +77,8 @@ TEST(DeterminismRecovery, RecoverBoundaryIsTheSameOnOneTwoAndFourThreads) {
   for (int threads : {2, 4}) {
     options.threads = threads;
     const RecoveryResult r = recover_boundary(view(in.points), in.delaunay_tets, in.surface, {}, options);
-    EXPECT_EQ(r.tets, one.tets) << threads << " threads";
-    EXPECT_EQ(r.materials, one.materials);
-    EXPECT_EQ(r.nodes, one.nodes);
-    EXPECT_EQ(r.cavities, one.cavities);
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    recovery_check::expect_same_recovery(r, one);
   }
 }
 

@@ -9,6 +9,7 @@
 #include "lastresort/delaunay.h"
 #include "lastresort/errors.h"
 #include "lastresort/validate.h"
+#include "recovery_test_check.h"
 #include "recovery_test_shapes.h"
 
 namespace {
@@ -22,21 +23,7 @@ void expect_same_as_two_calls(const Shape& s, const char* what) {
   const std::vector<Tet> tets = delaunay(view(s.points)).tets;
   const RecoveryResult two = recover_boundary(view(s.points), tets, s.surface);
   const RecoveryResult one = recover_delaunay(view(s.points), s.surface);
-  EXPECT_EQ(one.tets, two.tets);
-  EXPECT_EQ(one.materials, two.materials);
-  EXPECT_EQ(one.points, two.points);
-  EXPECT_EQ(one.valid, two.valid);
-  EXPECT_EQ(one.missing_faces_before, two.missing_faces_before);
-  EXPECT_EQ(one.missing_faces_after, two.missing_faces_after);
-  EXPECT_EQ(one.reversed_faces, two.reversed_faces);
-  ASSERT_EQ(one.unrecovered.size(), two.unrecovered.size());
-  for (std::size_t i = 0; i < one.unrecovered.size(); ++i) {
-    EXPECT_EQ(one.unrecovered[i].face, two.unrecovered[i].face);
-    EXPECT_EQ(one.unrecovered[i].reason, two.unrecovered[i].reason);
-    EXPECT_EQ(one.unrecovered[i].intersecting_faces, two.unrecovered[i].intersecting_faces);
-  }
-  EXPECT_EQ(one.quality_before.min, two.quality_before.min);
-  EXPECT_EQ(one.quality_before.count, two.quality_before.count);
+  recovery_check::expect_same_recovery(one, two);
 }
 
 TEST(RecoverDelaunay, FoldedSphereAsTwoCalls) {
