@@ -17,6 +17,7 @@
 #include "internal/input_mesh.h"
 #include "internal/winding.h"
 #include "internal/carving.h"
+#include "internal/face_index.h"
 #include "internal/delaunay_mesh.h"
 #include "internal/surface_crossings.h"
 #include "internal/recovery_faces.h"
@@ -248,7 +249,7 @@ QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
   internal::RecoveryBudget budget;
   budget.total_nodes = options.total_node_budget;
   budget.seconds = options.time_budget_seconds;
-  const FaceIndex faces = internal::index_faces(surface);  // unoriented keys
+  const FaceIndex faces(surface);  // unoriented keys
   internal::FaceRecoverer recoverer(mesh, surface, faces, present, excluded, options, budget);
   recoverer.enable_open_cavities(open_cavities);
   QueueRun run;

@@ -9,6 +9,7 @@
 #include "internal/background.h"
 #include "internal/batches.h"
 #include "internal/exact_range.h"
+#include "internal/face_index.h"
 #include "internal/improve_checked.h"
 #include "internal/input_mesh.h"
 #include "internal/mesh_cavity.h"
@@ -84,7 +85,7 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
   auto stats_before =
       internal::stats_in_background(caller_points, tets, options.measure, options.threshold);
   WorkMesh mesh(points, tets, materials, std::move(adjacency));  // labels: materials, or -1 everywhere
-  const internal::FaceIndex faces = internal::index_faces(surface);
+  const internal::FaceIndex faces(surface);
 
   std::vector<double> quality(mesh.tets.size());
   double sum = 0;
@@ -163,8 +164,8 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
       // Θ triangles inside the cavity stay (interfaces are on the shell already).
       std::vector<Tri> constraints;
       for (const Tri& f : cavity.interior_faces) {
-        auto it = faces.find(sorted_face(f));
-        if (it != faces.end()) constraints.push_back(surface[it->second]);
+        const Index g = faces.find(f);
+        if (g >= 0) constraints.push_back(surface[g]);
       }
       CavityOptions co;
       co.threshold = worst;  // strictly better worst element, or nothing

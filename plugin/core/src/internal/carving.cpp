@@ -28,14 +28,6 @@ Tri tet_face(const Tet& t, int i) {
 
 }  // namespace
 
-FaceIndex index_faces(const std::vector<Tri>& surface) {
-  FaceIndex index;
-  index.reserve(surface.size() * 2);
-  for (Index f = 0; f < static_cast<Index>(surface.size()); ++f)
-    index.emplace(sorted_face(surface[f]), f);
-  return index;
-}
-
 WorkMesh::WorkMesh(PointsView input_points, const std::vector<Tet>& input_tets,
                    const std::vector<Index>& input_labels,
                    std::vector<std::array<Index, 4>> adjacency)

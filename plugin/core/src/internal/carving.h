@@ -5,27 +5,12 @@
 
 #include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "internal/star_lists.h"
 #include "lastresort/types.h"
 
 namespace lastresort::internal {
-
-struct TriHash {
-  std::size_t operator()(const Tri& t) const noexcept {
-    std::uint64_t h = static_cast<std::uint32_t>(t[0]);
-    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(t[1]);
-    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(t[2]);
-    return static_cast<std::size_t>(h ^ (h >> 29));
-  }
-};
-
-// Θ triangles by sorted vertex triple → index into the surface array. Used for
-// lookups only (never iterated), so results do not depend on hash order.
-using FaceIndex = std::unordered_map<Tri, Index, TriHash>;
-FaceIndex index_faces(const std::vector<Tri>& surface);
 
 inline bool tet_has(const Tet& t, Index v) {
   return t[0] == v || t[1] == v || t[2] == v || t[3] == v;

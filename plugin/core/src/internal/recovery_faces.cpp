@@ -135,8 +135,8 @@ std::vector<Tri> FaceRecoverer::constraints_for(const Cavity& cavity, Index f,
   std::vector<Tri> out{surface_[f]};
   // Θ triangles already present inside the cavity must survive the refill.
   for (const Tri& face : cavity.interior_faces) {
-    auto it = faces_.find(sorted_face(face));
-    if (it != faces_.end() && it->second != f) out.push_back(surface_[it->second]);
+    const Index g = faces_.find(face);
+    if (g >= 0 && g != f) out.push_back(surface_[g]);
   }
   if (!with_extra_missing) return out;
   // Other missing Θ triangles spanned by cavity vertices and lying inside it.
@@ -224,9 +224,8 @@ bool FaceRecoverer::commit(const Cavity& cavity, const std::vector<Tet>& fill_te
   std::vector<Index> touched;
   auto note = [&](const Tet& tt) {
     for (int i = 0; i < 4; ++i) {
-      auto it = faces_.find(
-          sorted_face({tt[kTetFaces[i][0]], tt[kTetFaces[i][1]], tt[kTetFaces[i][2]]}));
-      if (it != faces_.end()) touched.push_back(it->second);
+      const Index g = faces_.find({tt[kTetFaces[i][0]], tt[kTetFaces[i][1]], tt[kTetFaces[i][2]]});
+      if (g >= 0) touched.push_back(g);
     }
   };
   for (Index t : cavity.tets) note(mesh_.tets[t]);
@@ -271,7 +270,7 @@ bool FaceRecoverer::grow_across(CavityBuilder& builder, const Cavity& cavity,
 
 bool FaceRecoverer::plan_flip(Index f, CavityBuilder& builder, FacePlan& p) const {
   const Tri& tri = surface_[f];
-  auto is_theta = [&](Index a, Index b, Index c) { return faces_.count(sorted_face({a, b, c})) > 0; };
+  auto is_theta = [&](Index a, Index b, Index c) { return faces_.contains({a, b, c}); };
   Flip flip;
   bool found = false;
   for (int k = 0; k < 3 && !found; ++k) {
@@ -411,7 +410,7 @@ FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
       const bool extras = constraints.size() > 1 + static_cast<std::size_t>(std::count_if(
                                                        cavity.interior_faces.begin(),
                                                        cavity.interior_faces.end(), [&](const Tri& t) {
-                                                         return faces_.count(sorted_face(t)) > 0;
+                                                         return faces_.contains(t);
                                                        }));
       CavityResult r = search_counted(cavity, constraints);
       // Without the extra missing triangles only after a proof that they make

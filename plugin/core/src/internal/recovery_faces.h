@@ -9,6 +9,7 @@
 
 #include "internal/batches.h"
 #include "internal/carving.h"
+#include "internal/face_index.h"
 #include "internal/recovery_contacts.h"
 #include "lastresort/boundary_recovery.h"
 #include "lastresort/cavity_search.h"

@@ -81,7 +81,7 @@ FaceOutcome FaceRecoverer::recover_open(Index f) {
           return false;
       // Θ triangles already on the open part stay.
       for (const Tri& o : open_faces)
-        if (faces_.count(sorted_face(o)) && !shell.try_add(o, {})) return false;
+        if (faces_.contains(o) && !shell.try_add(o, {})) return false;
       if (!shell.try_add_avoiding(tri, obstacles)) return false;
       if (with_extra)
         for (Index g : extra) shell.try_add_avoiding(surface_[g], obstacles);
@@ -104,8 +104,8 @@ FaceOutcome FaceRecoverer::recover_open(Index f) {
                           on_shell.end(), std::back_inserter(free_points));
       std::vector<Tri> constraints;
       for (const Tri& face : cavity.interior_faces) {
-        auto it = faces_.find(sorted_face(face));
-        if (it != faces_.end()) constraints.push_back(surface_[it->second]);
+        const Index g = faces_.find(face);
+        if (g >= 0) constraints.push_back(surface_[g]);
       }
       // An interior Θ face that became a shell face is no constraint.
       std::set<Tri> shell_keys;

@@ -1,4 +1,5 @@
 #include "internal/recovery_regions.h"
+#include "internal/face_index.h"
 #include "internal/winding.h"
 
 #include <algorithm>
@@ -108,7 +109,7 @@ std::vector<char> inside_by_rays(PointsView points, const std::vector<Tet>& tets
   // decided face neighbour across a face that is not on Θ.
   bool any_undecided = std::find(decided.begin(), decided.end(), 0) != decided.end();
   if (any_undecided) {
-    FaceIndex theta = index_faces(surface);
+    const FaceIndex theta(surface);
     auto adj = face_adjacency(tets);
     for (int round = 0; round < 8; ++round) {
       bool changed = false;
@@ -117,7 +118,7 @@ std::vector<char> inside_by_rays(PointsView points, const std::vector<Tet>& tets
         for (int i = 0; i < 4; ++i) {
           Index nb = adj[t][i];
           if (nb < 0 || !decided[nb]) continue;
-          if (theta.count(sorted_face(tet_face(tets[t], i)))) continue;
+          if (theta.contains(tet_face(tets[t], i))) continue;
           inside[t] = inside[nb];
           decided[t] = 1;
           changed = true;
