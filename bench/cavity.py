@@ -1,5 +1,5 @@
-"""The LAST RESORT cavity search on cavities cut from real meshes, fail-first and the
-transposition table on and off, in one run.
+"""The LAST RESORT cavity search on cavities cut from real meshes, fail-first, the
+transposition table and the probes on and off, in one run.
 
     python bench/cavity.py [--per-kind 150] [--json out.json]
 
@@ -24,7 +24,8 @@ from inputs import folded_surface
 
 CONFIGS = {"paper+bnb+tt": dict(fail_first=True, transposition_table=True),
            "no fail-first": dict(fail_first=False, transposition_table=True),
-           "no table": dict(fail_first=True, transposition_table=False)}
+           "no table": dict(fail_first=True, transposition_table=False),
+           "no probes": dict(probes=False)}
 GROUPS = [(4, 20), (20, 40), (40, 80), (80, 140), (140, 201)]
 
 
@@ -105,7 +106,8 @@ def main() -> None:
             fill = lastresort.fill_cavity(points, shell, free_points=free, budget=args.budget, **options)
             seconds = time.perf_counter() - start
             results[name].append({"kind": kind, "faces": len(shell), "points": len(np.unique(shell)) + len(free),
-                                  "seconds": seconds, "nodes": fill.nodes, "status": fill.status})
+                                  "seconds": seconds, "nodes": fill.nodes, "status": fill.status,
+                                  "min_quality": fill.min_quality})
 
     print(f"{'shell faces':>12} {'n':>4} {'max pts':>7} | " + " | ".join(
         f"{name:^38}" for name in CONFIGS))

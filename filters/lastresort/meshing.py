@@ -66,7 +66,7 @@ class CavityFill:
 def fill_cavity(points, shell, constraints=None, free_points=None, threshold: float = 0.0,
                 budget: int | None = None, measure: str = "volume_ratio",
                 time_budget: float | None = None, optimize: bool = True, fail_first: bool = True,
-                transposition_table: bool = True) -> CavityFill:
+                transposition_table: bool = True, probes: bool = True) -> CavityFill:
     """Fills a closed cavity with tetrahedra on its own vertices (LAST RESORT).
 
     Parameters
@@ -87,9 +87,10 @@ def fill_cavity(points, shell, constraints=None, free_points=None, threshold: fl
         Quality measure, see ``tet_quality``.
     time_budget : float, optional
         Seconds; makes the result depend on machine speed (the node budget does not).
-    optimize, fail_first, transposition_table : bool
+    optimize, fail_first, transposition_table, probes : bool
         Keep improving after the first fill (branch and bound); expand the face with
-        fewest candidates first (the paper's rule); remember dead fronts.
+        fewest candidates first (the paper's rule); remember dead fronts; when branch
+        and bound is slow, halve the gap to the upper bound by decision searches.
     """
     points = as_points(points)
     n = len(points)
@@ -101,7 +102,8 @@ def fill_cavity(points, shell, constraints=None, free_points=None, threshold: fl
     result = _core.fill_cavity(points, shell, constraints, free, float(threshold), measure,
                                200000 if budget is None else int(budget),
                                0.0 if time_budget is None else float(time_budget),
-                               bool(optimize), bool(fail_first), bool(transposition_table))
+                               bool(optimize), bool(fail_first), bool(transposition_table),
+                               bool(probes))
     return CavityFill(**result)
 
 

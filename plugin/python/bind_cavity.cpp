@@ -9,7 +9,7 @@ void bind_cavity(nb::module_& m) {
   m.def("fill_cavity", [](const PointsArray& points, const TrisArray& shell, const TrisArray& constraints,
                           const IndexArray& free_points, double threshold, const std::string& measure,
                           std::int64_t node_budget, double time_budget_seconds, bool optimize,
-                          bool fail_first, bool transposition_table) {
+                          bool fail_first, bool transposition_table, bool probes) {
     CavityOptions options;
     options.threshold = threshold;
     options.measure = parse_quality_measure(measure);
@@ -18,6 +18,7 @@ void bind_cavity(nb::module_& m) {
     options.optimize = optimize;
     options.fail_first = fail_first;
     options.transposition_table = transposition_table;
+    options.probes = probes;
     const auto shell_rows = rows<3>(shell);
     const auto constraint_rows = rows<3>(constraints);
     const auto free = indices(free_points);

@@ -398,11 +398,12 @@ TEST(CavitySearch, FeaturesDoNotChangeTheOptimum) {
 }
 
 // Searches long enough to go back to the root after improvements (see
-// restart_due): the optimum is the same as without backjumping and the table,
-// whose searches take other paths.
+// restart_due) and to probe above the incumbent: the optimum is the same as
+// without backjumping and the table, and as without the probes, whose
+// searches take other paths.
 TEST(CavitySearch, LongSearchesAgreeOnTheOptimum) {
   std::mt19937 rng(47);
-  int long_searches = 0;
+  int long_searches = 0, probed = 0;
   for (int trial = 0; trial < 4; ++trial) {
     const Cavity c = cavity_test::random_convex_cavity(20 + trial, 4, rng);
     const CavityResult ref = fill(c);
@@ -415,8 +416,15 @@ TEST(CavitySearch, LongSearchesAgreeOnTheOptimum) {
     const CavityResult r = fill(c, plain);
     EXPECT_EQ(r.status, CavityStatus::optimal);
     EXPECT_EQ(r.min_quality, ref.min_quality) << "trial " << trial;
+    CavityOptions no_probes;
+    no_probes.probes = false;
+    const CavityResult q = fill(c, no_probes);
+    EXPECT_EQ(q.status, CavityStatus::optimal);
+    EXPECT_EQ(q.min_quality, ref.min_quality) << "trial " << trial;
+    probed += q.nodes != ref.nodes;
   }
   EXPECT_GT(long_searches, 0);  // else the test does not reach the restarts
+  EXPECT_GT(probed, 0);         // else it does not reach the probes
 }
 
 // Both node budgets stop a search that has no fill yet; the first-fill budget

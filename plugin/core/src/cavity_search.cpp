@@ -109,22 +109,14 @@ class Search {
         root_upper_bound_ =
             std::min(root_upper_bound_, (f.built ? f.candidates : f.usable).front().quality);
       }
-      while (expand(0, std::numeric_limits<double>::infinity()) == Outcome::restart) {
-        // Dead states stay valid: a front proven dead at a bound is dead at
-        // any higher one.
-        if (eager_due_ && !built_all_) {
-          built_all_ = true;
-          if (!front_.build_all(bound_, &dead)) break;
-          // The built lists bound the optimum more tightly than usable apices.
-          root_upper_bound_ = std::numeric_limits<double>::infinity();
-          for (int s = 0; s < front_.face_slots(); ++s)
-            if (front_.face(s).active)
-              root_upper_bound_ =
-                  std::min(root_upper_bound_, front_.face(s).candidates.front().quality);
-          if (found_ && best_min_ >= root_upper_bound_) {
-            proven_ = true;
-            break;
-          }
+      probing_ = options_.optimize && options_.probes;
+      const Outcome outcome = descend(&dead);
+      if (outcome == Outcome::restart && probe_now_) {
+        probe_now_ = false;
+        probe_above_incumbent();
+        if (!proven_ && !budget_hit_ && restart_at(best_min_)) {
+          int ignored = -1;
+          descend(&ignored);
         }
       }
     }
@@ -154,7 +146,101 @@ class Search {
   // proven dead.
   enum class Outcome { exhausted, stopped, restart };
 
+  // Searches from the root until the search ends (exhausted, stopped by a
+  // budget or by a fill when not optimizing, or leaving for the probes),
+  // building every face at the root when a restart asks for it.
+  Outcome descend(int* dead) {
+    Outcome outcome;
+    while ((outcome = expand(0, std::numeric_limits<double>::infinity())) == Outcome::restart) {
+      if (probe_now_) return outcome;
+      // Dead states stay valid: a front proven dead at a bound is dead at
+      // any higher one.
+      if (eager_due_ && !built_all_) {
+        built_all_ = true;
+        if (!front_.build_all(bound_, dead)) return Outcome::exhausted;
+        tighten_upper_bound();
+        if (found_ && best_min_ >= root_upper_bound_) {
+          proven_ = true;
+          return Outcome::exhausted;
+        }
+      }
+    }
+    return outcome;
+  }
+
+  // The built lists bound the optimum more tightly than usable apices.
+  void tighten_upper_bound() {
+    double bound = std::numeric_limits<double>::infinity();
+    for (int s = 0; s < front_.face_slots(); ++s)
+      if (front_.face(s).active) bound = std::min(bound, front_.face(s).candidates.front().quality);
+    root_upper_bound_ = std::min(root_upper_bound_, bound);
+  }
+
+  // A fresh front at `bound` (maybe lower than the last one, whose lists lack
+  // the candidates between). False when some face has no usable apex.
+  bool restart_at(double bound) {
+    front_.reset();
+    bound_ = bound;
+    restart_pending_ = false;
+    // Lazy again, as at the first start (eager builds here cost more than the
+    // probes saved: bench/cavity.py's median 2.7 -> 3.2 ms, against 2.1 lazy).
+    eager_due_ = built_all_ = false;
+    int dead = -1;
+    if (!front_.start(bound_, &dead)) return false;
+    lazy_nodes_ = nodes_ + std::min(kLazyNodesPerFace * front_.face_slots(), kLazyNodesMax);
+    return true;
+  }
+
+  // Searches with the bound raised to the midpoint between the incumbent and
+  // the upper bound: a fill there raises the incumbent at once (and the probe
+  // goes on as branch and bound from it), a proof that none exists lowers the
+  // upper bound; a probe out of its nodes only narrows the next one. Branch
+  // and bound from the first fill climbs one fill at a time instead, each
+  // barely better than the last.
+  void probe_above_incumbent() {
+    // Each probe may take as many nodes as the first fill did (at least two
+    // per face): a probe that needs more is near the optimum, where the final
+    // search does the same work anyway.
+    const std::int64_t probe_nodes =
+        std::max<std::int64_t>(first_fill_nodes_, 2 * static_cast<std::int64_t>(problem_.faces.size()));
+    double hi = root_upper_bound_;
+    for (int probe = 0; probe < kMaxProbes && !proven_ && !budget_hit_; ++probe) {
+      const double eta = best_min_ + 0.5 * (hi - best_min_);
+      if (!(eta > best_min_ && eta < hi)) break;
+      probe_limit_ = nodes_ + probe_nodes;
+      probe_cut_ = false;
+      const double before = best_min_;
+      Outcome outcome = Outcome::exhausted;
+      int dead = -1;
+      // Branch and bound above eta: its fills raise the incumbent as they come.
+      if (restart_at(eta)) outcome = descend(&dead);
+      probe_limit_ = 0;
+      if (budget_hit_ || proven_) break;
+      const bool improved = best_min_ > before;  // by fills above eta
+      if (probe_cut_ || outcome != Outcome::exhausted) {
+        // Out of nodes: nothing proven above eta.
+        if (!improved) hi = eta;  // look lower next
+        continue;
+      }
+      if (improved) {
+        // Branch and bound from the probe's fills ran out of better ones.
+        proven_ = true;
+        break;
+      }
+      // No fill has every tet above eta.
+      hi = eta;
+      root_upper_bound_ = std::min(root_upper_bound_, eta);
+      proven_ = best_min_ >= root_upper_bound_;
+    }
+    probe_cut_ = false;
+  }
+
+
   bool out_of_budget() {
+    if (probe_limit_ > 0 && nodes_ >= probe_limit_) {
+      probe_cut_ = true;
+      return true;
+    }
     if (options_.node_budget > 0 && nodes_ >= options_.node_budget) return true;
     if (!found_ && options_.first_fill_node_budget > 0 && nodes_ >= options_.first_fill_node_budget)
       return true;
@@ -178,6 +264,20 @@ class Search {
     return restart_pending_ &&
            nodes_ - improved_at_node_ >
                kRestartAfterFills * static_cast<std::int64_t>(best_tets_.size());
+  }
+
+  // Whether to leave branch and bound for probes (probe_above_incumbent): once
+  // per search, when it has gone half as many nodes past its first fill as
+  // that took (at least one per face). Most searches end sooner, and probing
+  // them only added restarts: probing right after every first fill cut
+  // bench/cavity.py's median for <= 40 points 2.7 -> 2.1 ms but gave the
+  // improvement of a 5k-triangle surface 25% more nodes; with this patience,
+  // 2.4 ms and 3% (and the 20k surface's improvement 2% fewer).
+  bool probe_due() const {
+    if (!probing_ || !found_) return false;
+    const std::int64_t patience = std::max<std::int64_t>(
+        first_fill_nodes_ / 2, static_cast<std::int64_t>(problem_.faces.size()));
+    return nodes_ - first_fill_nodes_ > patience;
   }
 
   // The face to expand, or -1 when the node is void: some face has no valid
@@ -248,6 +348,7 @@ class Search {
     const auto& placed = front_.placed();
     double worst = std::numeric_limits<double>::infinity(), sum = 0;
     for (const auto& p : placed) worst = std::min(worst, p.quality), sum += p.quality;
+    if (!found_) first_fill_nodes_ = nodes_;
     found_ = true;
     best_min_ = worst;
     best_mean_ = sum / static_cast<double>(placed.size());
@@ -310,8 +411,13 @@ class Search {
         continue;
       }
       if (out_of_budget()) {
-        budget_hit_ = true;
+        if (!probe_cut_) budget_hit_ = true;
         return Outcome::stopped;
+      }
+      if (probe_due()) {
+        probing_ = false;
+        probe_now_ = true;
+        return Outcome::restart;
       }
       if (restart_due()) {
         restart_pending_ = false;
@@ -387,6 +493,12 @@ class Search {
   static constexpr std::int64_t kLazyNodesMax = 512;
   static constexpr std::int64_t kLazyBacktracks = 32;
   std::int64_t lazy_nodes_ = 0;
+  static constexpr int kMaxProbes = 4;
+  bool probing_ = false;          // probes may still come (once per search)
+  bool probe_now_ = false;        // the descent stopped for them
+  std::int64_t first_fill_nodes_ = 0;
+  std::int64_t probe_limit_ = 0;  // a probe's node limit (0: none)
+  bool probe_cut_ = false;        // the probe, not the search, ran out of nodes
   bool eager_due_ = false;  // every face is to be built at the root
   bool built_all_ = false;
   bool restart_pending_ = false;  // an improvement since the last restart
