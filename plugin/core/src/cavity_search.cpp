@@ -179,17 +179,16 @@ class Search {
   // A fresh front at `bound` (maybe lower than the last one, whose lists lack
   // the candidates between). False when some face has no usable apex.
   bool restart_at(double bound) {
-    // The lists stay: built at a bound up to this one, they hold every
-    // candidate above it (the bound checks skip the rest); faces built above
-    // it are built again when needed. (A fresh front each time cost more than
-    // the probes saved on some cavities: 12 against 5 ms.) Lazy again, as at
-    // the first start.
-    const bool lower = bound < bound_;
+    front_.reset();
     bound_ = bound;
     restart_pending_ = false;
+    // Lazy again, as at the first start (eager builds here cost more than the
+    // probes saved: bench/cavity.py's median 2.7 -> 3.2 ms, against 2.1 lazy).
     eager_due_ = built_all_ = false;
+    int dead = -1;
+    if (!front_.start(bound_, &dead)) return false;
     lazy_nodes_ = nodes_ + std::min(kLazyNodesPerFace * front_.face_slots(), kLazyNodesMax);
-    return front_.lower_bound_to(lower ? bound : std::numeric_limits<double>::infinity(), bound);
+    return true;
   }
 
   // Searches with the bound raised to the midpoint between the incumbent and

@@ -149,23 +149,6 @@ bool Front::build_all(double bound, int* failed) {
   return true;
 }
 
-bool Front::lower_bound_to(double keep, double bound) {
-  for (int s = 0; s < face_count_; ++s) {
-    FrontFace& f = faces_[s];
-    if (!f.active) continue;
-    if (f.built && f.built_bound > keep) {
-      f.built = false;
-      f.candidates.clear();
-      f.blockers.clear();
-      f.blocked_by_all = false;
-    }
-    // At the root every candidate is alive: the best one decides.
-    const std::vector<Candidate>& list = f.built ? f.candidates : f.usable;
-    if (list.empty() || list.front().quality <= bound) return false;
-  }
-  return true;
-}
-
 bool Front::build(int slot, double bound) {
   build_candidates(slot, bound);
   FrontFace& f = faces_[slot];
@@ -208,7 +191,6 @@ Front::Block Front::tet_conflicts_with_face(TetProbe& probe, const FrontFace& h)
 void Front::build_candidates(int slot, double bound) {
   FrontFace& f = faces_[slot];
   f.built = true;
-  f.built_bound = bound;
   const Index a = f.v[0], b = f.v[1], c = f.v[2];
   int last_blocker = -1;
   f.reach = f.box;

@@ -35,7 +35,6 @@ struct FrontFace {
   // Front::start), and such a build is undone with its placement.
   bool built;
   int built_level;
-  double built_bound;  // the bound of the build: its lists lack the candidates below it
   // Until built (initial faces only): every apex strictly on the positive side
   // whose tet has quality above the bound of start(), best first; the
   // candidates are those of these that no front face blocks and no point
@@ -78,11 +77,6 @@ class Front {
   // fewest usable apices first; false at the first without a candidate above
   // `bound`, its slot in `failed`.
   bool build_all(double bound, int* failed);
-  // With no tet placed, for a search from the root at `bound`: forgets the
-  // candidates of the faces built above `keep` (they are built again when
-  // needed). False when some face has no candidate (or, unbuilt, no usable
-  // apex) above `bound`.
-  bool lower_bound_to(double keep, double bound);
 
   // Places the tet (face, apex): retires each of its faces whose reverse is
   // active and activates the others. Only the face set and hash change here;
