@@ -441,6 +441,7 @@ class Search {
         conflict_set(child).add_all_up_to(child);
       } else {
         int failed = -1;
+        front_.set_lazy_new_faces(first_descent_);
         if (front_.refresh(bound_, &failed)) {
           outcome = expand(child, child_worst);
         } else {
@@ -455,6 +456,7 @@ class Search {
           dead_states_.insert(hash, check, bound_);
       }
       front_.undo();
+      first_descent_ = false;  // a backtrack (or the end of a fill's descent)
       if (outcome != Outcome::exhausted) return outcome;
       if (options_.backjumping && !conflict_set(child).has(child)) {
         // The failure does not depend on this placement: its siblings fail too.
@@ -499,6 +501,14 @@ class Search {
   std::int64_t first_fill_nodes_ = 0;
   std::int64_t probe_limit_ = 0;  // a probe's node limit (0: none)
   bool probe_cut_ = false;        // the probe, not the search, ran out of nodes
+  // Until the first backtrack (or fill), the faces placements make are left
+  // unbuilt, like the initial front's: most searches reach their first fill
+  // without backtracking, and a face that a neighbour's tet closes before it
+  // is chosen never needs its candidates (bench/cavity.py's median for <= 40
+  // points 2.55 -> 2.05 ms, with the same optima; recovery 3-11% faster).
+  // Unbuilt for the whole search, some hard searches lost their pruning: a
+  // 320k-triangle surface then left two faces unrecovered.
+  bool first_descent_ = true;
   bool eager_due_ = false;  // every face is to be built at the root
   bool built_all_ = false;
   bool restart_pending_ = false;  // an improvement since the last restart

@@ -108,19 +108,11 @@ bool Front::start(double bound, int* failed) {
   // with none proves the cavity unfillable. (The qualities are memoized for
   // the builds.)
   for (int s = 0; s < face_count_; ++s) {
-    FrontFace& f = faces_[s];
-    for (Index apex = 0; apex < problem_.size(); ++apex) {
-      if (f.side[apex] <= 0) continue;
-      const double q = geometry_.shape_quality(f.v[0], f.v[1], f.v[2], apex);
-      if (q > bound) f.usable.push_back({apex, true, 0, q});
-    }
-    if (f.usable.empty()) {
+    fill_usable(faces_[s], bound);
+    if (faces_[s].usable.empty()) {
       *failed = s;
       return false;
     }
-    std::sort(f.usable.begin(), f.usable.end(), [](const Candidate& x, const Candidate& y) {
-      return x.quality != y.quality ? x.quality > y.quality : x.apex < y.apex;
-    });
   }
   // Constraint sides, fewest usable apices first: most often some has no
   // candidate at all when a search that improves quality ends here.
@@ -147,6 +139,18 @@ bool Front::build_all(double bound, int* failed) {
       return false;
     }
   return true;
+}
+
+void Front::fill_usable(FrontFace& f, double bound) {
+  f.usable.clear();
+  for (Index apex = 0; apex < problem_.size(); ++apex) {
+    if (f.side[apex] <= 0) continue;
+    const double q = geometry_.shape_quality(f.v[0], f.v[1], f.v[2], apex);
+    if (q > bound) f.usable.push_back({apex, true, 0, q});
+  }
+  std::sort(f.usable.begin(), f.usable.end(), [](const Candidate& x, const Candidate& y) {
+    return x.quality != y.quality ? x.quality > y.quality : x.apex < y.apex;
+  });
 }
 
 bool Front::build(int slot, double bound) {
@@ -372,6 +376,14 @@ bool Front::refresh(double bound, int* failed) {
     }
   }
   for (int s = level.first_new_face; s < face_count_; ++s) {
+    if (lazy_new_faces_) {
+      fill_usable(faces_[s], bound);
+      if (faces_[s].usable.empty()) {
+        *failed = s;
+        return false;
+      }
+      continue;
+    }
     build_candidates(s, bound);
     if (!has_candidate_above(faces_[s], bound)) {
       *failed = s;

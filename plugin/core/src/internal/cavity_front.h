@@ -30,13 +30,14 @@ struct FrontFace {
   bool two_sided;     // an initial constraint side whose reverse is also a front face
   int created_level;  // the placement (1-based) that created it; 0 for the initial front
   // Whether `candidates` (and the fields about it below) are built, and at
-  // which placement. Faces made by placements are built at once; the initial
-  // front's faces only when the search needs their exact candidates (see
-  // Front::start), and such a build is undone with its placement.
+  // which placement. The initial front's faces, and those made by placements
+  // while the front builds lazily (set_lazy_new_faces), are built only when
+  // the search needs their exact candidates (see Front::start), and such a
+  // build is undone with its placement; other faces are built at once.
   bool built;
   int built_level;
-  // Until built (initial faces only): every apex strictly on the positive side
-  // whose tet has quality above the bound of start(), best first; the
+  // Until built: every apex strictly on the positive side whose tet has
+  // quality above the bound when the face was made, best first; the
   // candidates are those of these that no front face blocks and no point
   // spoils, so the count is an upper bound on theirs.
   std::vector<Candidate> usable;
@@ -88,6 +89,8 @@ class Front {
   // `failed` receives the slot of the face found without candidates.
   bool refresh(double bound, int* failed);
   void undo();
+  // Whether refresh() leaves the new faces unbuilt (their usable apices only).
+  void set_lazy_new_faces(bool lazy) { lazy_new_faces_ = lazy; }
 
   int face_slots() const { return face_count_; }
   const FrontFace& face(int slot) const { return faces_[slot]; }
@@ -112,6 +115,8 @@ class Front {
   int add_face(const std::array<Index, 3>& v, int level);
   void toggle_hash(std::uint64_t key);
   void build_candidates(int slot, double bound);
+  // Every apex strictly on f's positive side whose tet has quality above `bound`, best first.
+  void fill_usable(FrontFace& f, double bound);
   bool has_candidate_above(const FrontFace& f, double bound) const;
   // The tet on `tet` (base face first) may not be placed next to the new faces.
   bool conflicts_with_new_faces(TetProbe& probe, const Level& level);
@@ -152,6 +157,7 @@ class Front {
   std::vector<int> lazy_builds_;            // slots built by build(), undone per level
   std::vector<int> uses_;
   std::uint64_t hash_ = 0, check_ = 0;
+  bool lazy_new_faces_ = false;
 };
 
 // Oriented face key: the rotation with the smallest id first, 21 bits per id.
