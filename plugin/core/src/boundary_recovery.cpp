@@ -291,6 +291,7 @@ QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
     return true;
   };
   recoverer.set_cavity_node_budget(pass_budget);
+  const std::int64_t first_pass_budget = pass_budget;
   // Faces are taken in batches, in queue order, skipping a face whose vertices'
   // stars meet those of a face already in the batch (their cavities would likely
   // overlap); a batch is planned in parallel and inserted in order.
@@ -350,7 +351,14 @@ QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
     // the faces those failed: the large searches are few and similar in cost,
     // so batches of them keep the threads evenly busy.
     recoverer.set_levels(0, Recoverer::kStarLevel - 1);
+    // The small cavities keep the first pass's budget: a raised one only let
+    // them fail more slowly, where the vertex stars and growth have the room
+    // (on a 320k-triangle surface, two faces' two-layer cavities spent 0.4 s
+    // of 4 s on 5000-node searches that failed), and at the same budget an
+    // unchanged cavity's failure is remembered instead of searched again.
+    recoverer.set_cavity_node_budget(first_pass_budget);
     const std::vector<Index> hard = run_phase(queue);
+    recoverer.set_cavity_node_budget(pass_budget);
     // With growth allowed, only the largest cavity: the smaller ones failed in
     // earlier passes (at this budget or a smaller one), and a larger budget
     // helps most where there is the most freedom. (On a 320k-triangle surface, two faces' smaller cavities were
