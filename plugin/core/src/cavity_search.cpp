@@ -235,7 +235,6 @@ class Search {
     probe_cut_ = false;
   }
 
-
   bool out_of_budget() {
     if (probe_limit_ > 0 && nodes_ >= probe_limit_) {
       probe_cut_ = true;

@@ -28,10 +28,10 @@ struct CavityOptions {
   // After the first complete fill keep searching for a better worst element
   // (branch and bound) until optimality is proven or the budget ends.
   bool optimize = true;
-  // When branch and bound is slow to finish, decision searches that halve the
-  // gap between the best fill and the upper bound (is there a fill whose
-  // every tet is above the midpoint?) before the final proof. Never changes
-  // the optimum, only the effort (and which of equally good fills is found).
+  // When branch and bound is slow to finish, probes that halve the gap
+  // between the best fill and the upper bound (searches with the bound raised
+  // to the midpoint) before the final proof. Never changes the optimum, only
+  // the effort (and which of equally good fills is found).
   bool probes = true;
   // The paper's rule: expand the front face with the fewest valid candidates.
   // Off: expand the first active face (for benchmarks of the rule's effect).

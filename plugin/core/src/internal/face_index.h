@@ -8,9 +8,9 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
+#include "lastresort/tet_mesh.h"
 #include "lastresort/types.h"
 
 namespace lastresort::internal {
@@ -25,7 +25,7 @@ class FaceIndex {
     slots_.assign(capacity, Slot{});
     mask_ = capacity - 1;
     for (Index f = 0; f < static_cast<Index>(surface.size()); ++f) {
-      const Tri key = sorted(surface[f]);
+      const Tri key = sorted_face(surface[f]);
       std::size_t i = hash(key) & mask_;
       while (slots_[i].face >= 0 && slots_[i].key != key) i = (i + 1) & mask_;
       if (slots_[i].face < 0) slots_[i] = {key, f};
@@ -35,7 +35,7 @@ class FaceIndex {
   // The surface index of the triangle with these vertices (any order), or -1.
   Index find(const Tri& face) const {
     if (slots_.empty()) return -1;
-    const Tri key = sorted(face);
+    const Tri key = sorted_face(face);
     for (std::size_t i = hash(key) & mask_;; i = (i + 1) & mask_) {
       if (slots_[i].face < 0) return -1;
       if (slots_[i].key == key) return slots_[i].face;
@@ -48,12 +48,6 @@ class FaceIndex {
     Tri key{};
     Index face = -1;
   };
-  static Tri sorted(Tri t) {
-    if (t[0] > t[1]) std::swap(t[0], t[1]);
-    if (t[1] > t[2]) std::swap(t[1], t[2]);
-    if (t[0] > t[1]) std::swap(t[0], t[1]);
-    return t;
-  }
   static std::size_t hash(const Tri& t) {
     std::uint64_t h = static_cast<std::uint32_t>(t[0]);
     h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(t[1]);
