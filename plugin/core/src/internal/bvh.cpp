@@ -1,7 +1,6 @@
 #include "internal/bvh.h"
 
 #include <algorithm>
-#include <numeric>
 
 namespace lastresort::internal {
 namespace {
@@ -26,7 +25,6 @@ BoxTree::BoxTree(std::vector<Box> boxes) : boxes_(std::move(boxes)) {
   const Index n = static_cast<Index>(boxes_.size());
   if (n == 0) return;
   order_.resize(n);
-  std::iota(order_.begin(), order_.end(), 0);
   nodes_.reserve(node_count(n, kLeafSize));
   build();
 }
@@ -34,11 +32,19 @@ BoxTree::BoxTree(std::vector<Box> boxes) : boxes_(std::move(boxes)) {
 // Top-down median split with an explicit work list (no recursion depth limit).
 // Children are allocated as a pair so that the right child is always first + 1,
 // and after their parent, so node boxes can be filled bottom-up afterwards.
+// The split works on a contiguous array of (centre, id), not on ids into the
+// centres: the selection's comparisons then read memory in order.
 void BoxTree::build() {
   const Index n = static_cast<Index>(boxes_.size());
-  std::vector<std::array<double, 3>> centre(n);  // doubled centres: lo + hi
-  for (Index i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) centre[i][k] = boxes_[i].lo[k] + boxes_[i].hi[k];
+  struct Item {
+    double centre[3];  // doubled: lo + hi
+    Index id;
+  };
+  std::vector<Item> items(n);
+  for (Index i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) items[i].centre[k] = boxes_[i].lo[k] + boxes_[i].hi[k];
+    items[i].id = i;
+  }
   nodes_.push_back({});
   std::vector<std::array<Index, 3>> work = {{0, 0, n}};
   while (!work.empty()) {
@@ -50,10 +56,11 @@ void BoxTree::build() {
       continue;
     }
     // Split at the median of box centres along the widest axis of the centres.
-    std::array<double, 3> cmin = centre[order_[lo]], cmax = cmin;
+    double cmin[3], cmax[3];
+    for (int k = 0; k < 3; ++k) cmin[k] = cmax[k] = items[lo].centre[k];
     for (Index p = lo + 1; p < hi; ++p)
       for (int k = 0; k < 3; ++k) {
-        const double c = centre[order_[p]][k];
+        const double c = items[p].centre[k];
         cmin[k] = std::min(cmin[k], c);
         cmax[k] = std::max(cmax[k], c);
       }
@@ -61,10 +68,10 @@ void BoxTree::build() {
     for (int k = 1; k < 3; ++k)
       if (cmax[k] - cmin[k] > cmax[axis] - cmin[axis]) axis = k;
     const Index mid = lo + (hi - lo) / 2;
-    std::nth_element(order_.begin() + lo, order_.begin() + mid, order_.begin() + hi,
-                     [&](Index x, Index y) {
-                       const double cx = centre[x][axis], cy = centre[y][axis];
-                       return cx != cy ? cx < cy : x < y;  // total order: deterministic
+    std::nth_element(items.begin() + lo, items.begin() + mid, items.begin() + hi,
+                     [axis](const Item& x, const Item& y) {
+                       const double cx = x.centre[axis], cy = y.centre[axis];
+                       return cx != cy ? cx < cy : x.id < y.id;  // total order: deterministic
                      });
     const Index left = static_cast<Index>(nodes_.size());
     nodes_.push_back({});
@@ -74,11 +81,18 @@ void BoxTree::build() {
     work.push_back({left + 1, mid, hi});
     work.push_back({left, lo, mid});
   }
+  // Boxes in leaf order, so a leaf's boxes are contiguous.
+  std::vector<Box> by_position(n);
+  for (Index p = 0; p < n; ++p) {
+    order_[p] = items[p].id;
+    by_position[p] = boxes_[items[p].id];
+  }
+  boxes_ = std::move(by_position);
   for (Index i = static_cast<Index>(nodes_.size()) - 1; i >= 0; --i) {
     Node& node = nodes_[i];
     if (node.count > 0) {
-      node.box = boxes_[order_[node.first]];
-      for (Index p = node.first + 1; p < node.first + node.count; ++p) node.box.expand(boxes_[order_[p]]);
+      node.box = boxes_[node.first];
+      for (Index p = node.first + 1; p < node.first + node.count; ++p) node.box.expand(boxes_[p]);
     } else {
       node.box = nodes_[node.first].box;
       node.box.expand(nodes_[node.first + 1].box);

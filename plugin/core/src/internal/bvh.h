@@ -78,7 +78,7 @@ class BoxTree {
 
   void build();
 
-  std::vector<Box> boxes_;
+  std::vector<Box> boxes_;    // in leaf order: boxes_[p] is item order_[p]'s
   std::vector<Index> order_;  // item ids, grouped by leaf
   std::vector<Node> nodes_;   // nodes_[0] is the root (when not empty)
 };
@@ -113,15 +113,17 @@ void BoxTree::pair_step(const std::array<Index, 2>& pair, Leaves&& leaves, Push&
 
 template <class F>
 void BoxTree::for_each_overlapping_pair(const std::array<Index, 2>& task, F&& f) const {
-  auto report = [&](Index i, Index j) {
-    if (boxes_overlap(boxes_[i], boxes_[j])) i < j ? f(i, j) : f(j, i);
+  auto report = [&](Index p, Index q) {
+    if (!boxes_overlap(boxes_[p], boxes_[q])) return;
+    const Index i = order_[p], j = order_[q];
+    i < j ? f(i, j) : f(j, i);
   };
   auto leaves = [&](Index a, Index b) {
     const Node& na = nodes_[a];
     const Node& nb = nodes_[b];
     for (Index p = na.first; p < na.first + na.count; ++p)
       for (Index q = a == b ? p + 1 : nb.first; q < nb.first + nb.count; ++q)
-        report(order_[p], order_[q]);
+        report(p, q);
   };
   // Explicit stack of node pairs; (a, a) means pairs within the subtree of a.
   std::vector<std::array<Index, 2>> stack = {task};
@@ -136,17 +138,20 @@ void BoxTree::for_each_overlapping_pair(const std::array<Index, 2>& task, F&& f)
 template <class F>
 void BoxTree::for_each_overlapping(const Box& query, F&& f) const {
   if (nodes_.empty()) return;
-  std::vector<Index> stack = {0};
-  while (!stack.empty()) {
-    const Node& n = nodes_[stack.back()];
-    stack.pop_back();
+  // Depth-first: at most one pending sibling per level, and the median split
+  // keeps the depth below 32 for any Index count (no allocation per query).
+  Index stack[64];
+  int size = 0;
+  stack[size++] = 0;
+  while (size > 0) {
+    const Node& n = nodes_[stack[--size]];
     if (!boxes_overlap(n.box, query)) continue;
     if (n.count > 0) {
       for (Index p = n.first; p < n.first + n.count; ++p)
-        if (boxes_overlap(boxes_[order_[p]], query)) f(order_[p]);
+        if (boxes_overlap(boxes_[p], query)) f(order_[p]);
     } else {
-      stack.push_back(n.first + 1);
-      stack.push_back(n.first);
+      stack[size++] = n.first + 1;
+      stack[size++] = n.first;
     }
   }
 }
