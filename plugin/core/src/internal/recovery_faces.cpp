@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "internal/batches.h"
+#include "internal/cavity_parts.h"
 #include "internal/flips.h"
 #include "internal/mesh_cavity.h"
 #include "internal/recovery_contacts.h"
@@ -312,6 +313,15 @@ bool FaceRecoverer::plan_flip(Index f, CavityBuilder& builder, FacePlan& p) cons
   return true;
 }
 
+bool FaceRecoverer::seed_side(const Cavity& cavity, const Tri& tri, const Index* seeds,
+                              std::size_t seed_count, PlanScratch& scratch, Cavity& part) const {
+  if (!walled_part(mesh_, cavity, faces_, seeds, seed_count, scratch.flood)) return false;
+  CavityBuilder& builder = scratch.part;
+  builder.clear();
+  for (Index t : scratch.flood) builder.add(t);
+  return enclose(builder, tri, part) && part.tets.size() < cavity.tets.size();
+}
+
 FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
   const auto found = remember_failures_
                          ? failed_.find(2 * static_cast<std::size_t>(f) + (first_level_ > 0))
@@ -359,6 +369,8 @@ FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
     }
   for (Index v : tri)
     if (builder.members().empty()) builder.add_vertex_star(v);
+  // The builder only adds members after these: the seeds of seed_side.
+  const std::size_t seed_count = builder.members().size();
   if (builder.members().empty()) {  // no tet near the triangle
     p.last = CavityStatus::infeasible;
     return p;
@@ -371,6 +383,10 @@ FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
     return r;
   };
   Cavity cavity;
+  auto keep_seed_side = [&](Cavity& c) {
+    Cavity part;
+    if (seed_side(c, tri, builder.members().data(), seed_count, scratch, part)) c = std::move(part);
+  };
   const int top = std::max(0, options_.max_growth) + kStarLevel;
   for (int level = 0; level <= top; ++level) {
     if (level > last_level_) {
@@ -387,6 +403,7 @@ FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
       continue;
     }
     if (level < first_level_) continue;  // searched in an earlier phase
+    keep_seed_side(cavity);
     // A fill takes about as many placements as its cavity has tets (the first
     // fill is found with little backtracking): a smaller budget is wasted on
     // it, and the face waits for a pass with a larger one.
@@ -427,6 +444,7 @@ FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
       }
       grown = step < kTargetedSteps && r.status == CavityStatus::infeasible && !over_budget() &&
               grow_across(builder, cavity, r.dead_faces) && enclose(builder, tri, cavity) &&
+              (keep_seed_side(cavity), true) &&
               (node_budget <= 0 || static_cast<std::int64_t>(cavity.tets.size()) <= node_budget);
     }
     // Carved path: a triangle against the mesh boundary needs an open cavity;

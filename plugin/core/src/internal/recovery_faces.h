@@ -33,9 +33,11 @@ struct RecoveryBudget {
 
 // Scratch of one planning thread.
 struct PlanScratch {
-  explicit PlanScratch(const WorkMesh& mesh) : builder(mesh) {}
+  explicit PlanScratch(const WorkMesh& mesh) : builder(mesh), part(mesh) {}
   CavityBuilder builder;
+  CavityBuilder part;  // the walled-off part of a cavity (seed_side)
   PlaneSides sides;  // of the seed search
+  std::vector<Index> flood;  // the part's tets, in seed_side
 };
 
 // What the closed cavities around one missing triangle gave, found on the mesh
@@ -110,6 +112,11 @@ class FaceRecoverer {
   CavityOptions fill_options() const;
   FaceOutcome recover_open(Index f);
   std::vector<Tri> constraints_for(const Cavity& cavity, Index f, bool with_extra_missing) const;
+  // The part of `cavity` that the tets `seeds` (those the triangle `tri`
+  // meets) reach without crossing a Θ triangle inside it (walled_part), as a
+  // closed cavity in `part`; false when that is the whole cavity.
+  bool seed_side(const Cavity& cavity, const Tri& tri, const Index* seeds, std::size_t seed_count,
+                 PlanScratch& scratch, Cavity& part) const;
   bool vertex_in(const Cavity& cavity, Index v) const;
   // Missing Θ triangles other than f (and not excluded) with every vertex in the
   // cavity, ascending.
