@@ -182,8 +182,7 @@ std::vector<std::array<Index, 2>> internal::surface_crossings(
     ids.push_back(static_cast<Index>(f));
     boxes.push_back(internal::Box::of_points(points[t[0]], points[t[1]], points[t[2]]));
   }
-  // (The restricted search queries with the boxes: it keeps a copy.)
-  const internal::BoxTree tree(faces_of_valid_mesh != nullptr ? boxes : std::move(boxes));
+  const internal::BoxTree tree(std::move(boxes));
   std::vector<std::vector<std::array<Index, 2>>> found;
   if (faces_of_valid_mesh != nullptr) {
     // Only the triangles that are not faces of the mesh look for partners,
@@ -200,7 +199,9 @@ std::vector<std::array<Index, 2>> internal::surface_crossings(
       const std::size_t end = std::min(seekers.size(), (k + 1) * kChunk);
       for (std::size_t q = k * kChunk; q < end; ++q) {
         const Index i = seekers[q];
-        tree.for_each_overlapping(boxes[i], [&](Index j) {
+        const Tri& t = surface[ids[i]];
+        const internal::Box box = internal::Box::of_points(points[t[0]], points[t[1]], points[t[2]]);
+        tree.for_each_overlapping(box, [&](Index j) {
           if (j == i || (!mesh_face[ids[j]] && j < i)) return;
           const Index s = std::min(ids[i], ids[j]), t = std::max(ids[i], ids[j]);
           if (improper_contact(points, surface[s], surface[t])) found[k].push_back({s, t});

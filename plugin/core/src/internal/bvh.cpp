@@ -81,13 +81,25 @@ void BoxTree::build() {
     work.push_back({left + 1, mid, hi});
     work.push_back({left, lo, mid});
   }
-  // Boxes in leaf order, so a leaf's boxes are contiguous.
-  std::vector<Box> by_position(n);
-  for (Index p = 0; p < n; ++p) {
-    order_[p] = items[p].id;
-    by_position[p] = boxes_[items[p].id];
+  for (Index p = 0; p < n; ++p) order_[p] = items[p].id;
+  items = {};
+  // Boxes in leaf order, so a leaf's boxes are contiguous: permuted in place
+  // (box p := box order_[p]) along the permutation's cycles, without a copy.
+  std::vector<bool> placed(n, false);
+  for (Index start = 0; start < n; ++start) {
+    if (placed[start]) continue;
+    const Box first = boxes_[start];
+    for (Index p = start;;) {
+      placed[p] = true;
+      const Index from = order_[p];
+      if (from == start) {
+        boxes_[p] = first;
+        break;
+      }
+      boxes_[p] = boxes_[from];
+      p = from;
+    }
   }
-  boxes_ = std::move(by_position);
   for (Index i = static_cast<Index>(nodes_.size()) - 1; i >= 0; --i) {
     Node& node = nodes_[i];
     if (node.count > 0) {
