@@ -9,6 +9,7 @@
 #include <future>
 #include <iterator>
 #include <map>
+#include <optional>
 
 #include "internal/background.h"
 #include "internal/batches.h"
@@ -384,6 +385,8 @@ QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
 struct ThetaCrossings {
   bool known = false;
   std::vector<std::array<Index, 2>> pairs;
+  // When not known: the search's box tree over every Θ triangle, if built ahead.
+  std::optional<internal::SurfaceBoxTree> boxes;
 };
 
 // options.improve: the improvement of the validated output (`check`, with its
@@ -442,9 +445,13 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
     const Tri& t = given_surface[f];
     present[f] = mesh.find_face(t[0], t[1], t[2]).tet >= 0;
   }
-  if (!theta.known)
-    theta.pairs = internal::surface_crossings(points, given_surface, std::vector<char>(F, 1),
-                                              &present);
+  if (!theta.known) {
+    theta.pairs = theta.boxes ? internal::surface_crossings(points, given_surface, *theta.boxes,
+                                                            &present)
+                              : internal::surface_crossings(points, given_surface,
+                                                            std::vector<char>(F, 1), &present);
+    theta.boxes.reset();
+  }
   const std::vector<std::array<Index, 2>>& intersecting = theta.pairs;
 
   RecoveryResult result;
@@ -640,7 +647,7 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   } catch (...) {
     mesh_error = std::current_exception();
   }
-  ThetaCrossings theta{true, theta_check.get()};
+  ThetaCrossings theta{true, theta_check.get(), std::nullopt};
   if (mesh_error) std::rethrow_exception(mesh_error);
   return recover_checked(in_range, caller_points, tets, std::move(adjacency), given_surface,
                          materials, options, std::move(theta));
@@ -655,7 +662,12 @@ RecoveryResult recover_delaunay(PointsView caller_points, const std::vector<Tri>
   // mesh needs no check: the triangulation is valid by construction, and it
   // gives its adjacency. (The surface's error comes first, as in
   // recover_boundary.)
-  auto theta_check = in_background([points, &surface] { return check_theta(points, surface, false); });
+  // Then, on that thread too, the box tree of the self-intersection search
+  // (which needs the triangulation only to skip the triangles that are its faces).
+  auto theta_check = in_background([points, &surface] {
+    check_theta(points, surface, false);
+    return internal::surface_box_tree(points, surface, std::vector<char>(surface.size(), 1));
+  });
   std::vector<std::array<Index, 4>> adjacency;
   DelaunayResult triangulation;
   std::exception_ptr delaunay_error;
@@ -664,10 +676,11 @@ RecoveryResult recover_delaunay(PointsView caller_points, const std::vector<Tri>
   } catch (...) {
     delaunay_error = std::current_exception();
   }
-  theta_check.get();
+  ThetaCrossings theta;
+  theta.boxes = theta_check.get();
   if (delaunay_error) std::rethrow_exception(delaunay_error);
   return recover_checked(in_range, caller_points, triangulation.tets, std::move(adjacency), surface,
-                         {}, options, ThetaCrossings{});
+                         {}, options, std::move(theta));
 }
 
 std::vector<Tet> carve_by_centroid(PointsView caller_points, const std::vector<Tet>& tets,

@@ -168,9 +168,9 @@ bool improper_contact(PointsView points, const Tri& s, const Tri& t) {
 
 }  // namespace
 
-std::vector<std::array<Index, 2>> internal::surface_crossings(
-    PointsView points, const std::vector<Tri>& surface, const std::vector<char>& solid,
-    const std::vector<char>* faces_of_valid_mesh) {
+internal::SurfaceBoxTree internal::surface_box_tree(PointsView points,
+                                                    const std::vector<Tri>& surface,
+                                                    const std::vector<char>& solid) {
   std::vector<Index> ids;
   std::vector<internal::Box> boxes;
   const auto count = static_cast<std::size_t>(std::count(solid.begin(), solid.end(), 1));
@@ -182,7 +182,22 @@ std::vector<std::array<Index, 2>> internal::surface_crossings(
     ids.push_back(static_cast<Index>(f));
     boxes.push_back(internal::Box::of_points(points[t[0]], points[t[1]], points[t[2]]));
   }
-  const internal::BoxTree tree(std::move(boxes));
+  return {std::move(ids), internal::BoxTree(std::move(boxes))};
+}
+
+std::vector<std::array<Index, 2>> internal::surface_crossings(
+    PointsView points, const std::vector<Tri>& surface, const std::vector<char>& solid,
+    const std::vector<char>* faces_of_valid_mesh) {
+  return surface_crossings(points, surface, surface_box_tree(points, surface, solid),
+                           faces_of_valid_mesh);
+}
+
+std::vector<std::array<Index, 2>> internal::surface_crossings(
+    PointsView points, const std::vector<Tri>& surface, const SurfaceBoxTree& boxes,
+    const std::vector<char>* faces_of_valid_mesh) {
+  const std::vector<Index>& ids = boxes.ids;
+  const internal::BoxTree& tree = boxes.tree;
+  const std::size_t count = ids.size();
   std::vector<std::vector<std::array<Index, 2>>> found;
   if (faces_of_valid_mesh != nullptr) {
     // Only the triangles that are not faces of the mesh look for partners,
@@ -199,8 +214,9 @@ std::vector<std::array<Index, 2>> internal::surface_crossings(
       const std::size_t end = std::min(seekers.size(), (k + 1) * kChunk);
       for (std::size_t q = k * kChunk; q < end; ++q) {
         const Index i = seekers[q];
-        const Tri& t = surface[ids[i]];
-        const internal::Box box = internal::Box::of_points(points[t[0]], points[t[1]], points[t[2]]);
+        const Tri& seeker = surface[ids[i]];
+        const internal::Box box =
+            internal::Box::of_points(points[seeker[0]], points[seeker[1]], points[seeker[2]]);
         tree.for_each_overlapping(box, [&](Index j) {
           if (j == i || (!mesh_face[ids[j]] && j < i)) return;
           const Index s = std::min(ids[i], ids[j]), t = std::max(ids[i], ids[j]);
