@@ -349,6 +349,38 @@ TEST(CavitySearch, DeterministicForTheSameInput) {
   }
 }
 
+// order_seed: restarts of a first-fill search try candidates in other orders;
+// each order gives a valid fill, the same one every time, and the orders
+// differ (else restarts would repeat the first search); it never applies
+// to branch and bound, whose lists must stay best first.
+TEST(CavitySearch, SeededOrdersGiveValidDeterministicFills) {
+  std::mt19937 rng(99);
+  int differing = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const Cavity c = cavity_test::random_convex_cavity(10 + trial % 6, trial % 3, rng);
+    CavityOptions first;
+    first.optimize = false;
+    const CavityResult base = fill(c, first);
+    expect_valid_fill(c, base);
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      CavityOptions o = first;
+      o.order_seed = seed;
+      const CavityResult a = fill(c, o), b = fill(c, o);
+      SCOPED_TRACE(::testing::Message() << "trial " << trial << " seed " << seed);
+      expect_valid_fill(c, a);
+      EXPECT_EQ(a.tets, b.tets);
+      EXPECT_EQ(a.nodes, b.nodes);
+      differing += a.tets != base.tets;
+    }
+    CavityOptions optimizing;
+    optimizing.order_seed = 5;
+    const CavityResult seeded = fill(c, optimizing), plain = fill(c);
+    EXPECT_EQ(seeded.tets, plain.tets);
+    EXPECT_EQ(seeded.nodes, plain.nodes);
+  }
+  EXPECT_GT(differing, 0);
+}
+
 // Each thread keeps one search workspace: what an earlier search left in it
 // (a larger cavity, a refused shell, another measure) must not change an answer.
 TEST(CavitySearch, SameAnswerWhateverTheThreadSearchedBefore) {

@@ -78,6 +78,7 @@ struct Workspace {
   internal::Front front{problem, geometry};
   internal::DeadStates dead_states{kDeadStateCapacity};
   std::vector<LevelSet> conflicts;  // by depth
+  std::vector<std::vector<std::uint32_t>> orders;  // by depth: candidate orders (order_seed)
 };
 
 class Search {
@@ -89,6 +90,8 @@ class Search {
         front_(ws.front),
         dead_states_(ws.dead_states),
         conflicts_(ws.conflicts),
+        orders_(ws.orders),
+        shuffled_(options.order_seed != 0 && !options.optimize),
         bound_(options.threshold),
         start_time_(std::chrono::steady_clock::now()) {
     // (The conflict sets need no reset: each is cleared where a search level
@@ -338,6 +341,29 @@ class Search {
     }
   }
 
+  // The order in which expand tries the candidates of face `slot` at
+  // `depth`: by a hash of the seed, the face and the apex, so the same
+  // search with the same seed tries them in the same order.
+  const std::uint32_t* shuffled_order(int depth, int slot, std::size_t count) {
+    if (static_cast<int>(orders_.size()) <= depth) orders_.resize(depth + 1);
+    std::vector<std::uint32_t>& order = orders_[depth];
+    order.resize(count);
+    const FrontFace& f = front_.face(slot);
+    std::uint64_t face_key = options_.order_seed;
+    for (Index v : f.v) face_key = (face_key ^ static_cast<std::uint32_t>(v)) * 0x9E3779B97F4A7C15ull;
+    auto key = [&](std::uint32_t i) {
+      std::uint64_t h = (face_key ^ static_cast<std::uint32_t>(f.candidates[i].apex)) *
+                        0xBF58476D1CE4E5B9ull;
+      return h ^ (h >> 31);
+    };
+    for (std::uint32_t i = 0; i < count; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      const std::uint64_t ka = key(a), kb = key(b);
+      return ka != kb ? ka < kb : a < b;
+    });
+    return order.data();
+  }
+
   LevelSet& conflict_set(int depth) {
     if (static_cast<int>(conflicts_.size()) <= depth) conflicts_.resize(depth + 1);
     return conflicts_[depth];
@@ -396,6 +422,8 @@ class Search {
       for (int l : f.blockers) conflict.add(l);
     }
     const std::size_t candidate_count = front_.face(slot).candidates.size();
+    const std::uint32_t* order =
+        shuffled_ ? shuffled_order(depth, slot, candidate_count) : nullptr;
     for (std::size_t i = 0; i < candidate_count; ++i) {
       // No fill through this node beats the incumbent any more.
       if (path_worst <= bound_) {
@@ -403,7 +431,7 @@ class Search {
         break;
       }
       // Re-read each time: the face pool may have grown and moved meanwhile.
-      const Candidate c = front_.face(slot).candidates[i];
+      const Candidate c = front_.face(slot).candidates[order != nullptr ? order[i] : i];
       if (c.quality <= bound_) break;  // best first, and the bound may have risen
       if (!c.alive) {
         conflict_set(depth).add(c.killed_level);
@@ -473,6 +501,10 @@ class Search {
   internal::Front& front_;
   internal::DeadStates& dead_states_;
   std::vector<LevelSet>& conflicts_;  // by depth
+  std::vector<std::vector<std::uint32_t>>& orders_;  // by depth
+  // options.order_seed: candidates in a pseudo-random order (a first fill
+  // only: branch and bound relies on the lists being best first).
+  const bool shuffled_;
   double bound_;
   double root_upper_bound_ = std::numeric_limits<double>::infinity();
   bool proven_ = false;  // the incumbent reached the root upper bound

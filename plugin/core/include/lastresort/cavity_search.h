@@ -42,6 +42,12 @@ struct CavityOptions {
   // not involve the tet just placed (e.g. an unfillable pocket elsewhere),
   // skip that tet's alternatives too. Never changes the result, only the effort.
   bool backjumping = true;
+  // 0: each face's candidates are tried best quality first. Otherwise, for a
+  // search without optimize (any fill will do), in a pseudo-random order
+  // given by this seed: a restart with another seed explores another part of
+  // the tree (runs of backtracking searches have heavy tails; restarts cut
+  // them off). Deterministic for the same seed.
+  std::uint64_t order_seed = 0;
 };
 
 enum class CavityStatus {

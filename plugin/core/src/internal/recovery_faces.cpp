@@ -197,18 +197,41 @@ CavityOptions FaceRecoverer::fill_options() const {
 
 CavityResult FaceRecoverer::search(const Cavity& cavity, const std::vector<Tri>& constraints,
                                    const std::vector<Index>& free_points) const {
-  try {
-    // The stitched shells of open cavities get fill_cavity's checks.
-    return cavity.closed_manifold ? fill_mesh_cavity(mesh_.view(), cavity.shell, constraints,
-                                                     free_points, fill_options())
-                                  : fill_cavity(mesh_.view(), cavity.shell, constraints,
-                                                free_points, fill_options());
-  } catch (const Error& e) {
-    // A cavity the search refuses (e.g. a constraint it cannot place) is a
-    // failed attempt, not a failed run; anything else is a bug.
-    if (e.code() != ErrorCode::invalid_argument) throw;
-    return CavityResult{};
+  auto run = [&](const CavityOptions& options) {
+    try {
+      // The stitched shells of open cavities get fill_cavity's checks.
+      return cavity.closed_manifold
+                 ? fill_mesh_cavity(mesh_.view(), cavity.shell, constraints, free_points, options)
+                 : fill_cavity(mesh_.view(), cavity.shell, constraints, free_points, options);
+    } catch (const Error& e) {
+      // A cavity the search refuses (e.g. a constraint it cannot place) is a
+      // failed attempt, not a failed run; anything else is a bug.
+      if (e.code() != ErrorCode::invalid_argument) throw;
+      return CavityResult{};
+    }
+  };
+  CavityOptions options = fill_options();
+  const std::int64_t budget = options.node_budget;
+  if (options.optimize || budget < kRestartBudget) return run(options);
+  // The largest budgets come after a pass at 5,000 nodes and full growth
+  // left the face: half goes to the search in quality order, the rest to
+  // restarts in other orders (kRestarts seeds). Backtracking run lengths
+  // have heavy tails: on a 320k-triangle surface, a pair of nearly coplanar
+  // neighbours needing surface slivers filled in 940 nodes in one order and
+  // not in 100,000 in another; planned in batches of 128, the pair was still
+  // missing after 70 s, and recovered in 14 s with the restarts. (Restarts
+  // at 5,000 nodes cost 0.5 s more there: each rebuilds the whole front.)
+  options.node_budget = budget / 2;
+  CavityResult r = run(options);
+  std::int64_t nodes = r.nodes;
+  for (int seed = 1; seed <= kRestarts && r.status == CavityStatus::budget; ++seed) {
+    options.order_seed = static_cast<std::uint64_t>(seed);
+    options.node_budget = (budget - budget / 2) / kRestarts;
+    r = run(options);
+    nodes += r.nodes;
   }
+  r.nodes = nodes;
+  return r;
 }
 
 CavityResult FaceRecoverer::fill(const Cavity& cavity, const std::vector<Tri>& constraints,

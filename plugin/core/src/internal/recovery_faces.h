@@ -91,6 +91,10 @@ class FaceRecoverer {
   static constexpr int kTargetedSteps = 4;
 
  private:
+  // Searches with at least this many nodes spend half on restarts (search);
+  // recovery gives them only after a pass at 5,000 nodes and full growth.
+  static constexpr std::int64_t kRestartBudget = 50000;
+  static constexpr int kRestarts = 4;
   // Adds the tets across shell faces that the triangle crosses until it lies in
   // the closed cavity; returns false when it would have to leave the mesh.
   bool enclose(CavityBuilder& builder, const Tri& tri, Cavity& cavity) const;
