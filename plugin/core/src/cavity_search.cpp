@@ -350,7 +350,8 @@ class Search {
     order.resize(count);
     const FrontFace& f = front_.face(slot);
     std::uint64_t face_key = options_.order_seed;
-    for (Index v : f.v) face_key = (face_key ^ static_cast<std::uint32_t>(v)) * 0x9E3779B97F4A7C15ull;
+    for (Index v : f.v)
+      face_key = (face_key ^ static_cast<std::uint32_t>(v)) * 0x9E3779B97F4A7C15ull;
     auto key = [&](std::uint32_t i) {
       std::uint64_t h = (face_key ^ static_cast<std::uint32_t>(f.candidates[i].apex)) *
                         0xBF58476D1CE4E5B9ull;

@@ -406,9 +406,12 @@ FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
     return r;
   };
   Cavity cavity;
+  // The cavity to search: its walled-off part on the triangle's side (always
+  // succeeds; true, so that it can sit in a chain of conditions).
   auto keep_seed_side = [&](Cavity& c) {
     Cavity part;
     if (seed_side(c, tri, builder.members().data(), seed_count, scratch, part)) c = std::move(part);
+    return true;
   };
   const int top = std::max(0, options_.max_growth) + kStarLevel;
   for (int level = 0; level <= top; ++level) {
@@ -467,7 +470,7 @@ FacePlan FaceRecoverer::plan(Index f, PlanScratch& scratch) const {
       }
       grown = step < kTargetedSteps && r.status == CavityStatus::infeasible && !over_budget() &&
               grow_across(builder, cavity, r.dead_faces) && enclose(builder, tri, cavity) &&
-              (keep_seed_side(cavity), true) &&
+              keep_seed_side(cavity) &&
               (node_budget <= 0 || static_cast<std::int64_t>(cavity.tets.size()) <= node_budget);
     }
     // Carved path: a triangle against the mesh boundary needs an open cavity;
