@@ -63,10 +63,18 @@ class CavityFill:
         return self.status in ("optimal", "feasible")
 
 
+def _seed(order_seed) -> int:
+    seed = int(order_seed)
+    if not 0 <= seed < 2 ** 64:
+        raise ValueError(f"order_seed must be in [0, 2**64), got {order_seed}")
+    return seed
+
+
 def fill_cavity(points, shell, constraints=None, free_points=None, threshold: float = 0.0,
                 budget: int | None = None, measure: str = "volume_ratio",
                 time_budget: float | None = None, optimize: bool = True, fail_first: bool = True,
-                transposition_table: bool = True, probes: bool = True) -> CavityFill:
+                transposition_table: bool = True, probes: bool = True,
+                order_seed: int = 0) -> CavityFill:
     """Fills a closed cavity with tetrahedra on its own vertices (LAST RESORT).
 
     Parameters
@@ -91,6 +99,10 @@ def fill_cavity(points, shell, constraints=None, free_points=None, threshold: fl
         Keep improving after the first fill (branch and bound); expand the face with
         fewest candidates first (the paper's rule); remember dead fronts; when branch
         and bound is slow, halve the gap to the upper bound by decision searches.
+    order_seed : int
+        0: each face's candidates best quality first. Otherwise, with ``optimize=False``
+        (any fill will do), a pseudo-random order from this seed: restarts with other
+        seeds explore other parts of the search (the recovery's largest budgets do so).
     """
     points = as_points(points)
     n = len(points)
@@ -103,7 +115,7 @@ def fill_cavity(points, shell, constraints=None, free_points=None, threshold: fl
                                200000 if budget is None else int(budget),
                                0.0 if time_budget is None else float(time_budget),
                                bool(optimize), bool(fail_first), bool(transposition_table),
-                               bool(probes))
+                               bool(probes), _seed(order_seed))
     return CavityFill(**result)
 
 
