@@ -27,19 +27,26 @@ def test_a_filled_cavity_names_no_dead_face(samples):
 
 
 def test_seeded_orders_fill_validly_and_repeat(samples):
-    points, shell = read_surface(samples / "folded_sphere_small.ply")
-    # A vertex star of the small folded sphere's Delaunay mesh: a real cavity.
+    points, _ = read_surface(samples / "folded_sphere_small.ply")
+    # Vertex stars of the small folded sphere's Delaunay mesh: real cavities.
     tets = lastresort.delaunay(points)
-    star = tets[np.any(tets == 7, axis=1)]
-    shell_of_star, _ = lastresort.boundary_faces(star)
-    free = np.setdiff1d(np.unique(star), np.unique(shell_of_star))
-    for seed in (0, 1, 2):
-        fill = lastresort.fill_cavity(points, shell_of_star, free_points=free, optimize=False,
-                                      order_seed=seed)
-        again = lastresort.fill_cavity(points, shell_of_star, free_points=free, optimize=False,
-                                       order_seed=seed)
-        assert fill.filled
-        assert np.array_equal(fill.tets, again.tets) and fill.nodes == again.nodes
-        assert lastresort.validate(points, fill.tets, shell_of_star).valid
+    differing = 0
+    for vertex in (7, 42):
+        star = tets[np.any(tets == vertex, axis=1)]
+        shell, _ = lastresort.boundary_faces(star)
+        free = np.setdiff1d(np.unique(star), np.unique(shell))
+        fills = {}
+        for seed in (0, 1, 2):
+            fill = lastresort.fill_cavity(points, shell, free_points=free, optimize=False,
+                                          order_seed=seed)
+            again = lastresort.fill_cavity(points, shell, free_points=free, optimize=False,
+                                           order_seed=seed)
+            assert fill.filled
+            assert np.array_equal(fill.tets, again.tets) and fill.nodes == again.nodes
+            assert lastresort.validate(points, fill.tets, shell).valid
+            fills[seed] = fill.tets
+        # Another order finds another fill (else restarts would repeat the search).
+        differing += sum(not np.array_equal(fills[0], fills[seed]) for seed in (1, 2))
+    assert differing > 0
     with pytest.raises(ValueError, match="order_seed"):
-        lastresort.fill_cavity(points, shell_of_star, order_seed=-1)
+        lastresort.fill_cavity(points, shell, order_seed=-1)

@@ -14,6 +14,7 @@
 #include "internal/cavity_input.h"
 #include "internal/cavity_transposition.h"
 #include "internal/mesh_cavity.h"
+#include "internal/mix64.h"
 
 namespace lastresort {
 
@@ -78,7 +79,7 @@ struct Workspace {
   internal::Front front{problem, geometry};
   internal::DeadStates dead_states{kDeadStateCapacity};
   std::vector<LevelSet> conflicts;  // by depth
-  std::vector<std::vector<std::uint32_t>> orders;  // by depth: candidate orders (order_seed)
+  std::vector<std::vector<std::uint64_t>> orders;  // by depth: candidate orders (order_seed)
 };
 
 class Search {
@@ -105,13 +106,8 @@ class Search {
     CavityResult result;
     int dead = -1;
     if (front_.start(bound_, &dead)) {
-      // No fill beats the worst face's best tet: reaching it proves optimality.
       lazy_nodes_ = std::min(kLazyNodesPerFace * front_.face_slots(), kLazyNodesMax);
-      for (int s = 0; s < front_.face_slots(); ++s) {
-        const FrontFace& f = front_.face(s);
-        root_upper_bound_ =
-            std::min(root_upper_bound_, (f.built ? f.candidates : f.usable).front().quality);
-      }
+      tighten_upper_bound();
       probing_ = options_.optimize && options_.probes;
       const Outcome outcome = descend(&dead);
       if (outcome == Outcome::restart && probe_now_) {
@@ -171,12 +167,16 @@ class Search {
     return outcome;
   }
 
-  // The built lists bound the optimum more tightly than usable apices.
+  // No fill beats the worst face's best tet: reaching it proves optimality.
+  // (Built lists bound the optimum more tightly than usable apices: this runs
+  // again once every face is built.)
   void tighten_upper_bound() {
-    double bound = std::numeric_limits<double>::infinity();
-    for (int s = 0; s < front_.face_slots(); ++s)
-      if (front_.face(s).active) bound = std::min(bound, front_.face(s).candidates.front().quality);
-    root_upper_bound_ = std::min(root_upper_bound_, bound);
+    for (int s = 0; s < front_.face_slots(); ++s) {
+      const FrontFace& f = front_.face(s);
+      if (f.active)
+        root_upper_bound_ =
+            std::min(root_upper_bound_, (f.built ? f.candidates : f.usable).front().quality);
+    }
   }
 
   // A fresh front at `bound` (maybe lower than the last one, whose lists lack
@@ -342,26 +342,22 @@ class Search {
   }
 
   // The order in which expand tries the candidates of face `slot` at
-  // `depth`: by a hash of the seed, the face and the apex, so the same
-  // search with the same seed tries them in the same order.
-  const std::uint32_t* shuffled_order(int depth, int slot, std::size_t count) {
+  // `depth`: by a hash of the seed, the face and the apex (in the high half
+  // of each entry; the candidate's index in the low half breaks ties), so the
+  // same search with the same seed tries them in the same order.
+  const std::uint64_t* shuffled_order(int depth, int slot, std::size_t count) {
     if (static_cast<int>(orders_.size()) <= depth) orders_.resize(depth + 1);
-    std::vector<std::uint32_t>& order = orders_[depth];
+    std::vector<std::uint64_t>& order = orders_[depth];
     order.resize(count);
     const FrontFace& f = front_.face(slot);
     std::uint64_t face_key = options_.order_seed;
-    for (Index v : f.v)
-      face_key = (face_key ^ static_cast<std::uint32_t>(v)) * 0x9E3779B97F4A7C15ull;
-    auto key = [&](std::uint32_t i) {
-      std::uint64_t h = (face_key ^ static_cast<std::uint32_t>(f.candidates[i].apex)) *
-                        0xBF58476D1CE4E5B9ull;
-      return h ^ (h >> 31);
-    };
-    for (std::uint32_t i = 0; i < count; ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-      const std::uint64_t ka = key(a), kb = key(b);
-      return ka != kb ? ka < kb : a < b;
-    });
+    for (Index v : f.v) face_key = internal::mix64(face_key ^ static_cast<std::uint32_t>(v));
+    for (std::uint32_t i = 0; i < count; ++i) {
+      const std::uint64_t key =
+          internal::mix64(face_key ^ static_cast<std::uint32_t>(f.candidates[i].apex));
+      order[i] = (key & ~std::uint64_t{0xffffffff}) | i;
+    }
+    std::sort(order.begin(), order.end());
     return order.data();
   }
 
@@ -423,7 +419,7 @@ class Search {
       for (int l : f.blockers) conflict.add(l);
     }
     const std::size_t candidate_count = front_.face(slot).candidates.size();
-    const std::uint32_t* order =
+    const std::uint64_t* order =
         shuffled_ ? shuffled_order(depth, slot, candidate_count) : nullptr;
     for (std::size_t i = 0; i < candidate_count; ++i) {
       // No fill through this node beats the incumbent any more.
@@ -432,7 +428,8 @@ class Search {
         break;
       }
       // Re-read each time: the face pool may have grown and moved meanwhile.
-      const Candidate c = front_.face(slot).candidates[order != nullptr ? order[i] : i];
+      const Candidate c =
+          front_.face(slot).candidates[order != nullptr ? static_cast<std::uint32_t>(order[i]) : i];
       if (c.quality <= bound_) break;  // best first, and the bound may have risen
       if (!c.alive) {
         conflict_set(depth).add(c.killed_level);
@@ -502,7 +499,7 @@ class Search {
   internal::Front& front_;
   internal::DeadStates& dead_states_;
   std::vector<LevelSet>& conflicts_;  // by depth
-  std::vector<std::vector<std::uint32_t>>& orders_;  // by depth
+  std::vector<std::vector<std::uint64_t>>& orders_;  // by depth
   // options.order_seed: candidates in a pseudo-random order (a first fill
   // only: branch and bound relies on the lists being best first).
   const bool shuffled_;

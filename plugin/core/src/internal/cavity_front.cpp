@@ -2,16 +2,15 @@
 
 #include <algorithm>
 
+#include "internal/mix64.h"
 #include "lastresort/errors.h"
 
 namespace lastresort::internal {
 namespace {
 
-std::uint64_t mix64(std::uint64_t x) {  // splitmix64 finalizer
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
+// The search's order of candidates by default: best quality first, ties by apex.
+bool best_first(const Candidate& x, const Candidate& y) {
+  return x.quality != y.quality ? x.quality > y.quality : x.apex < y.apex;
 }
 
 bool same_vertex_set(const Index* a, const Index* b) {
@@ -148,9 +147,7 @@ void Front::fill_usable(FrontFace& f, double bound) {
     const double q = geometry_.shape_quality(f.v[0], f.v[1], f.v[2], apex);
     if (q > bound) f.usable.push_back({apex, true, 0, q});
   }
-  std::sort(f.usable.begin(), f.usable.end(), [](const Candidate& x, const Candidate& y) {
-    return x.quality != y.quality ? x.quality > y.quality : x.apex < y.apex;
-  });
+  std::sort(f.usable.begin(), f.usable.end(), best_first);
 }
 
 bool Front::build(int slot, double bound) {
@@ -275,9 +272,7 @@ void Front::build_candidates(int slot, double bound) {
   }
   std::sort(f.blockers.begin(), f.blockers.end());
   f.blockers.erase(std::unique(f.blockers.begin(), f.blockers.end()), f.blockers.end());
-  std::sort(f.candidates.begin(), f.candidates.end(), [](const Candidate& x, const Candidate& y) {
-    return x.quality != y.quality ? x.quality > y.quality : x.apex < y.apex;
-  });
+  std::sort(f.candidates.begin(), f.candidates.end(), best_first);
 }
 
 void Front::place(int face, Index apex, double quality) {

@@ -219,7 +219,7 @@ CavityResult FaceRecoverer::search(const Cavity& cavity, const std::vector<Tri>&
   // have heavy tails: on a 320k-triangle surface, a pair of nearly coplanar
   // neighbours needing surface slivers filled in 940 nodes in one order and
   // not in 100,000 in another; planned in batches of 128, the pair was still
-  // missing after 70 s, and recovered in 14 s with the restarts. (Restarts
+  // missing after 70 s, and recovered in 12 s with the restarts. (Restarts
   // at 5,000 nodes cost 0.5 s more there: each rebuilds the whole front.)
   options.node_budget = budget / 2;
   CavityResult r = run(options);

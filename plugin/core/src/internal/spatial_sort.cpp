@@ -1,5 +1,7 @@
 #include "internal/spatial_sort.h"
 
+#include "internal/mix64.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -16,14 +18,6 @@ std::uint64_t spread_bits_by_3(std::uint64_t x) {
   x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
   x = (x | x << 2) & 0x1249249249249249ULL;
   return x;
-}
-
-// splitmix64 finalizer: a well-mixed 64-bit hash of (seed, index).
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
 }
 
 int count_trailing_zeros(std::uint64_t x) {  // x != 0
@@ -137,9 +131,9 @@ std::vector<Index> brio_order(const std::vector<Index>& ordered, unsigned seed,
   // Round of a point: the last with probability 1/2, the one before with 1/4, ...
   std::vector<std::uint8_t> round(n);
   std::vector<Index> start(rounds + 1, 0);
-  const std::uint64_t salt = mix(static_cast<std::uint64_t>(seed) + 0x5eedULL);
+  const std::uint64_t salt = mix64(static_cast<std::uint64_t>(seed) + 0x5eedULL);
   for (Index i = 0; i < n; ++i) {
-    const std::uint64_t h = mix(salt ^ static_cast<std::uint64_t>(ordered[i]));
+    const std::uint64_t h = mix64(salt ^ static_cast<std::uint64_t>(ordered[i]));
     const int level = std::min(count_trailing_zeros(h | (1ULL << 63)), rounds - 1);
     round[i] = static_cast<std::uint8_t>(rounds - 1 - level);
     ++start[round[i] + 1];
