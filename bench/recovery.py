@@ -7,6 +7,7 @@ ratio TetGen/ours (> 2 meets the target "at most half of TetGen's time"),
 Steiner points added, faces recovered, validity and quality (volume ratio).
 Each tool runs --repeat times on the same input and its best time is kept
 (the first run of a process also pays one-off costs); Gmsh, far slower, once.
+A second table splits our best call into its phases (the report's timings).
 """
 from __future__ import annotations
 
@@ -28,8 +29,10 @@ def ours(points, triangles, repeat: int = 1):
     best, best_recovery = float("inf"), float("inf")
     for _ in range(repeat):
         start = time.perf_counter()
-        new_tets, materials, report = lastresort.recover_delaunay(points, triangles)
-        best = min(best, time.perf_counter() - start)
+        new_tets, materials, run = lastresort.recover_delaunay(points, triangles)
+        seconds = time.perf_counter() - start
+        if seconds < best:
+            best, report = seconds, run
         tets = lastresort.delaunay(points)
         start = time.perf_counter()
         lastresort.recover_boundary(points, tets, triangles)
@@ -40,7 +43,7 @@ def ours(points, triangles, repeat: int = 1):
     return {"seconds": best, "recovery_seconds": best_recovery, "missing_before": missing_before,
             "missing_after": report["missing_faces_after"], "steiner": report["steiner_points"],
             "valid": bool(valid), "tets": int(len(new_tets)), "min_quality": float(q.min()),
-            "mean_quality": float(q.mean())}
+            "mean_quality": float(q.mean()), "timings": report["timings"]}
 
 
 def _guarded(peer, points, triangles, repeat: int = 1) -> dict:
@@ -76,6 +79,11 @@ def main() -> None:
               f"{b['seconds']:>8.3f} {b['steiner']:>7} {b['min_quality']:>6.3f} {b['mean_quality']:>6.3f} | "
               f"{b['seconds'] / a['seconds']:>11.2f} | Gmsh {c['seconds']:.3f} s, {c['steiner']} Steiner")
         rows.append({"input": name, "triangles": int(len(triangles)), "ours": a, "tetgen": b, "gmsh": c})
+    phases = list(rows[0]["ours"]["timings"]) if rows else []
+    print(f"\nour best call by phase, ms\n{'input':>16} " + " ".join(f"{p:>11}" for p in phases))
+    for row in rows:
+        timings = row["ours"]["timings"]
+        print(f"{row['input']:>16} " + " ".join(f"{1e3 * timings[p]:>11.2f}" for p in phases))
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=2)

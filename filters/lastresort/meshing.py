@@ -178,6 +178,9 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         ``quality_before``, ``quality_after``, ``cavities`` (cavity searches run),
         ``flips`` (smallest cavities, 2-3 and 3-2 flips, refilled without a search),
         ``nodes`` (search nodes),
+        ``timings`` (seconds per phase: ``delaunay`` (``recover_delaunay`` only),
+        ``input_check``, ``setup``, ``faces`` (the missing faces' cavities),
+        ``regions``, ``validation``, ``improvement``, and ``total``),
         ``points`` (the output points; equal to the input unless Steiner points were allowed).
         With ``improve``: the tets and materials are the improved ones,
         ``quality_after`` and ``valid`` are theirs, and ``improvement`` is
@@ -213,6 +216,7 @@ def _recovery_result(out: dict) -> RecoveryResult:
         "cavities": out["cavities"],
         "flips": out["flips"],
         "nodes": out["nodes"],
+        "timings": dict(out["timings"]),
         "points": new_points,
     }
     if "improvement" in out:

@@ -387,6 +387,12 @@ Outcome recover_boundary_filter(const SurfaceLayer& layer, const TetSource& sour
                       format("%.4g", qa.mean) + ", slivers " + std::to_string(qb.slivers) + " -> " +
                       std::to_string(qa.slivers));
     if (r.improved) log_improvement(r.improvement, r.tets.size(), improve, out);
+    const RecoveryTimings& t = r.timings;
+    out.log.push_back("time " + format("%.3f", t.total) + " s: checks " + format("%.3f", t.input_check) +
+                      ", setup " + format("%.3f", t.setup) + ", missing faces " + format("%.3f", t.faces) +
+                      ", regions " + format("%.3f", t.regions) + ", validation " +
+                      format("%.3f", t.validation) +
+                      (r.improved ? ", improvement " + format("%.3f", t.improvement) : std::string()));
     out.layers.push_back(boundary_layer("boundary before", p.mesh.points, p.mesh.tets));
     out.layers.push_back(boundary_layer("boundary after", r.points, r.tets));
     out.layers.push_back(low_quality_layer(r.points, r.tets, improve, out));

@@ -56,6 +56,33 @@ TEST(RecoverDelaunay, SelfIntersectingSurfaceAsTwoCalls) {
   expect_same_as_two_calls(s, "two crossing spheres");
 }
 
+// The phases are laps of one clock: none negative, and they add up to no
+// more than the whole call. Each call reports only the phases it ran.
+void expect_consistent_timings(const RecoveryTimings& t, bool delaunay, bool improvement) {
+  const double phases[] = {t.delaunay, t.input_check, t.setup, t.faces,
+                           t.regions,  t.validation,  t.improvement};
+  double sum = 0;
+  for (double p : phases) {
+    EXPECT_GE(p, 0);
+    sum += p;
+  }
+  EXPECT_LE(sum, t.total * (1 + 1e-12));
+  EXPECT_GT(t.faces, 0);
+  EXPECT_GT(t.validation, 0);
+  EXPECT_EQ(t.delaunay > 0, delaunay);
+  EXPECT_EQ(t.improvement > 0, improvement);
+}
+
+TEST(RecoverDelaunay, TimingsCoverThePhasesRun) {
+  const Shape s = recovery_shapes::bumpy_sphere(3, 1.0, 0.3);
+  expect_consistent_timings(recover_delaunay(view(s.points), s.surface).timings, true, false);
+  const std::vector<Tet> tets = delaunay(view(s.points)).tets;
+  RecoveryOptions improving;
+  improving.improve = true;
+  expect_consistent_timings(recover_boundary(view(s.points), tets, s.surface, {}, improving).timings,
+                            false, true);
+}
+
 TEST(RecoverDelaunay, SurfaceAndPointErrorsAreNamed) {
   Shape s = recovery_shapes::unit_icosphere(1);
   std::vector<Tri> open = s.surface;

@@ -928,6 +928,7 @@ def test_same_input_gives_byte_identical_files_in_every_output_format(tmp_path, 
                 report = json.loads(data)
                 assert report.pop("seconds", 0.0) >= 0.0
                 assert report.get("improvement", {}).pop("seconds", 0.0) >= 0.0  # timings differ
+                assert all(t >= 0.0 for t in report.pop("timings", {}).values())
                 data = json.dumps(report).encode()
             found[path.name] = data
         return found

@@ -158,9 +158,17 @@ def test_cli_recover_keeps_points_and_writes_materials_and_report(samples, tmp_p
     assert set(np.unique(after.cell_data["material"][0])) == {1, 2}
     report = json.loads(report_path.read_text())
     for key in ("path", "missing_faces_before", "missing_faces_after", "recovered_faces", "steiner_points",
-                "valid", "unrecovered", "quality_before", "quality_after", "seconds"):
+                "valid", "unrecovered", "quality_before", "quality_after", "seconds", "timings"):
         assert key in report
     assert report["valid"] and report["missing_faces_after"] == 0
+    # The core's phases, laps of one clock inside the CLI's own wall time.
+    timings = report["timings"]
+    assert set(timings) == {"delaunay", "input_check", "setup", "faces", "regions", "validation",
+                            "improvement", "total"}
+    phases = [v for k, v in timings.items() if k != "total"]
+    assert min(phases) >= 0 and sum(phases) <= timings["total"] * (1 + 1e-12)
+    assert timings["faces"] > 0 and timings["delaunay"] == 0 and timings["improvement"] == 0
+    assert timings["total"] <= report["seconds"]
 
 
 def test_cli_mesh_is_tetrahedralize_then_recover(samples, tmp_path):

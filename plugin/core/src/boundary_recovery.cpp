@@ -24,6 +24,7 @@
 #include "internal/recovery_faces.h"
 #include "internal/recovery_hull.h"
 #include "internal/recovery_regions.h"
+#include "internal/stopwatch.h"
 #include "internal/surface_edges.h"
 #include "lastresort/analysis.h"
 #include "lastresort/errors.h"
@@ -421,12 +422,14 @@ void improve_output(RecoveryResult& result, const ValidationReport& check,
 
 // recover_boundary after its input checks: `tets` is a valid mesh of
 // `in_range`'s points with `adjacency`; Θ passed its topological checks.
+// `clock` started with the call, and `timings` has the phases so far.
 RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
                                PointsView caller_points, const std::vector<Tet>& tets,
                                std::vector<std::array<Index, 4>> adjacency,
                                const std::vector<Tri>& given_surface,
                                const std::vector<Index>& materials,
-                               const RecoveryOptions& options, ThetaCrossings theta) {
+                               const RecoveryOptions& options, ThetaCrossings theta,
+                               internal::Stopwatch& clock, const RecoveryTimings& timings) {
   const PointsView points = in_range.view();
   // The input's statistics on a second thread while the recovery runs: its
   // next phases (the work mesh, the flood) leave a core idle, where the checks
@@ -455,6 +458,7 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   const std::vector<std::array<Index, 2>>& intersecting = theta.pairs;
 
   RecoveryResult result;
+  result.timings = timings;
   result.path_used = options.path;
   // One boundary topology serves the convexity test and the ghost pyramids.
   internal::BoundaryTopology boundary;
@@ -483,6 +487,7 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   result.missing_faces_before =
       static_cast<Index>(std::count(present.begin(), present.end(), 0));
 
+  result.timings.setup = clock.lap();
   // Every queued face's outcome; the queue's working state is freed on return.
   const QueueRun run = recover_queued_faces(mesh, surface, present, excluded, options,
                                             result.path_used == RecoveryPath::carved);
@@ -490,6 +495,7 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   result.nodes = run.nodes;
   result.cavities = run.cavities;
   result.flips = run.flips;
+  result.timings.faces = clock.lap();
 
   // Regions separated by Θ; drop the exterior and the ghost cones.
   // A carved mesh may reach its boundary through faces not yet on Θ, so there
@@ -576,6 +582,7 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   mesh.tets = {};
   mesh.labels = {};
   internal::return_free_memory();
+  result.timings.regions = clock.lap();
 
   // Whatever is missing from the output, with why.
   // The validator's face table also gives the missing triangles (the same ones
@@ -614,11 +621,13 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   }
   result.valid = check.valid();
   result.quality_before = quality_before.get();
+  if (!options.improve) result.quality_after = quality_after.get();
+  result.timings.validation = clock.lap();
   if (options.improve) {
     improve_output(result, check, std::move(output_adjacency), output_boundary, surface, options);
-  } else {
-    result.quality_after = quality_after.get();
+    result.timings.improvement = clock.lap();
   }
+  result.timings.total = clock.total();
   return result;
 }
 
@@ -628,6 +637,7 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
                                 const std::vector<Tri>& given_surface,
                                 const std::vector<Index>& materials,
                                 const RecoveryOptions& options) {
+  internal::Stopwatch clock;
   // Decisions are made on coordinates in the predicates' exact range; the output
   // carries the caller's own coordinates (Steiner points scaled back exactly).
   const internal::ExactRangePoints in_range(caller_points, "recover_boundary");
@@ -649,13 +659,16 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   }
   ThetaCrossings theta{true, theta_check.get(), std::nullopt};
   if (mesh_error) std::rethrow_exception(mesh_error);
+  RecoveryTimings timings;
+  timings.input_check = clock.lap();
   return recover_checked(in_range, caller_points, tets, std::move(adjacency), given_surface,
-                         materials, options, std::move(theta));
+                         materials, options, std::move(theta), clock, timings);
 }
 
 RecoveryResult recover_delaunay(PointsView caller_points, const std::vector<Tri>& surface,
                                 const RecoveryOptions& options,
                                 const DelaunayOptions& delaunay_options) {
+  internal::Stopwatch clock;
   const internal::ExactRangePoints in_range(caller_points, "recover_delaunay");
   const PointsView points = in_range.view();
   // Θ's topology on a second thread while the (sequential) Delaunay runs. The
@@ -676,11 +689,16 @@ RecoveryResult recover_delaunay(PointsView caller_points, const std::vector<Tri>
   } catch (...) {
     delaunay_error = std::current_exception();
   }
+  RecoveryTimings timings;
+  timings.delaunay = clock.lap();
   ThetaCrossings theta;
   theta.boxes = theta_check.get();
   if (delaunay_error) std::rethrow_exception(delaunay_error);
+  // The Θ check and the self-intersection search's box tree ran beside the
+  // triangulation: this is the wait for them, if any.
+  timings.input_check = clock.lap();
   return recover_checked(in_range, caller_points, triangulation.tets, std::move(adjacency), surface,
-                         {}, options, std::move(theta));
+                         {}, options, std::move(theta), clock, timings);
 }
 
 std::vector<Tet> carve_by_centroid(PointsView caller_points, const std::vector<Tet>& tets,

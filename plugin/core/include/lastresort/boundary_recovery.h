@@ -74,6 +74,21 @@ struct UnrecoveredFace {
   std::vector<Index> intersecting_faces;  // for intersecting_input: the other triangles
 };
 
+// Where a call's wall time went, in seconds, phase by phase on the calling
+// thread (a phase that waits for work on a second thread counts the wait).
+struct RecoveryTimings {
+  double delaunay = 0;     // recover_delaunay's triangulation; 0 for recover_boundary
+  double input_check = 0;  // the mesh (recover_boundary) and Θ checks
+  // The working mesh, the Θ triangles present and Θ's self-intersections, the
+  // path, the hull's ghost pyramids, the shells' orientation.
+  double setup = 0;
+  double faces = 0;        // the queue of missing faces: cavities carved, searched, filled
+  double regions = 0;      // the regions' flood fill, the exterior dropped, the output built
+  double validation = 0;   // the output's exact validation and quality statistics
+  double improvement = 0;  // options.improve
+  double total = 0;        // the whole call
+};
+
 struct RecoveryResult {
   std::vector<Point> points;      // the input points, plus any opt-in Steiner points appended
   std::vector<Tet> tets;          // positively oriented
@@ -101,6 +116,7 @@ struct RecoveryResult {
   // improvement.quality_before is the recovered mesh's.
   bool improved = false;
   ImproveResult improvement;
+  RecoveryTimings timings;
 };
 
 // Recovers every triangle of `surface` (Θ, indices into points; closed shells,
