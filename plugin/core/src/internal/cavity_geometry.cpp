@@ -4,6 +4,7 @@
 #include <limits>
 #include <utility>
 
+#include "internal/predicates_inline.h"
 #include "internal/quality_stats.h"
 #include "lastresort/intersections.h"
 #include "lastresort/predicates.h"
@@ -234,6 +235,14 @@ bool CavityGeometry::meets_open_tet(const Index* tri, const int* h, TetProbe& pr
         orient_.side(pl, tri[2]) >= 0)
       return false;
   const Index* tet = probe.tet.data();
+  // Orientations of an edge of the triangle with two tet vertices, evaluated
+  // directly: the planes through a triangle edge and a tet vertex are too
+  // many to memoize usefully (in a 288-face cavity, looking up their sign
+  // rows cost more than the inline filter).
+  auto orient = [&](Index a, Index b, Index c, Index d) {
+    if (a == b || a == c || a == d || b == c || b == d || c == d) return 0;
+    return orient3d_inline(point(a), point(b), point(c), point(d));
+  };
   // The plane cuts the open tet in a convex cross-section; it meets the open
   // triangle unless some edge line u→w of the triangle has the whole section
   // on the side away from the opposite vertex x.
@@ -245,12 +254,12 @@ bool CavityGeometry::meets_open_tet(const Index* tri, const int* h, TetProbe& pr
     // so a point y of the plane is on x's side of uw iff orient(u, w, y, off) * h[off] > 0.
     bool inner = false;
     for (int i = 0; i < 4 && !inner; ++i)
-      if (h[i] == 0) inner = orient_(u, w, tet[i], tet[off]) * h[off] > 0;
+      if (h[i] == 0) inner = orient(u, w, tet[i], tet[off]) * h[off] > 0;
     for (int i = 0; i < 4 && !inner; ++i)
       for (int j = i + 1; j < 4 && !inner; ++j) {
         if (h[i] * h[j] >= 0) continue;  // edge does not cross the plane strictly
         // Where edge ij crosses the plane, relative to uw: h[j] is the crossing direction.
-        inner = orient_(u, w, tet[i], tet[j]) * h[j] > 0;
+        inner = orient(u, w, tet[i], tet[j]) * h[j] > 0;
       }
     if (!inner) return false;
   }
