@@ -312,13 +312,20 @@ QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
   auto run_phase = [&](const std::vector<Index>& faces) {
     std::vector<Index> deferred, skipped, still_skipped, conflicted;
     std::size_t next = 0;
+    // A phase of a few faces takes them all in one batch, neighbours too: these
+    // are the hard faces of the last passes, whose searches mostly fail (and a
+    // failed plan changes nothing, so it cannot make a neighbour's stale). On
+    // a 320k-triangle surface two adjacent faces' searches of 250-400 ms each
+    // ran one after the other, with a core idle.
+    constexpr std::size_t kFewFaces = 16;
+    const bool separate = faces.size() > kFewFaces;
     while ((!skipped.empty() || next < faces.size()) && !budget.exhausted) {
       separation.start_batch();
       std::vector<Index> batch;
       still_skipped.clear();
       auto consider = [&](Index f) {
         if (present[f]) progress = true;
-        else if (separation.take(surface[f].data(), 3)) batch.push_back(f);
+        else if (!separate || separation.take(surface[f].data(), 3)) batch.push_back(f);
         else still_skipped.push_back(f);
       };
       std::size_t k = 0;
