@@ -9,6 +9,7 @@ named); 4 internal error.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 import time
 from pathlib import Path
@@ -87,6 +88,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--report", metavar="R.json")
     _interior_options(p)
     _quality_options(p)
+    _recovery_run_options(p)
     _improve_options(p)
     p.set_defaults(run=_mesh)
 
@@ -112,6 +114,7 @@ def _parser() -> argparse.ArgumentParser:
                    help="hull: the mesh covers the convex hull (any Delaunay); carved: it is "
                    "already the volume inside the surface; auto: decided from the mesh")
     _quality_options(p)
+    _recovery_run_options(p)
     _improve_options(p)
     p.set_defaults(run=_recover)
 
@@ -125,6 +128,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--report", metavar="R.json")
     p.add_argument("--threshold", type=float, default=0.3, help="η: elements at or below it are targets")
     p.add_argument("--measure", choices=analysis.QUALITY_MEASURES, default="volume_ratio")
+    _run_options(p)
     p.set_defaults(run=_improve)
 
     p = sub.add_parser("demo", help="the main job on a bundled sample, into a folder",
@@ -144,6 +148,36 @@ def _interior_options(p) -> None:
                    "used, or 'auto' for a seeded jittered lattice inside the surface at its mean "
                    "edge length, kept at least half a spacing away from the surface vertices")
     p.add_argument("--seed", type=int, default=0, help="seed of the insertion order and of 'auto'")
+
+
+def _non_negative(kind):
+    """argparse type: a number of `kind` that is finite and >= 0."""
+    def parse(text: str):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+        if not math.isfinite(value) or value < 0:
+            raise argparse.ArgumentTypeError(f"must be a finite number >= 0, got {text}")
+        return value
+    return parse
+
+
+def _run_options(p) -> None:
+    p.add_argument("--time-budget", type=_non_negative(float), default=0.0, metavar="SECONDS",
+                   help="stop after this long and keep what is done (0: no limit; with a limit "
+                   "the result depends on the machine's speed). With --improve, the "
+                   "improvement gets the same budget")
+    p.add_argument("--threads", type=_non_negative(int), default=0,
+                   help="threads to use (0: every core); the result is the same for any count")
+
+
+def _recovery_run_options(p) -> None:
+    _run_options(p)
+    p.add_argument("--allow-steiner", action="store_true",
+                   help="opt-in: a cavity proven infeasible without new vertices may get one "
+                   "point strictly inside it (never on the surface); every point added is "
+                   "reported")
 
 
 def _improve_options(p) -> None:
@@ -217,6 +251,7 @@ def _mesh(args) -> int:
     points, surface, interior = _surface_and_points(args)
     tets, materials, report = meshing.recover_delaunay(
         points, surface, seed=args.seed, threshold=args.threshold, measure=args.measure,
+        time_budget=args.time_budget, threads=args.threads, allow_steiner=args.allow_steiner,
         improve=_improvement(args))
     report["interior_points"] = interior
     return _finish_recovery(args, tets, materials, report, start)
@@ -283,6 +318,7 @@ def _recover(args) -> int:
     tets, materials, report = meshing.recover_boundary(
         mesh.points, mesh.tets, surface, None if np.all(mesh.materials == 0) else mesh.materials,
         path=args.path, threshold=args.threshold, measure=args.measure,
+        time_budget=args.time_budget, threads=args.threads, allow_steiner=args.allow_steiner,
         improve=_improvement(args))
     return _finish_recovery(args, tets, materials, report, start)
 
@@ -290,7 +326,10 @@ def _recover(args) -> int:
 def _improvement(args):
     """--improve as recover_*'s ``improve``: the improvement runs in the recovery's call
     (its report under "improvement"; quality_after and valid are the improved mesh's)."""
-    return {"threshold": args.improve_threshold, "measure": args.measure} if args.improve else None
+    if not args.improve:
+        return None
+    return {"threshold": args.improve_threshold, "measure": args.measure,
+            "time_budget": args.time_budget}
 
 
 def _finish_recovery(args, tets, materials, report, start) -> int:
@@ -319,7 +358,9 @@ def _improve(args) -> int:
     else:
         mesh, surface = read_tetmesh(args.tetmesh), None
     tets, materials, report = meshing.improve_quality(mesh.points, mesh.tets, surface, mesh.materials,
-                                                      threshold=args.threshold, measure=args.measure)
+                                                      threshold=args.threshold, measure=args.measure,
+                                                      time_budget=args.time_budget,
+                                                      threads=args.threads)
     write_tetmesh(args.output, TetMesh(mesh.points, tets, materials))
     report["seconds"] = time.perf_counter() - start
     if args.report:

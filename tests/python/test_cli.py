@@ -82,3 +82,49 @@ def test_improve_command(samples, tmp_path):
         assert key in report
     assert report["quality_after"]["min"] > report["quality_before"]["min"]
     assert report["slivers_after"] <= report["slivers_before"]
+
+
+def test_python_dash_m_runs_the_command_line(samples, tmp_path):
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "lastresort", "recover", "--help"],
+                         capture_output=True, text=True)
+    assert out.returncode == 0
+    assert "--time-budget" in out.stdout and "--threads" in out.stdout
+
+
+def test_recover_gives_the_same_mesh_on_one_thread_and_on_every_core(samples, tmp_path):
+    surface_path = str(samples / "folded_sphere_small.ply")
+    raw = tmp_path / "raw.mesh"
+    assert main(["tetrahedralize", surface_path, "-o", str(raw), "--interior-points", "auto"]) == 0
+    for threads in ("1", "0"):
+        assert main(["recover", surface_path, str(raw), "-o", str(tmp_path / f"t{threads}.mesh"),
+                     "--threads", threads]) == 0
+    assert (tmp_path / "t1.mesh").read_bytes() == (tmp_path / "t0.mesh").read_bytes()
+
+
+def test_recover_out_of_time_still_writes_what_it_recovered(samples, tmp_path):
+    """A budget too small for any search: the output and report come anyway, the missing
+    faces named with the reason "budget", and the exit status says the job is incomplete."""
+    surface_path = str(samples / "folded_sphere_small.ply")
+    raw, out, report_path = tmp_path / "raw.mesh", tmp_path / "out.mesh", tmp_path / "r.json"
+    assert main(["tetrahedralize", surface_path, "-o", str(raw)]) == 0
+    status = main(["recover", surface_path, str(raw), "-o", str(out), "--report", str(report_path),
+                   "--time-budget", "1e-9"])
+    report = json.loads(report_path.read_text())
+    assert status == 1 and out.exists()
+    assert report["missing_faces_after"] > 0
+    assert {u["reason"] for u in report["unrecovered"]} == {"budget"}
+    assert len(report["unrecovered"]) == report["missing_faces_after"]
+
+
+@pytest.mark.parametrize("option, value", [("--threads", "-1"), ("--time-budget", "-2"),
+                                           ("--time-budget", "nan"), ("--threads", "two")])
+def test_run_options_must_be_non_negative_numbers(samples, tmp_path, capsys, option, value):
+    surface_path = str(samples / "folded_sphere_small.ply")
+    with pytest.raises(SystemExit) as exit_info:
+        main(["mesh", surface_path, "-o", str(tmp_path / "out.mesh"), option, value])
+    assert exit_info.value.code == 2
+    assert option in capsys.readouterr().err
+    assert not (tmp_path / "out.mesh").exists()
