@@ -110,7 +110,8 @@ def compute_selection_low_quality_tetrahedra(ms: pymeshlab.MeshSet, tetmesh, thr
 def meshing_tetrahedral_boundary_recovery(ms: pymeshlab.MeshSet, tetmesh, threshold: float = 0.0,
                                           path: str = "auto", improve: bool = False,
                                           improve_threshold: float = 0.3,
-                                          measure: str = "volume_ratio", vertex_map=None):
+                                          measure: str = "volume_ratio", time_budget: float = 0.0,
+                                          threads: int = 0, vertex_map=None):
     """Recovers every surface triangle as a tet mesh face, adding no vertex (LAST RESORT).
 
     Adds the layers "boundary before" and "boundary after": the tet mesh's
@@ -127,6 +128,12 @@ def meshing_tetrahedral_boundary_recovery(ms: pymeshlab.MeshSet, tetmesh, thresh
         Then run the quality improvement (see ``meshing_tetrahedral_quality_improvement``),
         in the recovery's call; the report's ``improvement`` is its report, and
         ``quality_after`` and ``valid`` are the improved mesh's.
+    time_budget : float
+        Seconds (0: no limit); on running out, the faces recovered so far are kept
+        and the others reported with reason "budget" (and selected). With
+        ``improve``, the improvement gets the same budget.
+    threads : int
+        Threads to use (0: every core); the mesh is the same for any count.
 
     Returns
     -------
@@ -139,8 +146,9 @@ def meshing_tetrahedral_boundary_recovery(ms: pymeshlab.MeshSet, tetmesh, thresh
     _add_boundary_layer(ms, mesh, LAYER_BOUNDARY_BEFORE, measure)
     tets, materials, report = meshing.recover_boundary(
         mesh.points, mesh.tets, surface, None if not mesh.materials.any() else mesh.materials,
-        path=path, threshold=threshold, measure=measure,
-        improve={"threshold": improve_threshold, "measure": measure} if improve else False)
+        path=path, threshold=threshold, measure=measure, time_budget=time_budget, threads=threads,
+        improve={"threshold": improve_threshold, "measure": measure,
+                 "time_budget": time_budget} if improve else False)
     result = TetMesh(report.pop("points"), tets, materials)
     _add_boundary_layer(ms, result, LAYER_BOUNDARY_AFTER, measure)
     ms.set_current_mesh(surface_id)
@@ -149,11 +157,14 @@ def meshing_tetrahedral_boundary_recovery(ms: pymeshlab.MeshSet, tetmesh, thresh
 
 
 def meshing_tetrahedral_quality_improvement(ms: pymeshlab.MeshSet, tetmesh, threshold: float = 0.3,
-                                            measure: str = "volume_ratio", vertex_map=None):
+                                            measure: str = "volume_ratio", time_budget: float = 0.0,
+                                            threads: int = 0, vertex_map=None):
     """Raises the worst elements by LAST RESORT cavity refills; the surface stays a set of faces.
 
     Adds "boundary before"/"boundary after" layers with per-face quality, and the
     "low-quality tetrahedra" layer for the elements still at or below the threshold.
+    ``time_budget`` (seconds, 0: none) stops it keeping what is improved; ``threads``
+    (0: every core) does not change the result.
 
     Returns
     -------
@@ -164,7 +175,8 @@ def meshing_tetrahedral_quality_improvement(ms: pymeshlab.MeshSet, tetmesh, thre
     mesh, surface, _ = _surface_on_tets(ms, tetmesh, vertex_map)
     _add_boundary_layer(ms, mesh, LAYER_BOUNDARY_BEFORE, measure)
     tets, materials, report = meshing.improve_quality(mesh.points, mesh.tets, surface, mesh.materials,
-                                              threshold=threshold, measure=measure)
+                                              threshold=threshold, measure=measure,
+                                              time_budget=time_budget, threads=threads)
     result = TetMesh(mesh.points, tets, materials)
     _add_boundary_layer(ms, result, LAYER_BOUNDARY_AFTER, measure)
     ms.set_current_mesh(surface_id)

@@ -2,6 +2,7 @@
 
 #include <vcg/complex/algorithms/update/color.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -184,6 +185,11 @@ void FilterLastResortPlugin::initParameterSet(QAction* a, MeshDocument& md, Rich
   if (id == FP_RECOVER || id == FP_IMPROVE)
     par.addParam(RichSaveFile("output_tet_mesh_file", "", "*.mesh", "Output tet mesh file",
                               "Write the resulting tet mesh here (.mesh, .node or .ele); empty: do not write."));
+  if (id == FP_RECOVER || id == FP_IMPROVE)
+    par.addParam(RichFloat("time_budget", 0.0f, "Time budget (s)",
+                           "Stop after this many seconds and keep what is done (faces still missing are "
+                           "reported and selected); 0: no limit. With a limit the result depends on the "
+                           "machine's speed."));
   if (id == FP_RECOVER)
     par.addParam(RichBool("improve_after", false, "Improve after recovery",
                           "Run the quality improvement on the recovered mesh."));
@@ -214,6 +220,7 @@ bool FilterLastResortPlugin::applyFilter(QAction* a, MeshDocument& md, const Ric
     params.output_file = par.getSaveFileName("output_tet_mesh_file").toStdString();
   if (par.hasParameter("improve_after")) params.improve_after = par.getBool("improve_after");
   if (par.hasParameter("improve_threshold")) params.improve_threshold = par.getFloat("improve_threshold");
+  if (par.hasParameter("time_budget")) params.time_budget = std::max(0.0f, par.getFloat("time_budget"));
 
   lr::Outcome out;
   switch (id) {

@@ -284,6 +284,7 @@ ImproveOptions improve_options(const FilterParams& params) {
   ImproveOptions options;
   options.threshold = params.threshold;
   options.measure = params.measure;
+  options.time_budget_seconds = params.time_budget;
   return options;
 }
 
@@ -358,6 +359,7 @@ Outcome recover_boundary_filter(const SurfaceLayer& layer, const TetSource& sour
     RecoveryOptions options;
     options.threshold = params.threshold;
     options.measure = params.measure;
+    options.time_budget_seconds = params.time_budget;
     // In the recovery's call: the recovered mesh is not checked again.
     options.improve = params.improve_after;
     options.improvement = improve_options(improve);

@@ -37,6 +37,8 @@ struct FilterParams {
   // Recovery: the improvement's targets (quality at or below this), and the tets
   // its "low-quality tetrahedra" layer shows.
   double improve_threshold = 0.3;
+  // Recovery and improvement: seconds before stopping with what is done (0: no limit).
+  double time_budget = 0.0;
 };
 
 // A new layer to add: triangles over its own points (the tet file's doubles).

@@ -97,6 +97,7 @@ def mlx(filter_name: str, **values) -> str:
         params["threshold"] = ("RichFloat", 0.1)
     if filter_name in (RECOVERY, IMPROVEMENT):
         params["output_tet_mesh_file"] = ("RichSaveFile", "")
+        params["time_budget"] = ("RichFloat", 0.0)
     if filter_name == RECOVERY:
         params["improve_after"] = ("RichBool", False)
         params["improve_threshold"] = ("RichFloat", 0.3)
@@ -353,6 +354,22 @@ def test_recovery_with_improve_after(meshlab, sample):
     assert slivers_after <= slivers_before
     core_worst = min(float(q) for _, q in (l.split() for l in core_tool("quality", d / "both.mesh", 2.0)))
     assert core_worst == pytest.approx(after, rel=1e-3)
+
+
+def test_recovery_out_of_time_keeps_what_it_did_and_selects_the_rest(meshlab, sample):
+    """A time budget too small for any search: the filter still succeeds, writes the mesh,
+    logs the faces left, and selects exactly those the written mesh lacks."""
+    d = sample["dir"]
+    script = write_script(d / "budget.mlx", mlx(RECOVERY, tet_mesh_file=d / "tets.mesh", threshold=0.0,
+                                                output_tet_mesh_file=d / "partial.mesh",
+                                                time_budget=1e-6))
+    run = run_meshlab(meshlab, [d / "surface.ply"], script, [(d / "out.ply", 0)], d)
+    assert run.returncode == 0, run.stdout + run.stderr
+    left = [int(x) for x in core_tool("missing", d / "partial.mesh", d / "surface.txt")]
+    assert left
+    assert re.search(rf"faces missing before, {len(left)} after", run.stdout), run.stdout
+    assert "unrecovered: budget" in run.stdout
+    assert selected(read_ply(d / "out.ply")["face"]) == left
 
 
 def test_open_surface_is_a_clear_error(meshlab, sample):

@@ -59,6 +59,29 @@ def test_recovery_filter_returns_mesh_report_and_layers(surface_and_tets):
     assert ms.current_mesh().selected_face_number() == 0
 
 
+def test_recovery_filter_out_of_time_selects_the_faces_left(surface_and_tets):
+    """A budget too small for any search: the mesh comes back with what was done, and the
+    faces left are those reported (reason "budget") and those selected."""
+    ms, tetmesh = surface_and_tets
+    surface = ms.current_mesh().face_matrix()
+    recovered, report = lrm.meshing_tetrahedral_boundary_recovery(ms, tetmesh, time_budget=1e-9)
+    left = lastresort.missing_faces(recovered.tets, surface)
+    assert report["missing_faces_after"] == len(left) > 0
+    assert sorted(u["index"] for u in report["unrecovered"]) == sorted(left.tolist())
+    assert {u["reason"] for u in report["unrecovered"]} == {"budget"}
+    assert np.array_equal(np.flatnonzero(ms.current_mesh().face_selection_array()), np.sort(left))
+
+
+def test_filters_give_the_same_mesh_on_one_thread(surface_and_tets):
+    ms, tetmesh = surface_and_tets
+    one, _ = lrm.meshing_tetrahedral_boundary_recovery(ms, tetmesh, threads=1, improve=True)
+    every, _ = lrm.meshing_tetrahedral_boundary_recovery(ms, tetmesh, threads=0, improve=True)
+    assert np.array_equal(one.tets, every.tets)
+    better_one, _ = lrm.meshing_tetrahedral_quality_improvement(ms, one, threads=1)
+    better_every, _ = lrm.meshing_tetrahedral_quality_improvement(ms, one, threads=0)
+    assert np.array_equal(better_one.tets, better_every.tets)
+
+
 def test_unmatched_vertices_raise_and_stay_selected(surface_and_tets):
     ms, tetmesh = surface_and_tets
     moved = tetmesh.points.copy()
