@@ -389,12 +389,10 @@ Outcome recover_boundary_filter(const SurfaceLayer& layer, const TetSource& sour
                       format("%.4g", qa.mean) + ", slivers " + std::to_string(qb.slivers) + " -> " +
                       std::to_string(qa.slivers));
     if (r.improved) log_improvement(r.improvement, r.tets.size(), improve, out);
-    const RecoveryTimings& t = r.timings;
-    out.log.push_back("time " + format("%.3f", t.total) + " s: checks " + format("%.3f", t.input_check) +
-                      ", setup " + format("%.3f", t.setup) + ", missing faces " + format("%.3f", t.faces) +
-                      ", regions " + format("%.3f", t.regions) + ", validation " +
-                      format("%.3f", t.validation) +
-                      (r.improved ? ", improvement " + format("%.3f", t.improvement) : std::string()));
+    std::string times = "time " + format("%.3f", r.timings.total) + " s:";
+    for (const auto& [phase, seconds] : r.timings.named())
+      if (seconds > 0 && std::string(phase) != "total") times += std::string(" ") + phase + " " + format("%.3f", seconds);
+    out.log.push_back(times);
     out.layers.push_back(boundary_layer("boundary before", p.mesh.points, p.mesh.tets));
     out.layers.push_back(boundary_layer("boundary after", r.points, r.tets));
     out.layers.push_back(low_quality_layer(r.points, r.tets, improve, out));

@@ -60,16 +60,8 @@ nb::dict recovery_dict(RecoveryResult r) {
   d["quality_after"] = stats_dict(r.quality_after);
   d["reversed_faces"] = to_numpy(std::move(r.reversed_faces));
   if (r.improved) d["improvement"] = improve_dict(std::move(r.improvement));
-  const RecoveryTimings& t = r.timings;
   nb::dict timings;
-  timings["delaunay"] = t.delaunay;
-  timings["input_check"] = t.input_check;
-  timings["setup"] = t.setup;
-  timings["faces"] = t.faces;
-  timings["regions"] = t.regions;
-  timings["validation"] = t.validation;
-  timings["improvement"] = t.improvement;
-  timings["total"] = t.total;
+  for (const auto& [phase, seconds] : r.timings.named()) timings[phase] = seconds;
   d["timings"] = timings;
   return d;
 }

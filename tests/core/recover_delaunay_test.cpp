@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <string>
 
 #include "expect_error.h"
 #include "lastresort/boundary_recovery.h"
@@ -67,6 +68,13 @@ void expect_consistent_timings(const RecoveryTimings& t, bool delaunay, bool imp
     sum += p;
   }
   EXPECT_LE(sum, t.total * (1 + 1e-12));
+  // The named list (what reports print) is the same fields, total last.
+  double named_sum = 0;
+  for (const auto& [phase, seconds] : t.named())
+    if (std::string(phase) != "total") named_sum += seconds;
+  EXPECT_EQ(named_sum, sum);
+  EXPECT_EQ(std::string(t.named().back().first), "total");
+  EXPECT_EQ(t.named().back().second, t.total);
   EXPECT_GT(t.faces, 0);
   EXPECT_GT(t.validation, 0);
   EXPECT_EQ(t.delaunay > 0, delaunay);

@@ -2,8 +2,10 @@
 // over the LAST RESORT cavity search.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lastresort/cavity_search.h"
@@ -87,6 +89,17 @@ struct RecoveryTimings {
   double validation = 0;   // the output's exact validation and quality statistics
   double improvement = 0;  // options.improve
   double total = 0;        // the whole call
+  // Every field by its name ("delaunay", "input_check", ..., "total"), in this order.
+  std::array<std::pair<const char*, double>, 8> named() const {
+    return {{{"delaunay", delaunay},
+             {"input_check", input_check},
+             {"setup", setup},
+             {"faces", faces},
+             {"regions", regions},
+             {"validation", validation},
+             {"improvement", improvement},
+             {"total", total}}};
+  }
 };
 
 struct RecoveryResult {
