@@ -28,7 +28,7 @@ def plot(out: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+    fig, axes = plt.subplots(1, 4, figsize=(20, 4.5))
     d = json.loads((out / "delaunay.json").read_text())
     ax = axes[0]
     ax.loglog([r["points"] for r in d], [r["lastresort_points_per_second"] for r in d], "o-", label="lastresort")
@@ -56,6 +56,18 @@ def plot(out: Path) -> None:
     axes[2].set_ylabel("peak bytes per tet")
     axes[2].set_title("memory")
     axes[2].legend()
+    # Where recovery's time goes: µs per missing face by phase, per case of the series.
+    ax = axes[3]
+    phases = ("input_check", "setup", "faces", "regions", "validation")
+    labels = [f"{r['triangles'] // 1000}k{'+i' if r['interior_points'] else ''}" for r in s]
+    bottom = np.zeros(len(s))
+    for phase in phases:
+        heights = np.array([1e6 * r["timings"][phase] / max(r["missing"], 1) for r in s])
+        ax.bar(labels, heights, bottom=bottom, label=phase.replace("_", " "))
+        bottom += heights
+    ax.set_ylabel("µs per missing face")
+    ax.set_title("recovery by phase (+i: with interior points)")
+    ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(out / "bench.png", dpi=100)
     print(f"wrote {out / 'bench.png'}")

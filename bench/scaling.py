@@ -10,6 +10,7 @@ baseline is that size (VmRSS: interpreter, numpy, inputs loaded), the peak is Vm
 after recovery, and bytes per tet = (peak - baseline) / tets, printed per output tet
 and per tet of the Delaunay mesh recovery starts from. (getrusage's ru_maxrss is
 not used: it keeps the peaks of exited threads, which clear_refs does not reset.)
+A second table splits the best run's time per missing face by the report's phases.
 """
 from __future__ import annotations
 
@@ -49,16 +50,19 @@ recovery_s = time.perf_counter() - start
 peak = status_bytes("VmHWM")
 # Times: the best of {repeat} runs (the first also pays one-off costs such as
 # fresh pages and thread start-up, which would flatter the ratio of small to large).
+timings = report["timings"]
 for _ in range({repeat} - 1):
     start = time.perf_counter()
-    lastresort.recover_boundary(points, tets, triangles)
-    recovery_s = min(recovery_s, time.perf_counter() - start)
+    run = lastresort.recover_boundary(points, tets, triangles).report
+    seconds = time.perf_counter() - start
+    if seconds < recovery_s:
+        recovery_s, timings = seconds, run["timings"]
 print(json.dumps(dict(triangles=len(triangles), points=len(points), delaunay_tets=len(tets),
     tets=len(new_tets), missing=missing, left=report["missing_faces_after"],
     steiner=report["steiner_points"], valid=report["valid"], delaunay_seconds=delaunay_s,
     recovery_seconds=recovery_s, us_per_missing_face=1e6 * recovery_s / max(missing, 1),
     peak_bytes=peak - baseline, bytes_per_tet=(peak - baseline) / max(len(new_tets), 1),
-    bytes_per_input_tet=(peak - baseline) / max(len(tets), 1))))
+    bytes_per_input_tet=(peak - baseline) / max(len(tets), 1), timings=timings)))
 """
 
 
@@ -82,7 +86,22 @@ def series(sizes, repeat: int = 3) -> list[dict]:
                   f"{r['missing']:>7} {r['left']:>4} {str(r['valid']):>5} {r['delaunay_seconds']:>10.3f} "
                   f"{r['recovery_seconds']:>10.3f} {r['us_per_missing_face']:>8.1f} {r['bytes_per_tet']:>6.0f} "
                   f"{r['bytes_per_input_tet']:>8.0f}")
+    print_phases(rows)
     return rows
+
+
+PHASES = ("input_check", "setup", "faces", "regions", "validation")
+
+
+def print_phases(rows: list[dict]) -> None:
+    """µs per missing face in each phase of the best run (the report's timings)."""
+    print(f"\nµs per missing face by phase\n{'triangles':>9} {'interior':>8} {'tets':>9} "
+          + " ".join(f"{p:>11}" for p in PHASES) + f" {'total':>8}")
+    for r in rows:
+        per_face = 1e6 / max(r["missing"], 1)
+        print(f"{r['triangles']:>9} {str(r['interior_points']):>8} {r['delaunay_tets']:>9} "
+              + " ".join(f"{per_face * r['timings'][p]:>11.1f}" for p in PHASES)
+              + f" {per_face * r['timings']['total']:>8.1f}")
 
 
 def main() -> None:
