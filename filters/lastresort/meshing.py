@@ -8,6 +8,7 @@ import numpy as np
 
 from . import _core
 from ._arrays import as_indices, as_materials, as_points, as_surface, as_tets
+from .errors import InputError
 
 __all__ = ["delaunay", "CavityFill", "fill_cavity", "RecoveryResult", "recover_boundary", "carve",
            "ImproveResult", "improve_quality"]
@@ -66,7 +67,7 @@ class CavityFill:
 def _seed(order_seed) -> int:
     seed = int(order_seed)
     if not 0 <= seed < 2 ** 64:
-        raise ValueError(f"order_seed must be in [0, 2**64), got {order_seed}")
+        raise InputError(f"order_seed must be in [0, 2**64), got {order_seed}")
     return seed
 
 

@@ -430,7 +430,9 @@ class Search {
       // Re-read each time: the face pool may have grown and moved meanwhile.
       const Candidate c =
           front_.face(slot).candidates[order != nullptr ? static_cast<std::uint32_t>(order[i]) : i];
-      if (c.quality <= bound_) break;  // best first, and the bound may have risen
+      // Best first, and the bound may have risen. (A shuffled order never gets
+      // here: without optimize the bound stays below every listed candidate.)
+      if (c.quality <= bound_) break;
       if (!c.alive) {
         conflict_set(depth).add(c.killed_level);
         continue;

@@ -2,7 +2,6 @@
 #include "lastresort/improve.h"
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 #include <map>
 
@@ -13,6 +12,7 @@
 #include "internal/improve_checked.h"
 #include "internal/input_mesh.h"
 #include "internal/mesh_cavity.h"
+#include "internal/stopwatch.h"
 #include "internal/carving.h"
 #include "lastresort/cavity_search.h"
 #include "lastresort/errors.h"
@@ -75,10 +75,8 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
                               std::vector<std::array<Index, 4>> adjacency,
                               const KnownCrossings& boundary, const std::vector<Tri>& surface,
                               const std::vector<Index>& materials, const ImproveOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
+  const internal::Stopwatch stopwatch;
+  auto elapsed = [&] { return stopwatch.total(); };
   ImproveResult result;
   // The input's statistics on a second thread while the improvement runs
   // (joined before any return; on an exception, the future's destructor waits).
@@ -397,7 +395,7 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
                               const std::vector<Tri>& surface,
                               const std::vector<Index>& materials,
                               const ImproveOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  const internal::Stopwatch clock;
   check_input(points, tets, surface, materials);
   const internal::ExactRangePoints in_range(points, "improve_quality");
   std::vector<std::array<Index, 4>> adjacency;
@@ -408,8 +406,7 @@ ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
   ImproveResult result = internal::improve_checked(in_range.view(), points, tets,
                                                    std::move(adjacency), boundary, surface,
                                                    materials, options);
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = clock.total();
   return result;
 }
 
