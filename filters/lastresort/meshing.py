@@ -143,7 +143,9 @@ def recover_boundary(points, tets, surface, materials=None, path: str = "auto",
         A tet mesh over ``points``: a Delaunay covering the convex hull ("hull"
         path) or a mesh of the volume inside the surface ("carved" path).
     surface : (f, 3) int array
-        Closed shells, outward oriented; material interfaces listed once.
+        Closed shells, outward oriented; material interfaces listed once, or
+        each material's own closed surface (an interface triangle then comes
+        twice, in opposite orientations: taken as one, both copies reported).
     materials : (m,) int array, optional
         Input material ids; regions of the output take their majority id.
     path : {"auto", "hull", "carved"}
@@ -243,7 +245,9 @@ def recover_delaunay(points, surface, seed: int = 0, path: str = "auto", thresho
     points : (n, 3) float array
         The surface's vertices and any interior points.
     surface : (f, 3) int array
-        Closed shells, outward oriented; material interfaces listed once.
+        Closed shells, outward oriented; material interfaces listed once, or
+        each material's own closed surface (an interface triangle then comes
+        twice, in opposite orientations: taken as one, both copies reported).
     seed : int
         The Delaunay insertion order's seed (see ``delaunay``).
     path, threshold, measure, cavity_budget, max_growth, total_budget, time_budget, allow_steiner,

@@ -129,6 +129,67 @@ TEST(BoundaryRecovery, NestedShellsTwoMaterials) {
   EXPECT_TRUE(validate(view(r.points), r.tets, s.surface, r.materials).valid());
 }
 
+// Each material's own closed surface: the inner shell twice, outward for the
+// inner material and inward for the outer one. The pairs are one interface:
+// the same mesh as from Θ with the interface once, reported in the caller's
+// triangles (both copies of a missing pair), and errors name them too.
+TEST(BoundaryRecovery, PerMaterialSurfacesShareTheirInterface) {
+  Shape s = recovery_shapes::bumpy_sphere(3, 1.0, 0.3);
+  const std::size_t outer_faces = s.surface.size();
+  recovery_shapes::append(s, recovery_shapes::bumpy_sphere(2, 0.5, 0.3));
+  std::vector<Tri> per_material = s.surface;
+  for (std::size_t f = outer_faces; f < s.surface.size(); ++f)
+    per_material.push_back({s.surface[f][0], s.surface[f][2], s.surface[f][1]});
+  std::vector<Tet> tets = delaunay_of(s.points);
+  const RecoveryResult once = recover_boundary(view(s.points), tets, s.surface);
+  const RecoveryResult twice = recover_boundary(view(s.points), tets, per_material);
+  EXPECT_EQ(twice.tets, once.tets);
+  EXPECT_EQ(twice.materials, once.materials);
+  EXPECT_EQ(std::set<Index>(twice.materials.begin(), twice.materials.end()).size(), 2u);
+  EXPECT_EQ(twice.missing_faces_before,
+            static_cast<Index>(missing_faces(tets, per_material).size()));
+  EXPECT_GT(twice.missing_faces_before, once.missing_faces_before);
+  EXPECT_EQ(twice.missing_faces_after, 0);
+  EXPECT_TRUE(validate(view(twice.points), twice.tets, per_material, twice.materials).valid());
+
+  // Out of budget: `unrecovered` is exactly what the output lacks of the input.
+  RecoveryOptions short_run;
+  short_run.total_node_budget = 1;
+  const RecoveryResult cut = recover_boundary(view(s.points), tets, per_material, {}, short_run);
+  std::vector<Index> named;
+  for (const UnrecoveredFace& u : cut.unrecovered) {
+    named.push_back(u.face);
+    EXPECT_EQ(sorted_face(u.vertices), sorted_face(per_material[u.face]));
+  }
+  const std::vector<Index> lacking = missing_faces(cut.tets, per_material);
+  ASSERT_FALSE(lacking.empty()) << "the test needs faces left";
+  EXPECT_EQ(named, lacking);
+  EXPECT_EQ(cut.missing_faces_after, static_cast<Index>(lacking.size()));
+
+  // A repeat in the same orientation is no interface: refused, the repeat named.
+  std::vector<Tri> repeated = s.surface;
+  repeated.push_back(s.surface[0]);
+  try {
+    recover_boundary(view(s.points), tets, repeated);
+    FAIL() << "expected duplicate_triangle";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::duplicate_triangle);
+    EXPECT_EQ(e.elements(),
+              (std::vector<std::vector<Index>>{{static_cast<Index>(repeated.size() - 1)}}));
+  }
+  // Errors after the pairs name the caller's index, not Θ's.
+  std::vector<Tri> degenerate = per_material;
+  degenerate.push_back({0, 0, 1});
+  try {
+    recover_delaunay(view(s.points), degenerate);
+    FAIL() << "expected degenerate_triangle";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::degenerate_triangle);
+    EXPECT_EQ(e.elements(), (std::vector<std::vector<Index>>{
+                                {static_cast<Index>(degenerate.size() - 1)}}));
+  }
+}
+
 TEST(BoundaryRecovery, InputMaterialsMajority) {
   Shape s = recovery_shapes::bumpy_sphere(2, 1.0, 0.2);
   std::vector<Tet> tets = delaunay_of(s.points);

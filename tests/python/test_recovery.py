@@ -95,6 +95,24 @@ def test_twin_boxes_interface_is_kept_between_two_materials(samples):
     assert validation.valid, validation.summary
 
 
+def test_each_materials_own_surface_gives_the_same_mesh(samples, tmp_path):
+    # The inner shell once more, inward: the outer material's own closed surface.
+    points, surface = read_surface(samples / "nested_shells.ply")
+    per_material = np.concatenate([surface, surface[1280:, ::-1]])
+    points = with_interior(points, surface, True)
+    tets = lastresort.delaunay(points)
+    once = lastresort.recover_boundary(points, tets, surface)
+    twice = lastresort.recover_boundary(points, tets, per_material)
+    assert np.array_equal(once.tets, twice.tets) and np.array_equal(once.materials, twice.materials)
+    assert twice.report["missing_faces_before"] == len(lastresort.missing_faces(tets, per_material))
+    assert twice.report["missing_faces_after"] == 0 and twice.report["valid"]
+    # The command line takes such a file as it is.
+    surface_path, raw, out = tmp_path / "per_material.ply", tmp_path / "raw.mesh", tmp_path / "out.mesh"
+    meshio.write(surface_path, meshio.Mesh(points[: surface.max() + 1], [("triangle", per_material)]))
+    assert main(["mesh", str(surface_path), "-o", str(out), "--interior-points", "auto"]) == 0
+    assert set(np.unique(meshio.read(out).cell_data["medit:ref"][0])) == {1, 2}
+
+
 @pytest.mark.parametrize("name", ["bone.ply", "airplane.obj"])
 def test_closed_pymeshlab_samples(pymeshlab_samples, name):
     points, surface = read_surface(pymeshlab_samples / name)

@@ -25,6 +25,7 @@
 #include "internal/recovery_hull.h"
 #include "internal/recovery_regions.h"
 #include "internal/stopwatch.h"
+#include "internal/surface_twins.h"
 #include "internal/surface_edges.h"
 #include "lastresort/analysis.h"
 #include "lastresort/errors.h"
@@ -433,7 +434,7 @@ void improve_output(RecoveryResult& result, const ValidationReport& check,
 RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
                                PointsView caller_points, const std::vector<Tet>& tets,
                                std::vector<std::array<Index, 4>> adjacency,
-                               const std::vector<Tri>& given_surface,
+                               const internal::SurfaceTwins& twins,
                                const std::vector<Index>& materials,
                                const RecoveryOptions& options, ThetaCrossings theta,
                                internal::Stopwatch& clock, const RecoveryTimings& timings) {
@@ -444,6 +445,8 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   // destructor waits for it.)
   auto quality_before =
       stats_in_background(caller_points, tets, options.measure, options.threshold);
+  // Θ with each interface pair taken once; reports count and name the caller's triangles.
+  const std::vector<Tri>& given_surface = twins.merged;
   const Index F = static_cast<Index>(given_surface.size());
 
   WorkMesh mesh(points, tets, materials, std::move(adjacency));
@@ -478,9 +481,11 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   const Index first_steiner = static_cast<Index>(mesh.points.size());
   // Θ as recovered: shells given inward are reversed (orientation decides
   // which side is inside, for the regions and the validator).
-  result.reversed_faces = inward_faces(mesh, given_surface, first_ghost);
+  const std::vector<Index> reversed = inward_faces(mesh, given_surface, first_ghost);
   std::vector<Tri> surface = given_surface;
-  for (Index f : result.reversed_faces) std::swap(surface[f][1], surface[f][2]);
+  for (Index f : reversed) std::swap(surface[f][1], surface[f][2]);
+  // Of a pair, the first copy gave Θ's orientation: it is the one reversed.
+  for (Index f : reversed) result.reversed_faces.push_back(twins.kept[f]);
 
   // Self-intersecting triangles are left out; each remembers its partners.
   std::vector<char> excluded(F, 0);
@@ -491,8 +496,8 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
     partners[p[1]].push_back(p[0]);
   }
 
-  result.missing_faces_before =
-      static_cast<Index>(std::count(present.begin(), present.end(), 0));
+  for (Index f = 0; f < F; ++f)
+    if (!present[f]) result.missing_faces_before += twins.copies(f);
 
   result.timings.setup = clock.lap();
   // Every queued face's outcome; the queue's working state is freed on return.
@@ -610,22 +615,29 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
       options.improve ? &output_adjacency : nullptr, &theta_crossings,
       options.improve ? &output_boundary : nullptr);
   const std::vector<Index>& still_missing = check.missing_surface_faces;
-  result.missing_faces_after = static_cast<Index>(still_missing.size());
-  result.recovered_faces = result.missing_faces_before - result.missing_faces_after;
   for (Index f : still_missing) {
     UnrecoveredFace u;
-    u.face = f;
     u.vertices = surface[f];
     if (excluded[f]) {
       u.reason = UnrecoveredReason::intersecting_input;
-      u.intersecting_faces = partners[f];
-      std::sort(u.intersecting_faces.begin(), u.intersecting_faces.end());
+      u.intersecting_faces = twins.to_input(partners[f]);
     } else {
       u.reason = outcome[f] == internal::FaceOutcome::infeasible ? UnrecoveredReason::infeasible
                                                                   : UnrecoveredReason::budget;
     }
-    result.unrecovered.push_back(std::move(u));
+    // Both copies of a pair are missing, each with its own orientation.
+    u.face = twins.kept[f];
+    result.unrecovered.push_back(u);
+    if (twins.twin[f] >= 0) {
+      u.face = twins.twin[f];
+      std::swap(u.vertices[1], u.vertices[2]);
+      result.unrecovered.push_back(std::move(u));
+    }
   }
+  std::sort(result.unrecovered.begin(), result.unrecovered.end(),
+            [](const UnrecoveredFace& a, const UnrecoveredFace& b) { return a.face < b.face; });
+  result.missing_faces_after = static_cast<Index>(result.unrecovered.size());
+  result.recovered_faces = result.missing_faces_before - result.missing_faces_after;
   result.valid = check.valid();
   result.quality_before = quality_before.get();
   if (!options.improve) result.quality_after = quality_after.get();
@@ -638,13 +650,11 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   return result;
 }
 
-}  // namespace
-
-RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>& tets,
-                                const std::vector<Tri>& given_surface,
-                                const std::vector<Index>& materials,
-                                const RecoveryOptions& options) {
+RecoveryResult recover_mesh(PointsView caller_points, const std::vector<Tet>& tets,
+                            const internal::SurfaceTwins& twins,
+                            const std::vector<Index>& materials, const RecoveryOptions& options) {
   internal::Stopwatch clock;
+  const std::vector<Tri>& given_surface = twins.merged;
   // Decisions are made on coordinates in the predicates' exact range; the output
   // carries the caller's own coordinates (Steiner points scaled back exactly).
   const internal::ExactRangePoints in_range(caller_points, "recover_boundary");
@@ -668,14 +678,15 @@ RecoveryResult recover_boundary(PointsView caller_points, const std::vector<Tet>
   if (mesh_error) std::rethrow_exception(mesh_error);
   RecoveryTimings timings;
   timings.input_check = clock.lap();
-  return recover_checked(in_range, caller_points, tets, std::move(adjacency), given_surface,
-                         materials, options, std::move(theta), clock, timings);
+  return recover_checked(in_range, caller_points, tets, std::move(adjacency), twins, materials,
+                         options, std::move(theta), clock, timings);
 }
 
-RecoveryResult recover_delaunay(PointsView caller_points, const std::vector<Tri>& surface,
-                                const RecoveryOptions& options,
-                                const DelaunayOptions& delaunay_options) {
+RecoveryResult recover_points(PointsView caller_points, const internal::SurfaceTwins& twins,
+                              const RecoveryOptions& options,
+                              const DelaunayOptions& delaunay_options) {
   internal::Stopwatch clock;
+  const std::vector<Tri>& surface = twins.merged;
   const internal::ExactRangePoints in_range(caller_points, "recover_delaunay");
   const PointsView points = in_range.view();
   // Θ's topology on a second thread while the (sequential) Delaunay runs. The
@@ -704,8 +715,35 @@ RecoveryResult recover_delaunay(PointsView caller_points, const std::vector<Tri>
   // The Θ check and the self-intersection search's box tree ran beside the
   // triangulation: this is the wait for them, if any.
   timings.input_check = clock.lap();
-  return recover_checked(in_range, caller_points, triangulation.tets, std::move(adjacency), surface,
+  return recover_checked(in_range, caller_points, triangulation.tets, std::move(adjacency), twins,
                          {}, options, std::move(theta), clock, timings);
+}
+
+}  // namespace
+
+// Both entry points take each interface pair as one Θ triangle (see
+// surface_twins.h) and name triangles in the caller's numbering, errors too.
+RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
+                                const std::vector<Tri>& surface,
+                                const std::vector<Index>& materials,
+                                const RecoveryOptions& options) {
+  const internal::SurfaceTwins twins = internal::merge_surface_twins(surface);
+  try {
+    return recover_mesh(points, tets, twins, materials, options);
+  } catch (const Error& e) {
+    throw twins.to_input(e);
+  }
+}
+
+RecoveryResult recover_delaunay(PointsView points, const std::vector<Tri>& surface,
+                                const RecoveryOptions& options,
+                                const DelaunayOptions& delaunay_options) {
+  const internal::SurfaceTwins twins = internal::merge_surface_twins(surface);
+  try {
+    return recover_points(points, twins, options, delaunay_options);
+  } catch (const Error& e) {
+    throw twins.to_input(e);
+  }
 }
 
 std::vector<Tet> carve_by_centroid(PointsView caller_points, const std::vector<Tet>& tets,

@@ -133,7 +133,9 @@ struct RecoveryResult {
 };
 
 // Recovers every triangle of `surface` (Θ, indices into points; closed shells,
-// outward oriented, interface triangles once) as a face of the mesh, adding no
+// outward oriented, interface triangles once, or each material's own closed
+// surface: a triangle given twice in opposite orientations, and nowhere else,
+// is one interface triangle, and reports name both copies) as a face of the mesh, adding no
 // vertex. `materials` (#T, optional) labels the input tets; out, regions are
 // labelled by an exact flood fill across non-Θ faces: given input materials, each
 // region takes the majority input label of its tets; else regions are numbered
