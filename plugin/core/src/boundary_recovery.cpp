@@ -446,7 +446,7 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   auto quality_before =
       stats_in_background(caller_points, tets, options.measure, options.threshold);
   // Θ with each interface pair taken once; reports count and name the caller's triangles.
-  const std::vector<Tri>& given_surface = twins.merged;
+  const std::vector<Tri>& given_surface = twins.triangles();
   const Index F = static_cast<Index>(given_surface.size());
 
   WorkMesh mesh(points, tets, materials, std::move(adjacency));
@@ -485,7 +485,7 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   std::vector<Tri> surface = given_surface;
   for (Index f : reversed) std::swap(surface[f][1], surface[f][2]);
   // Of a pair, the first copy gave Θ's orientation: it is the one reversed.
-  for (Index f : reversed) result.reversed_faces.push_back(twins.kept[f]);
+  for (Index f : reversed) result.reversed_faces.push_back(twins.kept(f));
 
   // Self-intersecting triangles are left out; each remembers its partners.
   std::vector<char> excluded(F, 0);
@@ -626,10 +626,10 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
                                                                   : UnrecoveredReason::budget;
     }
     // Both copies of a pair are missing, each with its own orientation.
-    u.face = twins.kept[f];
+    u.face = twins.kept(f);
     result.unrecovered.push_back(u);
-    if (twins.twin[f] >= 0) {
-      u.face = twins.twin[f];
+    if (twins.twin(f) >= 0) {
+      u.face = twins.twin(f);
       std::swap(u.vertices[1], u.vertices[2]);
       result.unrecovered.push_back(std::move(u));
     }
@@ -654,7 +654,7 @@ RecoveryResult recover_mesh(PointsView caller_points, const std::vector<Tet>& te
                             const internal::SurfaceTwins& twins,
                             const std::vector<Index>& materials, const RecoveryOptions& options) {
   internal::Stopwatch clock;
-  const std::vector<Tri>& given_surface = twins.merged;
+  const std::vector<Tri>& given_surface = twins.triangles();
   // Decisions are made on coordinates in the predicates' exact range; the output
   // carries the caller's own coordinates (Steiner points scaled back exactly).
   const internal::ExactRangePoints in_range(caller_points, "recover_boundary");
@@ -686,7 +686,7 @@ RecoveryResult recover_points(PointsView caller_points, const internal::SurfaceT
                               const RecoveryOptions& options,
                               const DelaunayOptions& delaunay_options) {
   internal::Stopwatch clock;
-  const std::vector<Tri>& surface = twins.merged;
+  const std::vector<Tri>& surface = twins.triangles();
   const internal::ExactRangePoints in_range(caller_points, "recover_delaunay");
   const PointsView points = in_range.view();
   // Θ's topology on a second thread while the (sequential) Delaunay runs. The

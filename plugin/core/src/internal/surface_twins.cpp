@@ -37,13 +37,15 @@ SurfaceTwins merge_surface_twins(const std::vector<Tri>& surface) {
     i = j;
   }
   SurfaceTwins out;
-  out.merged.reserve(surface.size());
+  out.input = &surface;
+  out.pairs = static_cast<Index>(std::count(dropped.begin(), dropped.end(), 1));
+  if (out.pairs == 0) return out;
+  out.merged.reserve(surface.size() - out.pairs);
   for (Index f = 0; f < n; ++f) {
     if (dropped[f]) continue;
     out.merged.push_back(surface[f]);
-    out.kept.push_back(f);
-    out.twin.push_back(second_of[f]);
-    out.pairs += second_of[f] >= 0;
+    out.merged_kept.push_back(f);
+    out.merged_twin.push_back(second_of[f]);
   }
   return out;
 }
@@ -52,8 +54,8 @@ std::vector<Index> SurfaceTwins::to_input(const std::vector<Index>& merged_faces
   std::vector<Index> out;
   out.reserve(merged_faces.size());
   for (Index m : merged_faces) {
-    out.push_back(kept[m]);
-    if (twin[m] >= 0) out.push_back(twin[m]);
+    out.push_back(kept(m));
+    if (twin(m) >= 0) out.push_back(twin(m));
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -65,7 +67,7 @@ Error SurfaceTwins::to_input(const Error& e) const {
   for (const std::vector<Index>& element : e.elements()) {
     // Indices name one triangle each ({f}); vertex triples are left as they are.
     if (element.size() != 1 || element[0] < 0 ||
-        element[0] >= static_cast<Index>(kept.size())) {
+        element[0] >= static_cast<Index>(merged.size())) {
       elements.push_back(element);
       continue;
     }

@@ -12,26 +12,31 @@
 namespace lastresort::internal {
 
 struct SurfaceTwins {
-  std::vector<Tri> merged;          // the input with the second copy of each pair left out
-  std::vector<Index> kept;          // merged face → its input index (the first copy)
-  std::vector<Index> twin;          // merged face → the other copy's input index, or -1
-
+  // Θ: the input, or, when it has pairs, the input without the second copy of each.
+  const std::vector<Tri>& triangles() const { return pairs > 0 ? merged : *input; }
+  // Θ face f's input index (the first copy), and the other copy's, or -1.
+  Index kept(Index f) const { return pairs > 0 ? merged_kept[f] : f; }
+  Index twin(Index f) const { return pairs > 0 ? merged_twin[f] : -1; }
+  Index copies(Index f) const { return twin(f) >= 0 ? 2 : 1; }
   bool any() const { return pairs > 0; }
-  Index copies(Index merged_face) const { return twin[merged_face] >= 0 ? 2 : 1; }
-  // The input triangles of these merged faces (both copies of a pair), ascending.
-  std::vector<Index> to_input(const std::vector<Index>& merged_faces) const;
+  // The input triangles of these Θ faces (both copies of a pair), ascending.
+  std::vector<Index> to_input(const std::vector<Index>& faces) const;
   // `e` with its triangle indices (ElementKind::face) in the input numbering;
   // other errors unchanged.
   Error to_input(const Error& e) const;
 
-  Index pairs = 0;  // pairs taken as one
+  const std::vector<Tri>* input = nullptr;
+  Index pairs = 0;
+  // Only with pairs (else Θ is the input itself, not copied):
+  std::vector<Tri> merged;
+  std::vector<Index> merged_kept, merged_twin;
 };
 
 // Pairs of triangles with the same three distinct vertices in opposite
 // orientations, each pair appearing nowhere else, become one triangle (the
-// first copy, with its orientation); the order of the rest is kept, so a
-// surface without pairs is returned unchanged. Other repeats stay, for the
-// surface check to refuse as duplicates.
+// first copy, with its orientation); the order of the rest is kept, and a
+// surface without pairs is Θ as it is. Other repeats stay, for the surface
+// check to refuse as duplicates. `surface` must outlive the result.
 SurfaceTwins merge_surface_twins(const std::vector<Tri>& surface);
 
 }  // namespace lastresort::internal
