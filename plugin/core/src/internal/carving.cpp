@@ -133,29 +133,17 @@ void WorkMesh::remove_tet(Index t) {
   --live_;
 }
 
-void CavityBuilder::sync_stamp() const {
-  if (stamp_.size() < mesh_->tets.size()) stamp_.resize(mesh_->tets.size(), 0);
-}
-
 void CavityBuilder::clear() {
   members_.clear();
-  if (++current_ == 0) {  // wrapped: reset all marks
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    current_ = 1;
-  }
+  member_set_.clear();
 }
 
-bool CavityBuilder::contains(Index t) const {
-  sync_stamp();
-  return stamp_[t] == current_;
-}
+bool CavityBuilder::contains(Index t) const { return member_set_.find(member_key(t)) != nullptr; }
 
 void CavityBuilder::add(Index t) {
-  sync_stamp();
-  if (t < 0 || !mesh_->alive(t) || stamp_[t] == current_) return;
+  if (t < 0 || !mesh_->alive(t)) return;
   if (label_ != kAnyLabel && mesh_->labels[t] != label_) return;
-  stamp_[t] = current_;
-  members_.push_back(t);
+  if (member_set_.insert(member_key(t), 1)) members_.push_back(t);
 }
 
 void CavityBuilder::add_vertex_star(Index v) {
@@ -176,7 +164,6 @@ void CavityBuilder::grow_layer() {
 }
 
 Cavity CavityBuilder::extract() const {
-  sync_stamp();
   Cavity c;
   c.tets = members_;
   std::sort(c.tets.begin(), c.tets.end());
@@ -186,7 +173,7 @@ Cavity CavityBuilder::extract() const {
     for (int i = 0; i < 4; ++i) {
       Index n = mesh_->adjacent[t][i];
       Tri f = tet_face(tt, i);
-      if (n >= 0 && stamp_[n] == current_) {
+      if (n >= 0 && contains(n)) {
         if (t < n) c.interior_faces.push_back(f);
         continue;
       }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "internal/flat_key_map.h"
 #include "internal/star_lists.h"
 #include "lastresort/types.h"
 
@@ -111,11 +112,13 @@ class CavityBuilder {
   Cavity extract_manifold(int rounds = 16);
 
  private:
-  void sync_stamp() const;
+  static std::uint64_t member_key(Index t) { return static_cast<std::uint64_t>(t) + 1; }  // nonzero
   const WorkMesh* mesh_;
   std::vector<Index> members_;
-  mutable std::vector<std::uint32_t> stamp_;
-  std::uint32_t current_ = 1;
+  // The members again, for membership tests: a table the cavity's size. (A
+  // mark per mesh slot cost each builder 4 bytes per tet, with slack: a fifth
+  // of the peak memory of a large recovery, which keeps four builders.)
+  FlatKeyMap<char> member_set_{6};
   Index label_ = kAnyLabel;
 };
 
