@@ -27,6 +27,7 @@
 #include "internal/stopwatch.h"
 #include "internal/surface_twins.h"
 #include "internal/surface_edges.h"
+#include "internal/release.h"
 #include "lastresort/analysis.h"
 #include "lastresort/errors.h"
 #include "lastresort/surface.h"
@@ -174,7 +175,7 @@ std::vector<Index> inward_faces(const WorkMesh& mesh, const std::vector<Tri>& su
   for (Index f = 0; f < F; ++f) ++part_start[(part_of[f] = root(f)) + 1];
   for (Index f = 0; f < F; ++f) part_start[f + 1] += part_start[f];
   for (Index f = 0; f < F; ++f) by_part[part_start[part_of[f]]++] = f;
-  part = {};
+  internal::release(part);
   auto real = [&](Index t) {
     if (t < 0) return false;
     for (Index v : mesh.tets[t])
@@ -588,11 +589,11 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   }
   result.steiner_points = static_cast<Index>(mesh.points.size()) - first_steiner;
   // The validation below reads only the result.
-  slots = {};
-  keep = {};
+  internal::release(slots);
+  internal::release(keep);
   regions = {};
-  mesh.tets = {};
-  mesh.labels = {};
+  internal::release(mesh.tets);
+  internal::release(mesh.labels);
   internal::return_free_memory();
   result.timings.regions = clock.lap();
 

@@ -16,6 +16,7 @@
 #include "internal/input_mesh.h"
 #include "internal/winding.h"
 #include "internal/mesh_faces.h"
+#include "internal/release.h"
 #include "lastresort/errors.h"
 #include "lastresort/predicates.h"
 #include "lastresort/surface.h"
@@ -213,7 +214,7 @@ ValidationReport internal::validate_with_adjacency(
     skip[t] = verdict[t] == kRepeated;
     report.non_positive_tets.push_back(static_cast<Index>(t));
   }
-  verdict = {};
+  internal::release(verdict);
 
   internal::FaceTable table = internal::build_face_table(tets, points.count, skip);
   const bool with_surface = !surface.empty();
@@ -293,7 +294,7 @@ ValidationReport internal::validate_with_adjacency(
     append(report.flipped_boundary_faces, r.flipped_boundary);
     append(report.material_mismatch_faces, r.material_mismatch);
   }
-  found = {};
+  internal::release(found);
 
   table = {};  // the largest structure here: free it before the overlap tests
   // A conforming mesh covers each point of its union once: the winding number

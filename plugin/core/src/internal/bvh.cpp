@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "internal/release.h"
+
 namespace lastresort::internal {
 namespace {
 
@@ -82,7 +84,7 @@ void BoxTree::build() {
     work.push_back({left, lo, mid});
   }
   for (Index p = 0; p < n; ++p) order_[p] = items[p].id;
-  items = {};
+  release(items);
   // Boxes in leaf order, so a leaf's boxes are contiguous: permuted in place
   // (box p := box order_[p]) along the permutation's cycles, without a copy.
   std::vector<bool> placed(n, false);

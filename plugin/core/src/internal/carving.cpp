@@ -7,6 +7,7 @@
 #include <malloc.h>
 #endif
 
+#include "internal/release.h"
 #include "lastresort/errors.h"
 #include "lastresort/tet_mesh.h"
 
@@ -55,9 +56,9 @@ void return_free_memory() {
 }
 
 void WorkMesh::release_topology() {
-  adjacent = {};
+  internal::release(adjacent);
   vertex_tets.clear();
-  free_ = {};
+  internal::release(free_);
 }
 
 Index WorkMesh::add_point(const Point& p) {

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "internal/parallel.h"
+#include "internal/release.h"
 #include "lastresort/errors.h"
 
 namespace lastresort::internal {
@@ -135,7 +136,7 @@ FaceTable build_face_table(const std::vector<Tet>& input, Index vertex_bound,
       table.uses[table.offsets[a] + fill[a]++] = FaceUse(b, c, static_cast<Index>(t), i, odd);
     }
   });
-  cursor = {};
+  release(cursor);
   // Each bucket is sorted on its own, so any split over threads gives the same table.
   constexpr Index kVerticesPerChunk = 1 << 14;
   const int chunks = static_cast<int>((vertex_bound + kVerticesPerChunk - 1) / kVerticesPerChunk);
