@@ -153,7 +153,7 @@ class CavityGeometry {
   std::unordered_map<PairKey, bool, PairHash> overlap_memo_;
   std::vector<std::pair<double, Index>> by_x_;  // (x, id) of every point, ascending
   FlatKeyMap<std::int8_t*> sides_{8};  // by oriented key, rows in side_rows_
-  RowPool side_rows_;
+  RowPool<std::int8_t> side_rows_;
   bool meets_open_tet(const Index* tri, const int* h, TetProbe& probe);
   void fetch_planes(TetProbe& probe);
   // The tet face opposite local vertex off_plane (< 3) lies in tri's plane:

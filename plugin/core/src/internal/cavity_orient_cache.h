@@ -15,12 +15,13 @@
 
 namespace lastresort::internal {
 
-// Rows of one byte per cavity point, carved from large blocks: stable
+// Rows of a fixed number of bytes, carved from large blocks: stable
 // addresses and one allocation per block instead of one per row.
+template <class Byte>
 class RowPool {
  public:
   explicit RowPool(Index row_length) : n_(static_cast<std::size_t>(row_length)) {}
-  std::int8_t* allocate() {
+  Byte* allocate() {
     if (current_ == blocks_.size() || used_ + n_ > blocks_[current_].size) {
       if (current_ < blocks_.size()) ++current_;  // the next kept block, if it is large enough
       if (current_ == blocks_.size() || blocks_[current_].size < n_) {
@@ -29,11 +30,11 @@ class RowPool {
         const std::size_t last = blocks_.empty() ? 0 : blocks_.back().size;
         const std::size_t size = std::max(std::min(kBlockSize, 2 * std::max(last, 32 * n_)), n_);
         blocks_.resize(current_);  // drops kept blocks too small for this row length
-        blocks_.push_back({std::unique_ptr<std::int8_t[]>(new std::int8_t[size]), size});
+        blocks_.push_back({std::unique_ptr<Byte[]>(new Byte[size]), size});
       }
       used_ = 0;
     }
-    std::int8_t* row = blocks_[current_].data.get() + used_;
+    Byte* row = blocks_[current_].data.get() + used_;
     used_ += n_, stored_ += n_;
     return row;
   }
@@ -51,7 +52,7 @@ class RowPool {
   static constexpr std::size_t kBlockSize = std::size_t{1} << 16;
   static constexpr std::size_t kKeptBlocks = 4;
   struct Block {
-    std::unique_ptr<std::int8_t[]> data;
+    std::unique_ptr<Byte[]> data;
     std::size_t size;
   };
   std::size_t n_;
@@ -60,9 +61,11 @@ class RowPool {
 };
 
 // Signs are stored per plane: for the sorted triangle (a, b, c), a lazily
-// filled row of orient3d(a, b, c, d) over every cavity point d. A query costs
-// one table look-up of its plane (often the previous plane again) and one
-// byte; callers testing many points against one plane fetch it once.
+// filled row of orient3d(a, b, c, d) over every cavity point d, two bits per
+// sign (a byte each made a 150-point cavity's search hold 30 MB, and two
+// such searches side by side were a large recovery's peak memory). A query
+// costs one table look-up of its plane (often the previous plane again) and
+// one byte; callers testing many points against one plane fetch it once.
 class OrientCache {
  public:
   OrientCache(const double* xyz, Index point_count) : xyz_(xyz), n_(point_count) {}
@@ -71,14 +74,14 @@ class OrientCache {
   void reset(const double* xyz, Index point_count) {
     xyz_ = xyz, n_ = point_count;
     rows_.clear();
-    pool_.reset(n_);
+    pool_.reset(row_bytes(n_));
     dense_.assign(dense_size(n_), nullptr);
     last_key_ = 0, last_row_ = nullptr;
   }
 
   // An oriented plane through three distinct cavity points.
   struct Plane {
-    std::int8_t* row;  // signs by point for the sorted vertex order; nullptr past the memo cap
+    std::uint8_t* row;  // signs by point for the sorted vertex order; nullptr past the memo cap
     int parity;        // +1 when (a, b, c) is an even permutation of the sorted order
     Index a, b, c;     // sorted
   };
@@ -97,9 +100,14 @@ class OrientCache {
       return d == pl.a || d == pl.b || d == pl.c
                  ? 0
                  : pl.parity * orient3d(p(pl.a), p(pl.b), p(pl.c), p(d));
-    std::int8_t& s = pl.row[d];
-    if (s == kUnknown) s = static_cast<std::int8_t>(orient3d(p(pl.a), p(pl.b), p(pl.c), p(d)));
-    return pl.parity * s;
+    std::uint8_t& byte = pl.row[d >> 2];
+    const int shift = 2 * (d & 3);
+    unsigned code = byte >> shift & 3u;
+    if (code == kUnknown) {
+      code = encode(orient3d(p(pl.a), p(pl.b), p(pl.c), p(d)));
+      byte = static_cast<std::uint8_t>(byte | code << shift);
+    }
+    return pl.parity * decode(code);
   }
 
   // Sign of orient3d(p_a, p_b, p_c, p_d).
@@ -109,16 +117,21 @@ class OrientCache {
   }
 
  private:
-  static constexpr std::int8_t kUnknown = 2;
+  // Two-bit codes: 0 unknown (so a zeroed row knows nothing), 1 positive,
+  // 2 negative, 3 zero.
+  static constexpr unsigned kUnknown = 0;
+  static unsigned encode(int sign) { return sign > 0 ? 1u : sign < 0 ? 2u : 3u; }
+  static int decode(unsigned code) { return code == 1u ? 1 : code == 2u ? -1 : 0; }
+  static std::size_t row_bytes(Index n) { return (static_cast<std::size_t>(n) + 3) / 4; }
   // Beyond this many stored signs, new planes are evaluated without memo.
   static constexpr std::size_t kMaxSigns = std::size_t{1} << 26;
 
   // The row of the sorted triangle a < b < c; stable while this object lives.
-  std::int8_t* plane_row(Index a, Index b, Index c) {
+  std::uint8_t* plane_row(Index a, Index b, Index c) {
     if (!dense_.empty()) {
       // Combinatorial index of the sorted triple: no hashing on small cavities.
       const std::size_t ua = a, ub = b, uc = c;
-      std::int8_t*& row = dense_[uc * (uc - 1) * (uc - 2) / 6 + ub * (ub - 1) / 2 + ua];
+      std::uint8_t*& row = dense_[uc * (uc - 1) * (uc - 2) / 6 + ub * (ub - 1) / 2 + ua];
       if (row == nullptr) row = new_row(a, b, c);
       return row;
     }
@@ -126,8 +139,8 @@ class OrientCache {
     const std::uint64_t key = static_cast<std::uint64_t>(a) << 42 |
                               static_cast<std::uint64_t>(b) << 21 | static_cast<std::uint64_t>(c);
     if (key == last_key_) return last_row_;
-    std::int8_t* row;
-    if (std::int8_t* const* found = rows_.find(key)) {
+    std::uint8_t* row;
+    if (std::uint8_t* const* found = rows_.find(key)) {
       row = *found;
     } else {
       row = new_row(a, b, c);
@@ -138,12 +151,13 @@ class OrientCache {
     return row;
   }
 
-  std::int8_t* new_row(Index a, Index b, Index c) {
-    const std::size_t n = pool_.row_length();
-    if (pool_.stored() + n > kMaxSigns) return nullptr;
-    std::int8_t* row = pool_.allocate();
-    std::fill(row, row + n, kUnknown);
-    row[a] = row[b] = row[c] = 0;  // exact zeros, known without arithmetic
+  std::uint8_t* new_row(Index a, Index b, Index c) {
+    const std::size_t bytes = pool_.row_length();
+    if (4 * (pool_.stored() + bytes) > kMaxSigns) return nullptr;
+    std::uint8_t* row = pool_.allocate();
+    std::fill(row, row + bytes, std::uint8_t{0});
+    for (Index v : {a, b, c})  // exact zeros, known without arithmetic
+      row[v >> 2] = static_cast<std::uint8_t>(row[v >> 2] | encode(0) << 2 * (v & 3));
     return row;
   }
 
@@ -164,12 +178,12 @@ class OrientCache {
   const double* p(Index i) const { return xyz_ + 3 * static_cast<std::size_t>(i); }
   const double* xyz_;
   Index n_;
-  FlatKeyMap<std::int8_t*> rows_{8};
-  RowPool pool_{n_};
+  FlatKeyMap<std::uint8_t*> rows_{8};
+  RowPool<std::uint8_t> pool_{static_cast<Index>(row_bytes(n_))};
   // By sorted triple, when small.
-  std::vector<std::int8_t*> dense_ = std::vector<std::int8_t*>(dense_size(n_), nullptr);
+  std::vector<std::uint8_t*> dense_ = std::vector<std::uint8_t*>(dense_size(n_), nullptr);
   std::uint64_t last_key_ = 0;
-  std::int8_t* last_row_ = nullptr;
+  std::uint8_t* last_row_ = nullptr;
 };
 
 }  // namespace lastresort::internal
