@@ -383,3 +383,30 @@ def test_open_surface_is_a_clear_error(meshlab, sample):
     run = run_meshlab(meshlab, [d / "open.ply"], script, [(d / "out.ply", 0)], d)
     assert run.returncode != 0
     assert "surface is open (border edges)" in run.stdout and "open_surface" in run.stdout
+
+
+def test_each_materials_own_surface_is_recovered(meshlab, tmp_path):
+    """Nested shells given as each material's own closed surface (the inner
+    shell twice, in opposite orientations): the filter takes each pair as one
+    interface and recovers every face, as the core does."""
+    from scipy.spatial import Delaunay
+
+    outer, faces = bumpy_sphere()
+    centre = outer.mean(axis=0)
+    inner = centre + 0.4 * (outer - centre)
+    points = np.concatenate([outer, inner])
+    inner_faces = faces + len(outer)
+    surface = np.concatenate([faces, inner_faces, inner_faces[:, ::-1]])
+    tets = Delaunay(points).simplices.astype(np.int64)
+    write_surface_ply(tmp_path / "surface.ply", points, surface)
+    write_medit(tmp_path / "tets.mesh", points, tets)
+    (tmp_path / "surface.txt").write_text("\n".join("%d %d %d" % tuple(t) for t in surface) + "\n")
+    missing = core_tool("missing", tmp_path / "tets.mesh", tmp_path / "surface.txt")
+    assert missing, "the test needs missing faces"
+    script = write_script(tmp_path / "recover.mlx",
+                          mlx(RECOVERY, tet_mesh_file=tmp_path / "tets.mesh", threshold=0.0,
+                              output_tet_mesh_file=tmp_path / "recovered.mesh"))
+    run = run_meshlab(meshlab, [tmp_path / "surface.ply"], script, [(tmp_path / "out.ply", 0)], tmp_path)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert f"{len(missing)} faces missing before, 0 after" in run.stdout
+    assert core_tool("missing", tmp_path / "recovered.mesh", tmp_path / "surface.txt") == []
