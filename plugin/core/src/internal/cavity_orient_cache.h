@@ -61,11 +61,13 @@ class RowPool {
 };
 
 // Signs are stored per plane: for the sorted triangle (a, b, c), a lazily
-// filled row of orient3d(a, b, c, d) over every cavity point d, two bits per
-// sign (a byte each made a 150-point cavity's search hold 30 MB, and two
-// such searches side by side were a large recovery's peak memory). A query
-// costs one table look-up of its plane (often the previous plane again) and
-// one byte; callers testing many points against one plane fetch it once.
+// filled row of orient3d(a, b, c, d) over every cavity point d: a byte per
+// sign, or in cavities of more than kPackedFrom points two bits (bytes made
+// a 150-point cavity's search hold 30 MB, and two such searches side by side
+// were a large recovery's peak memory; on small cavities the unpacking cost
+// a tenth of the search's time). A query costs one table look-up of its
+// plane (often the previous plane again) and one byte; callers testing many
+// points against one plane fetch it once.
 class OrientCache {
  public:
   OrientCache(const double* xyz, Index point_count) : xyz_(xyz), n_(point_count) {}
@@ -73,6 +75,7 @@ class OrientCache {
   // Forgets every sign, for another cavity's points (memory is kept for reuse).
   void reset(const double* xyz, Index point_count) {
     xyz_ = xyz, n_ = point_count;
+    packed_ = n_ > kPackedFrom;
     rows_.clear();
     pool_.reset(row_bytes(n_));
     dense_.assign(dense_size(n_), nullptr);
@@ -100,6 +103,11 @@ class OrientCache {
       return d == pl.a || d == pl.b || d == pl.c
                  ? 0
                  : pl.parity * orient3d(p(pl.a), p(pl.b), p(pl.c), p(d));
+    if (!packed_) {
+      auto& s = reinterpret_cast<std::int8_t&>(pl.row[d]);
+      if (s == kUnknownByte) s = static_cast<std::int8_t>(orient3d(p(pl.a), p(pl.b), p(pl.c), p(d)));
+      return pl.parity * s;
+    }
     std::uint8_t& byte = pl.row[d >> 2];
     const int shift = 2 * (d & 3);
     unsigned code = byte >> shift & 3u;
@@ -117,12 +125,17 @@ class OrientCache {
   }
 
  private:
-  // Two-bit codes: 0 unknown (so a zeroed row knows nothing), 1 positive,
-  // 2 negative, 3 zero.
+  // A byte holds the sign itself, or kUnknownByte. Two-bit codes: 0 unknown
+  // (so a zeroed row knows nothing), 1 positive, 2 negative, 3 zero.
+  static constexpr std::int8_t kUnknownByte = 2;
   static constexpr unsigned kUnknown = 0;
   static unsigned encode(int sign) { return sign > 0 ? 1u : sign < 0 ? 2u : 3u; }
   static int decode(unsigned code) { return code == 1u ? 1 : code == 2u ? -1 : 0; }
-  static std::size_t row_bytes(Index n) { return (static_cast<std::size_t>(n) + 3) / 4; }
+  // Rows of more points pack their signs.
+  static constexpr Index kPackedFrom = 96;
+  std::size_t row_bytes(Index n) const {
+    return packed_ ? (static_cast<std::size_t>(n) + 3) / 4 : static_cast<std::size_t>(n);
+  }
   // Beyond this many stored signs, new planes are evaluated without memo.
   static constexpr std::size_t kMaxSigns = std::size_t{1} << 26;
 
@@ -153,10 +166,15 @@ class OrientCache {
 
   std::uint8_t* new_row(Index a, Index b, Index c) {
     const std::size_t bytes = pool_.row_length();
-    if (4 * (pool_.stored() + bytes) > kMaxSigns) return nullptr;
+    if ((packed_ ? 4 : 1) * (pool_.stored() + bytes) > kMaxSigns) return nullptr;
     std::uint8_t* row = pool_.allocate();
+    if (!packed_) {
+      std::fill(row, row + bytes, static_cast<std::uint8_t>(kUnknownByte));
+      row[a] = row[b] = row[c] = 0;  // exact zeros, known without arithmetic
+      return row;
+    }
     std::fill(row, row + bytes, std::uint8_t{0});
-    for (Index v : {a, b, c})  // exact zeros, known without arithmetic
+    for (Index v : {a, b, c})
       row[v >> 2] = static_cast<std::uint8_t>(row[v >> 2] | encode(0) << 2 * (v & 3));
     return row;
   }
@@ -178,6 +196,7 @@ class OrientCache {
   const double* p(Index i) const { return xyz_ + 3 * static_cast<std::size_t>(i); }
   const double* xyz_;
   Index n_;
+  bool packed_ = n_ > kPackedFrom;
   FlatKeyMap<std::uint8_t*> rows_{8};
   RowPool<std::uint8_t> pool_{static_cast<Index>(row_bytes(n_))};
   // By sorted triple, when small.
