@@ -1,7 +1,6 @@
 #include "internal/surface_twins.h"
 
 #include <algorithm>
-#include <numeric>
 
 #include "internal/mesh_faces.h"
 
