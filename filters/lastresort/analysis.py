@@ -178,14 +178,22 @@ class SurfaceReport:
     non_manifold_edges: np.ndarray
     misoriented_edges: np.ndarray
     intersecting_pairs: np.ndarray
+    # With allow_interfaces: second copies of triangles given twice in opposite
+    # orientations (each material's own closed surface); one interface each, no problem.
+    interface_twins: np.ndarray
 
     @property
     def closed(self) -> bool:
         return len(self.border_edges) == 0
 
+    def problems(self) -> dict:
+        """The non-empty problem lists by name (interface twins are not problems)."""
+        return {f.name: getattr(self, f.name).tolist() for f in fields(self)
+                if f.name != "interface_twins" and len(getattr(self, f.name))}
+
     @property
     def ok(self) -> bool:
-        return all(len(getattr(self, f.name)) == 0 for f in fields(self))
+        return not self.problems()
 
     def as_dict(self) -> dict:
         return {f.name: getattr(self, f.name).tolist() for f in fields(self)}
@@ -203,8 +211,9 @@ def check_surface(points, surface, self_intersections: bool = True,
     self_intersections : bool
         Also search for crossing/overlapping triangle pairs (exact).
     allow_interfaces : bool
-        Multi-material surfaces (interface triangles listed once): an edge in three
-        or more triangles, where an interface meets other shells, is not reported as
+        Multi-material surfaces (interface triangles listed once, or twice in
+        opposite orientations: ``interface_twins``): an edge in three or more
+        triangles, where an interface meets other shells, is not reported as
         non-manifold, and orientation is not checked there.
     """
     points = as_points(points)

@@ -284,7 +284,8 @@ def _check(args) -> int:
         "missing_edges": int(len(missing_e)),
         "missing_face_indices": missing.tolist(),
         "missing_edge_vertices": missing_e.tolist(),
-        "surface_problems": {k: v for k, v in problems.as_dict().items() if v},
+        "surface_problems": problems.problems(),
+        "interface_twins": problems.interface_twins.tolist(),
         "mesh_problems": mesh_problems,
         "quality": quality_summary(stats),
     }
@@ -293,6 +294,9 @@ def _check(args) -> int:
     print(f"{len(surface)} surface triangles: {len(missing)} missing faces, {len(missing_e)} "
           f"missing edges; {len(mesh.tets)} tets, {args.measure} min {stats['min']:.4f} mean "
           f"{stats['mean']:.4f}, {stats['below_threshold']} <= {args.threshold}")
+    if len(problems.interface_twins):
+        print(f"{len(problems.interface_twins)} triangles given twice in opposite orientations "
+              "(each material's own surface): taken as one interface triangle each")
     for what, found in (("surface", report["surface_problems"]), ("mesh", mesh_problems)):
         for kind, items in found.items():
             more = f" (+{len(items) - 10} more)" if len(items) > 10 else ""

@@ -92,6 +92,7 @@ void bind_mesh(nb::module_& m) {
     d["non_manifold_edges"] = to_numpy(r.non_manifold_edges);
     d["misoriented_edges"] = to_numpy(r.misoriented_edges);
     d["intersecting_pairs"] = to_numpy(r.intersecting_pairs);
+    d["interface_twins"] = to_numpy(r.interface_twins);
     return d;
   });
 }

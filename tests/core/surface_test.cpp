@@ -129,6 +129,51 @@ TEST(Surface, DuplicateTriangle) {
   EXPECT_FALSE(r.ok());
 }
 
+// Two cubes sharing a face, each given as its own closed surface: the shared
+// face's triangles come twice, in opposite orientations. With interfaces
+// allowed they are interface twins (not duplicates) and the surface is fine;
+// without, duplicates as before. A same-orientation repeat stays a duplicate.
+TEST(Surface, EachMaterialsOwnSurfaceGivesInterfaceTwins) {
+  Mesh m = cube5();
+  // The second cube: the first mirrored through its face x = max (then reoriented).
+  double x_max = -1e300;
+  for (const Point& p : m.points) x_max = std::max(x_max, p[0]);
+  const Index n = static_cast<Index>(m.points.size());
+  std::vector<Index> mirror(n);
+  for (Index v = 0; v < n; ++v) {
+    const Point& p = m.points[v];
+    if (p[0] == x_max) {
+      mirror[v] = v;
+      continue;
+    }
+    mirror[v] = static_cast<Index>(m.points.size());
+    m.points.push_back({2 * x_max - p[0], p[1], p[2]});
+  }
+  const std::size_t first_cube = m.surface.size();
+  for (std::size_t f = 0; f < first_cube; ++f) {
+    const Tri& t = m.surface[f];
+    m.surface.push_back({mirror[t[0]], mirror[t[2]], mirror[t[1]]});  // a mirror flips orientation
+  }
+  std::vector<Index> twins;  // the second cube's copies of the shared face
+  for (std::size_t f = first_cube; f < m.surface.size(); ++f) {
+    const Tri& t = m.surface[f];
+    if (m.points[t[0]][0] == x_max && m.points[t[1]][0] == x_max && m.points[t[2]][0] == x_max)
+      twins.push_back(static_cast<Index>(f));
+  }
+  ASSERT_EQ(twins.size(), 2u);
+  const auto with = check(m, true);
+  EXPECT_EQ(with.interface_twins, twins);
+  EXPECT_TRUE(with.duplicate_triangles.empty());
+  EXPECT_TRUE(with.ok()) << "non-manifold " << with.non_manifold_edges.size() << ", misoriented "
+                         << with.misoriented_edges.size();
+  const auto without = check(m, false);
+  EXPECT_TRUE(without.interface_twins.empty());
+  EXPECT_EQ(without.duplicate_triangles, twins);
+  m.surface.push_back(m.surface[0]);
+  EXPECT_EQ(check(m, true).duplicate_triangles,
+            (std::vector<Index>{static_cast<Index>(m.surface.size() - 1)}));
+}
+
 TEST(Surface, DegenerateTriangles) {
   auto m = cube5();
   m.points.push_back({0.5, 0, 0});  // 8: on the edge 0-1

@@ -111,6 +111,14 @@ def test_each_materials_own_surface_gives_the_same_mesh(samples, tmp_path):
     meshio.write(surface_path, meshio.Mesh(points[: surface.max() + 1], [("triangle", per_material)]))
     assert main(["mesh", str(surface_path), "-o", str(out), "--interior-points", "auto"]) == 0
     assert set(np.unique(meshio.read(out).cell_data["medit:ref"][0])) == {1, 2}
+    # `check` takes the pairs as interfaces too: complete, not a surface problem.
+    report_path = tmp_path / "check.json"
+    assert main(["check", str(surface_path), str(out), "--report", str(report_path)]) == 0
+    report = json.loads(report_path.read_text())
+    assert report["surface_problems"] == {} and report["missing_faces"] == 0
+    assert report["interface_twins"] == list(range(len(surface), len(per_material)))
+    assert lastresort.check_surface(points, per_material).ok
+    assert not lastresort.check_surface(points, per_material, allow_interfaces=False).ok
 
 
 @pytest.mark.parametrize("name", ["bone.ply", "airplane.obj"])

@@ -11,6 +11,7 @@
 #include "internal/parallel.h"
 #include "internal/bvh.h"
 #include "internal/surface_crossings.h"
+#include "internal/surface_twins.h"
 #include "internal/surface_edges.h"
 #include "lastresort/errors.h"
 #include "lastresort/intersections.h"
@@ -276,6 +277,16 @@ SurfaceReport check_surface(PointsView points, const std::vector<Tri>& surface,
       report.degenerate_triangles.push_back(static_cast<Index>(f));
     else
       solid[f] = 1;
+  }
+  if (options.allow_interfaces) {
+    const internal::SurfaceTwins twins = internal::merge_surface_twins(surface);
+    for (Index m = 0; twins.any() && m < static_cast<Index>(twins.merged.size()); ++m) {
+      const Index second = twins.twin(m);
+      if (second < 0 || !usable[twins.kept(m)] || !usable[second]) continue;
+      usable[second] = solid[second] = 0;
+      report.interface_twins.push_back(second);
+    }
+    std::sort(report.interface_twins.begin(), report.interface_twins.end());
   }
   report.duplicate_triangles = find_duplicates(surface, usable);
   for (Index f : report.duplicate_triangles) solid[f] = 0;

@@ -24,6 +24,11 @@ struct SurfaceReport {
   // that vertex, others not at all. Degenerate and duplicate triangles are
   // reported above and left out of this test.
   std::vector<std::array<Index, 2>> intersecting_pairs;
+  // With allow_interfaces: the second copies of triangles given exactly twice,
+  // in opposite orientations, as when each material's closed surface is given
+  // on its own. Each pair is one interface triangle (recover_boundary takes it
+  // so): not a problem, not a duplicate, and left out of the other checks.
+  std::vector<Index> interface_twins;
 
   bool closed() const { return border_edges.empty(); }
   bool edge_manifold() const { return non_manifold_edges.empty(); }
@@ -40,7 +45,7 @@ struct SurfaceCheckOptions {
   // skipped when the caller only needs topology.
   bool self_intersections = true;
   // Multi-material surfaces have interface triangles shared by two shells,
-  // listed once (as recover_boundary expects): an edge where k interface sheets
+  // listed once, or twice in opposite orientations (interface_twins): an edge where k interface sheets
   // meet the outer shells is then in 2 + k triangles (3 where one interface
   // meets the outer surface). When true, edges in 3 or more triangles are not
   // reported as non-manifold, and orientation is not checked at them; edges in
