@@ -51,33 +51,6 @@ void require_finite(PointsView points, const std::vector<Tri>& surface,
   throw Error(ErrorCode::non_finite, message, ElementKind::vertex, std::move(elements));
 }
 
-// Duplicate triples among the triangles with `usable` set: the later ones are
-// reported and lose their `usable` flag.
-std::vector<Index> find_duplicates(const std::vector<Tri>& surface, std::vector<char>& usable) {
-  struct Key {
-    Tri sorted;
-    Index index;
-  };
-  std::vector<Key> keys;
-  for (std::size_t f = 0; f < surface.size(); ++f)
-    if (usable[f]) keys.push_back({sorted_face(surface[f]), static_cast<Index>(f)});
-  // Element-wise comparisons (std::array's == goes through memcmp).
-  std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
-    if (x.sorted[0] != y.sorted[0]) return x.sorted[0] < y.sorted[0];
-    if (x.sorted[1] != y.sorted[1]) return x.sorted[1] < y.sorted[1];
-    if (x.sorted[2] != y.sorted[2]) return x.sorted[2] < y.sorted[2];
-    return x.index < y.index;
-  });
-  std::vector<Index> duplicates;
-  for (std::size_t k = 1; k < keys.size(); ++k)
-    if (keys[k].sorted == keys[k - 1].sorted) {
-      duplicates.push_back(keys[k].index);
-      usable[keys[k].index] = 0;
-    }
-  std::sort(duplicates.begin(), duplicates.end());
-  return duplicates;
-}
-
 // Border, non-manifold and misoriented edges, from the edge table.
 void check_edges(Index point_count, const std::vector<Tri>& surface,
                  const std::vector<char>& usable, bool allow_interfaces, SurfaceReport& report) {
@@ -278,18 +251,14 @@ SurfaceReport check_surface(PointsView points, const std::vector<Tri>& surface,
     else
       solid[f] = 1;
   }
-  if (options.allow_interfaces) {
-    const internal::SurfaceTwins twins = internal::merge_surface_twins(surface);
-    for (Index m = 0; twins.any() && m < static_cast<Index>(twins.merged.size()); ++m) {
-      const Index second = twins.twin(m);
-      if (second < 0 || !usable[twins.kept(m)] || !usable[second]) continue;
-      usable[second] = solid[second] = 0;
-      report.interface_twins.push_back(second);
-    }
-    std::sort(report.interface_twins.begin(), report.interface_twins.end());
-  }
-  report.duplicate_triangles = find_duplicates(surface, usable);
-  for (Index f : report.duplicate_triangles) solid[f] = 0;
+  const internal::SurfaceRepeats repeats =
+      internal::find_repeats(surface, usable, options.allow_interfaces);
+  report.duplicate_triangles = repeats.duplicates;
+  for (const auto& pair : repeats.twins) report.interface_twins.push_back(pair[1]);
+  std::sort(report.interface_twins.begin(), report.interface_twins.end());
+  // Repeats are left out of the edge and intersection tests.
+  for (Index f : report.duplicate_triangles) usable[f] = solid[f] = 0;
+  for (Index f : report.interface_twins) usable[f] = solid[f] = 0;
 
   check_edges(points.count, surface, usable, options.allow_interfaces, report);
   if (options.self_intersections) report.intersecting_pairs = internal::surface_crossings(points, surface, solid);

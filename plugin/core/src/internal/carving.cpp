@@ -56,9 +56,9 @@ void return_free_memory() {
 }
 
 void WorkMesh::release_topology() {
-  internal::release(adjacent);
+  release(adjacent);
   vertex_tets.clear();
-  internal::release(free_);
+  release(free_);
 }
 
 Index WorkMesh::add_point(const Point& p) {

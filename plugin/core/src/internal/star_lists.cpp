@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "internal/release.h"
 #include "lastresort/errors.h"
 
 namespace lastresort::internal {
@@ -94,8 +95,8 @@ void StarLists::remove(Index v, Index tet) {
 }
 
 void StarLists::clear() {
-  std::vector<Star>().swap(stars_);
-  std::vector<std::unique_ptr<Index[]>>().swap(blocks_);
+  release(stars_);
+  release(blocks_);
   block_used_ = block_size_ = 0;
 }
 

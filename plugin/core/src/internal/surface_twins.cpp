@@ -6,41 +6,61 @@
 
 namespace lastresort::internal {
 
-SurfaceTwins merge_surface_twins(const std::vector<Tri>& surface) {
-  const Index n = static_cast<Index>(surface.size());
+SurfaceRepeats find_repeats(const std::vector<Tri>& surface, const std::vector<char>& usable,
+                            bool twins_allowed) {
   struct Key {
     Tri sorted;
     bool odd;
     Index face;
   };
   std::vector<Key> keys;
-  keys.reserve(surface.size());
-  for (Index f = 0; f < n; ++f) {
+  for (std::size_t f = 0; f < surface.size(); ++f) {
+    if (!usable[f]) continue;
     Tri s = surface[f];
     const bool odd = sort_triple(s[0], s[1], s[2]);
-    if (s[0] == s[1] || s[1] == s[2]) continue;  // degenerate: the check names it
-    keys.push_back({s, odd, f});
+    keys.push_back({s, odd, static_cast<Index>(f)});
   }
-  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-    return a.sorted != b.sorted ? a.sorted < b.sorted : a.face < b.face;
+  // Element-wise comparisons (std::array's == goes through memcmp).
+  auto same = [](const Key& x, const Key& y) {
+    return x.sorted[0] == y.sorted[0] && x.sorted[1] == y.sorted[1] && x.sorted[2] == y.sorted[2];
+  };
+  std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
+    if (x.sorted[0] != y.sorted[0]) return x.sorted[0] < y.sorted[0];
+    if (x.sorted[1] != y.sorted[1]) return x.sorted[1] < y.sorted[1];
+    if (x.sorted[2] != y.sorted[2]) return x.sorted[2] < y.sorted[2];
+    return x.face < y.face;
   });
-  std::vector<Index> second_of(surface.size(), -1);  // first copy → second copy
-  std::vector<char> dropped(surface.size(), 0);
+  SurfaceRepeats out;
   for (std::size_t i = 0; i < keys.size();) {
-    std::size_t j = i;
-    while (j < keys.size() && keys[j].sorted == keys[i].sorted) ++j;
-    if (j - i == 2 && keys[i].odd != keys[i + 1].odd) {
-      second_of[keys[i].face] = keys[i + 1].face;
-      dropped[keys[i + 1].face] = 1;
-    }
+    std::size_t j = i + 1;
+    while (j < keys.size() && same(keys[j], keys[i])) ++j;
+    if (twins_allowed && j - i == 2 && keys[i].odd != keys[i + 1].odd)
+      out.twins.push_back({keys[i].face, keys[i + 1].face});
+    else
+      for (std::size_t k = i + 1; k < j; ++k) out.duplicates.push_back(keys[k].face);
     i = j;
+  }
+  std::sort(out.duplicates.begin(), out.duplicates.end());
+  std::sort(out.twins.begin(), out.twins.end());
+  return out;
+}
+
+SurfaceTwins merge_surface_twins(const std::vector<Tri>& surface) {
+  std::vector<char> distinct(surface.size());
+  for (std::size_t f = 0; f < surface.size(); ++f) {
+    const Tri& t = surface[f];
+    distinct[f] = t[0] != t[1] && t[1] != t[2] && t[0] != t[2];  // degenerate: the check names it
   }
   SurfaceTwins out;
   out.input = &surface;
-  out.pairs = static_cast<Index>(std::count(dropped.begin(), dropped.end(), 1));
+  const std::vector<std::array<Index, 2>> twins = find_repeats(surface, distinct, true).twins;
+  out.pairs = static_cast<Index>(twins.size());
   if (out.pairs == 0) return out;
-  out.merged.reserve(surface.size() - out.pairs);
-  for (Index f = 0; f < n; ++f) {
+  std::vector<Index> second_of(surface.size(), -1);  // first copy → second copy, or -1
+  std::vector<char> dropped(surface.size(), 0);
+  for (const auto& [first, second] : twins) second_of[first] = second, dropped[second] = 1;
+  out.merged.reserve(surface.size() - twins.size());
+  for (Index f = 0; f < static_cast<Index>(surface.size()); ++f) {
     if (dropped[f]) continue;
     out.merged.push_back(surface[f]);
     out.merged_kept.push_back(f);

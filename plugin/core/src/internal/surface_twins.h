@@ -4,6 +4,7 @@
 // triangle of Θ and reports in the caller's triangle numbering.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "lastresort/errors.h"
@@ -31,6 +32,16 @@ struct SurfaceTwins {
   std::vector<Tri> merged;
   std::vector<Index> merged_kept, merged_twin;
 };
+
+// Triangles repeating a vertex triple, among those with `usable` set (each with
+// three distinct vertices). With `twins_allowed`, a triple given exactly twice
+// in opposite orientations is a twin pair, not a duplicate.
+struct SurfaceRepeats {
+  std::vector<Index> duplicates;              // every copy after the first, ascending
+  std::vector<std::array<Index, 2>> twins;    // (first copy, second copy), by first copy
+};
+SurfaceRepeats find_repeats(const std::vector<Tri>& surface, const std::vector<char>& usable,
+                            bool twins_allowed);
 
 // Pairs of triangles with the same three distinct vertices in opposite
 // orientations, each pair appearing nowhere else, become one triangle (the
