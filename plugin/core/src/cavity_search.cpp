@@ -295,9 +295,9 @@ class Search {
       int best = -1, best_count = 0;
       double best_top = 0;  // the chosen face's best candidate quality
       std::uint64_t best_key = 0;
-      for (int s = 0; s < front_.face_slots(); ++s) {
+      for (const internal::Front::ActiveFace& active : front_.active_faces()) {
+        const int s = active.slot;
         const FrontFace& f = front_.face(s);
-        if (!f.active) continue;
         // Counting past the best face's count cannot make this face the best.
         const int enough = best < 0 ? std::numeric_limits<int>::max() : best_count;
         int count = 0;

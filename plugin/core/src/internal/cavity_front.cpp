@@ -323,9 +323,13 @@ bool Front::refresh(double bound, int* failed) {
     tet_planes[plane_count++] = {faces_[s].side, 1};
   for (int r = 0; r < level.retired_count; ++r)
     tet_planes[plane_count++] = {faces_[level.retired[r]].side, -1};
-  for (int s = 0; s < level.first_new_face; ++s) {
+  // The active faces older than the placement, in slot order (the new ones
+  // end the list).
+  for (const ActiveFace& active : active_list_) {
+    const int s = active.slot;
+    if (s >= level.first_new_face) break;
     FrontFace& f = faces_[s];
-    if (!f.active || !f.built || f.reach.disjoint(placed_box)) continue;
+    if (!f.built || f.reach.disjoint(placed_box)) continue;
     // A plane of the new tet with f's vertices on its closed outer side
     // separates each candidate whose apex is there too: the candidate's open
     // interior and its faces through the apex lie strictly beyond the plane,

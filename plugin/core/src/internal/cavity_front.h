@@ -92,6 +92,15 @@ class Front {
   // Whether refresh() leaves the new faces unbuilt (their usable apices only).
   void set_lazy_new_faces(bool lazy) { lazy_new_faces_ = lazy; }
 
+  // The active faces in slot order with their boxes, packed: scans of the
+  // front read these instead of every slot (most slots of a deep search are
+  // retired, and a slot is several cache lines).
+  struct ActiveFace {
+    Box box;
+    int slot;
+  };
+  const std::vector<ActiveFace>& active_faces() const { return active_list_; }
+
   int face_slots() const { return face_count_; }
   const FrontFace& face(int slot) const { return faces_[slot]; }
   int active_count() const { return static_cast<int>(active_.size()); }
@@ -130,12 +139,6 @@ class Front {
   // Oriented key (never 0) → slot: erasing and clearing allocate nothing, so a
   // search allocates nothing per placement and the next reuses the table.
   FlatKeyMap<int> active_{6};
-  // The active faces in slot order with their boxes, packed: candidate tests
-  // scan these instead of every slot (most slots of a deep search are retired).
-  struct ActiveFace {
-    Box box;
-    int slot;
-  };
   std::vector<ActiveFace> active_list_;
   // A face ahead of the face whose candidates are being built, with what its
   // plane says of that face's vertices: then one sign per apex tells whether
