@@ -2,12 +2,14 @@
 
     python bench/delaunay.py [--sizes 10000 100000 1000000] [--repeat 3] [--json out.json]
 
-Peers: scipy.spatial.Delaunay (qhull), Gmsh's gmsh.algorithm.tetrahedralize, and,
-when the optional `cgal` package (the CGAL SWIG bindings) is installed, CGAL's
-Delaunay_triangulation_3 (range insertion with its own spatial sort; only the
-insertion is timed, not building the Point_3 objects). CGAL is the reference for
-speed, so its ratio says how this machine compares with published figures. TetGen
-is left out: PyPI tetgen crashes when asked for a plain Delaunay (without -p).
+Peers: scipy.spatial.Delaunay (qhull), Gmsh's gmsh.algorithm.tetrahedralize, and
+CGAL's Delaunay_triangulation_3 (range insertion with its own spatial sort; only the
+insertion is timed, not building the Point_3 objects) twice: through the optional
+`cgal` package (the CGAL SWIG bindings) when it is installed, and compiled natively
+(bench/native, built here on first use) when CGAL's headers are (Debian:
+libcgal-dev). CGAL is the reference for speed, so its ratio says how this machine
+compares with published figures. TetGen is left out: PyPI tetgen crashes when asked
+for a plain Delaunay (without -p).
 
 Prints points/s of each and the ratio peer time / ours; the best of --repeat runs
 is taken for each (scipy and Gmsh run once above 100k points: they are slow).
@@ -15,10 +17,17 @@ is taken for each (scipy and Gmsh run once above 100k points: they are slow).
 from __future__ import annotations
 
 import argparse
+import functools
 import json
+import subprocess
+import sys
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
+
+HERE = Path(__file__).resolve().parent
 
 
 def best_time(fn, repeat: int) -> float:
@@ -66,6 +75,39 @@ def cgal_delaunay(points):
 PEERS = {"scipy": scipy_delaunay, "gmsh": gmsh_delaunay, "cgal": cgal_delaunay}
 
 
+@functools.lru_cache(maxsize=None)
+def native_cgal_program() -> Path | None:
+    """bench/native/cgal_delaunay, configured and built once into build/bench-native;
+    None (said once) when CMake cannot find CGAL."""
+    build = HERE.parent / "build" / "bench-native"
+    steps = (["cmake", "-S", str(HERE / "native"), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release"],
+             ["cmake", "--build", str(build)])
+    for step in steps:
+        try:
+            done = subprocess.run(step, capture_output=True, text=True)
+        except FileNotFoundError:  # no cmake
+            done = subprocess.CompletedProcess(step, 1, "", "cmake not found")
+        if done.returncode != 0:
+            print(f"native CGAL peer skipped ({' '.join(step[:2])} failed; Debian: apt install "
+                  f"libcgal-dev):\n{done.stdout[-400:]}{done.stderr[-400:]}", file=sys.stderr)
+            return None
+    return build / "cgal_delaunay"
+
+
+def native_cgal_seconds(points, repeat: int) -> float:
+    """The best of `repeat` natively compiled CGAL triangulations of the points, timed
+    inside the program (not its start-up or its reading of the points); nan without CGAL."""
+    program = native_cgal_program()
+    if program is None:
+        return float("nan")
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "points.f64"
+        np.ascontiguousarray(points, dtype=np.float64).tofile(path)
+        done = subprocess.run([str(program), str(path), str(repeat)], capture_output=True,
+                              text=True, check=True)
+    return float(json.loads(done.stdout)["seconds"])
+
+
 def main() -> None:
     import lastresort
 
@@ -81,6 +123,7 @@ def main() -> None:
     header = f"{'points':>10} {'tets':>9} {'lastresort pts/s':>17}"
     for name in PEERS:
         header += f" {name + ' pts/s':>12} {name + '/ours':>10}"
+    header += f" {'cgal_native pts/s':>17} {'cgal_native/ours':>16}"
     print(header)
     for n in args.sizes:
         points = np.random.default_rng(n).uniform(0.0, 1.0, (n, 3))
@@ -100,6 +143,10 @@ def main() -> None:
             row[f"{name}_points_per_second"] = n / seconds
             row[f"{name}_ratio"] = seconds / ours
             line += f" {n / seconds:>12,.0f} {seconds / ours:>10.2f}"
+        seconds = native_cgal_seconds(points, args.repeat)
+        row.update(cgal_native_seconds=seconds, cgal_native_points_per_second=n / seconds,
+                   cgal_native_ratio=seconds / ours)
+        line += f" {n / seconds:>17,.0f} {seconds / ours:>16.2f}"
         rows.append(row)
         print(line, flush=True)
     if args.json:

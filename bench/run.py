@@ -1,4 +1,4 @@
-"""The benchmark harness: Delaunay vs scipy, Gmsh (and CGAL when installed), recovery vs
+"""The benchmark harness: Delaunay vs scipy, Gmsh and CGAL (when available), recovery vs
 TetGen and Gmsh, the scaling series, all in one run; JSON and PNG plots into a folder.
 
     python bench/run.py [--out bench_out] [--quick]
@@ -33,7 +33,8 @@ def plot(out: Path) -> None:
     ax = axes[0]
     ax.loglog([r["points"] for r in d], [r["lastresort_points_per_second"] for r in d], "o-", label="lastresort")
     peers = (("scipy_points_per_second", "s-", "scipy (qhull)"), ("gmsh_points_per_second", "^-", "Gmsh"),
-             ("cgal_points_per_second", "v-", "CGAL"))
+             ("cgal_points_per_second", "v-", "CGAL (Python bindings)"),
+             ("cgal_native_points_per_second", "D-", "CGAL (native)"))
     for key, marker, label in peers:
         if any(np.isfinite(r.get(key, np.nan)) for r in d):
             ax.loglog([r["points"] for r in d], [r.get(key, np.nan) for r in d], marker, label=label)

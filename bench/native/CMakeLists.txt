@@ -1,0 +1,10 @@
+# The native peers of bench/delaunay.py, built by it on demand (never by CI).
+cmake_minimum_required(VERSION 3.20)
+project(lastresort_bench_native LANGUAGES CXX)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+find_package(CGAL REQUIRED)
+add_executable(cgal_delaunay cgal_delaunay.cpp)
+target_link_libraries(cgal_delaunay PRIVATE CGAL::CGAL)
+target_compile_features(cgal_delaunay PRIVATE cxx_std_17)
