@@ -304,7 +304,7 @@ class Search {
         double top = 0;
         for (const Candidate& c : f.built ? f.candidates : f.usable) {
           if (c.quality <= bound_) break;
-          if (!c.alive()) continue;
+          if (!c.alive) continue;
           if (count++ == 0) top = c.quality;
           if (count > enough) break;
         }
@@ -337,7 +337,7 @@ class Search {
     for (int l : f.blockers) conflict.add(l);
     for (const Candidate& c : f.candidates) {
       if (c.quality <= bound_) break;
-      if (!c.alive()) conflict.add(c.killed_level);
+      if (!c.alive) conflict.add(c.killed_level);
     }
   }
 
@@ -433,7 +433,7 @@ class Search {
       // Best first, and the bound may have risen. (A shuffled order never gets
       // here: without optimize the bound stays below every listed candidate.)
       if (c.quality <= bound_) break;
-      if (!c.alive()) {
+      if (!c.alive) {
         conflict_set(depth).add(c.killed_level);
         continue;
       }

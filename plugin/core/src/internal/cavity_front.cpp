@@ -145,7 +145,7 @@ void Front::fill_usable(FrontFace& f, double bound) {
   for (Index apex = 0; apex < problem_.size(); ++apex) {
     if (f.side[apex] <= 0) continue;
     const double q = geometry_.shape_quality(f.v[0], f.v[1], f.v[2], apex);
-    if (q > bound) f.usable.push_back({apex, 0, q});
+    if (q > bound) f.usable.push_back({apex, true, 0, q});
   }
   std::sort(f.usable.begin(), f.usable.end(), best_first);
 }
@@ -161,7 +161,7 @@ bool Front::build(int slot, double bound) {
 bool Front::has_candidate_above(const FrontFace& f, double bound) const {
   for (const Candidate& c : f.candidates) {
     if (c.quality <= bound) return false;
-    if (c.alive()) return true;
+    if (c.alive) return true;
   }
   return false;
 }
@@ -258,7 +258,7 @@ void Front::build_candidates(int slot, double bound) {
         }
     }
     if (block == Block::none) {
-      f.candidates.push_back({apex, 0, q});
+      f.candidates.push_back({apex, true, 0, q});
       f.reach = with_point(f.reach, geometry_.point(apex));
     } else if (block == Block::by_front) {
       f.blocked_by_all = true;
@@ -352,7 +352,7 @@ bool Front::refresh(double bound, int* failed) {
     bool killed = false;
     for (std::size_t i = 0; i < f.candidates.size(); ++i) {
       Candidate& c = f.candidates[i];
-      if (!c.alive()) continue;
+      if (!c.alive) continue;
       bool separated = false;
       for (int k = 0; k < separating_count && !separated; ++k) {
         const int o = separating[k].sign * separating[k].row[c.apex];
@@ -363,6 +363,7 @@ bool Front::refresh(double bound, int* failed) {
                      with_point(f.box, geometry_.point(c.apex)), f.side};
       if (probe.box.disjoint(placed_box)) continue;
       if (conflicts_with_new_faces(probe, level)) {
+        c.alive = false;
         c.killed_level = placement;
         kills_.emplace_back(s, static_cast<int>(i));
         killed = true;
@@ -395,7 +396,7 @@ void Front::undo() {
   const Level level = levels_.back();
   levels_.pop_back();
   for (std::size_t k = level.first_kill; k < kills_.size(); ++k)
-    faces_[kills_[k].first].candidates[kills_[k].second].killed_level = 0;
+    faces_[kills_[k].first].candidates[kills_[k].second].alive = true;
   kills_.resize(level.first_kill);
   for (std::size_t k = level.first_lazy_build; k < lazy_builds_.size(); ++k) {
     FrontFace& f = faces_[lazy_builds_[k]];

@@ -15,9 +15,9 @@ namespace lastresort::internal {
 
 struct Candidate {
   Index apex;
-  int killed_level;  // the placement (>= 1) whose tet conflicts with it; 0 while alive
+  bool alive;        // false while a placed tet conflicts with it
+  int killed_level;  // the placement that killed it, when not alive
   double quality;    // of the tet (face, apex)
-  bool alive() const { return killed_level == 0; }
 };
 
 struct FrontFace {
