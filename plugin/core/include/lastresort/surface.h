@@ -45,11 +45,11 @@ struct SurfaceCheckOptions {
   // skipped when the caller only needs topology.
   bool self_intersections = true;
   // Multi-material surfaces have interface triangles shared by two shells,
-  // listed once, or twice in opposite orientations (interface_twins): an edge where k interface sheets
-  // meet the outer shells is then in 2 + k triangles (3 where one interface
-  // meets the outer surface). When true, edges in 3 or more triangles are not
-  // reported as non-manifold, and orientation is not checked at them; edges in
-  // two triangles are still checked.
+  // listed once, or twice in opposite orientations (interface_twins): an edge
+  // where k interface sheets meet the outer shells is then in 2 + k triangles
+  // (3 where one interface meets the outer surface). When true, edges in 3 or
+  // more triangles are not reported as non-manifold, and orientation is not
+  // checked at them; edges in two triangles are still checked.
   bool allow_interfaces = false;
 };
 

@@ -14,6 +14,7 @@ SurfaceRepeats find_repeats(const std::vector<Tri>& surface, const std::vector<c
     Index face;
   };
   std::vector<Key> keys;
+  keys.reserve(surface.size());
   for (std::size_t f = 0; f < surface.size(); ++f) {
     if (!usable[f]) continue;
     Tri s = surface[f];
