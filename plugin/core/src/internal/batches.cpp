@@ -23,17 +23,29 @@ bool BatchSeparation::take(const Index* vertices, int count) {
   return true;
 }
 
+void ReplacementClock::stamp(Index tet) {
+  const auto slot = static_cast<std::size_t>(tet);
+  if (slot >= at_.size()) {
+    // Slots grow a few at a time: an eighth to spare, not vector's doubling.
+    if (slot >= at_.capacity()) at_.reserve(slot + 1 + slot / 8);
+    at_.resize(slot + 1, 0);
+  }
+  at_[slot] = static_cast<std::uint32_t>(now_ - base_);
+}
+
 void ReplacementClock::replaced(const Cavity& cavity, const std::vector<Index>& new_tets) {
   ++now_;
+  if (now_ - base_ > UINT32_MAX) {
+    base_ = now_ - 1;
+    std::fill(at_.begin(), at_.end(), 0);
+  }
   for (const std::vector<Index>* ids : {&cavity.tets, &new_tets})
-    for (Index t : *ids) {
-      if (static_cast<std::size_t>(t) >= at_.size()) at_.resize(static_cast<std::size_t>(t) + 1, 0);
-      at_[t] = now_;
-    }
+    for (Index t : *ids) stamp(t);
 }
 
 bool ReplacementClock::changed_since(const Cavity& cavity, std::uint64_t t) const {
   if (t == now_) return false;
+  if (t < base_) return true;  // planned before the base moved: what changed is forgotten
   for (Index tet : cavity.tets)
     if (replaced_after(tet, t)) return true;
   for (const FaceRef& o : cavity.shell_outside)

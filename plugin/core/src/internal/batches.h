@@ -31,7 +31,9 @@ class BatchSeparation {
 // When each tet slot was last replaced, counted in insertions: work planned
 // on a cavity at time `t` is stale once any of the cavity's tets, or of the
 // tets across its shell (every tet a cavity's construction read), is replaced
-// after t.
+// after t. Times are kept as 32-bit offsets from a base (4 bytes a slot, not 8:
+// the table spans every slot of the mesh); past 2^32 insertions the base moves
+// to now, and work planned before it is taken as stale (planned again: safe).
 class ReplacementClock {
  public:
   std::uint64_t now() const { return now_; }
@@ -41,10 +43,12 @@ class ReplacementClock {
 
  private:
   bool replaced_after(Index tet, std::uint64_t t) const {
-    return tet >= 0 && static_cast<std::size_t>(tet) < at_.size() && at_[tet] > t;
+    return tet >= 0 && static_cast<std::size_t>(tet) < at_.size() && at_[tet] != 0 &&
+           base_ + at_[tet] > t;
   }
-  std::uint64_t now_ = 0;
-  std::vector<std::uint64_t> at_;
+  void stamp(Index tet);
+  std::uint64_t now_ = 0, base_ = 0;
+  std::vector<std::uint32_t> at_;  // last replacement - base_, 0: none since base_
 };
 
 // A pass's targets, smallest (quality, slot) first: the pass's initial list,
