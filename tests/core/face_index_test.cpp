@@ -1,6 +1,7 @@
 // Θ's face table: every triangle found under any vertex order, absent ones
-// not (with a table dense enough for long probe runs), the first of
-// duplicates kept, and lookups against a std::map oracle.
+// not (with vertices in many triangles, so runs are long), the first of
+// duplicates kept, and lookups against a std::map oracle; vertices past the
+// surface's (ghost and Steiner points) or negative are in no triangle.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,7 +22,7 @@ TEST(FaceIndex, FindsEveryTriangleUnderAnyOrderAndNothingElse) {
   std::mt19937 rng(4);
   std::vector<Tri> surface;
   std::map<Tri, Index> oracle;
-  // Few vertices: many triangles share vertices, so keys collide in hash bits.
+  // Few vertices: each is the smallest of many triangles.
   while (surface.size() < 3000) {
     Tri t{static_cast<Index>(rng() % 40), static_cast<Index>(rng() % 40),
           static_cast<Index>(rng() % 40)};
@@ -39,6 +40,14 @@ TEST(FaceIndex, FindsEveryTriangleUnderAnyOrderAndNothingElse) {
         ASSERT_EQ(index.find({a, b, c}), expected) << a << " " << b << " " << c;
         ASSERT_EQ(index.contains({c, a, b}), expected >= 0);
       }
+}
+
+TEST(FaceIndex, VerticesOutsideTheSurfaceAreInNoTriangle) {
+  const FaceIndex index(std::vector<Tri>{{0, 1, 2}, {1, 2, 3}});
+  EXPECT_EQ(index.find({3, 2, 1}), 1);
+  EXPECT_EQ(index.find({1, 2, 4}), -1);
+  EXPECT_EQ(index.find({4, 5, 6}), -1);
+  EXPECT_EQ(index.find({-1, 1, 2}), -1);
 }
 
 TEST(FaceIndex, EmptySurfaceHasNoFace) {

@@ -35,7 +35,7 @@ void ReplacementClock::stamp(Index tet) {
 
 void ReplacementClock::replaced(const Cavity& cavity, const std::vector<Index>& new_tets) {
   ++now_;
-  if (now_ - base_ > UINT32_MAX) {
+  if (now_ - base_ > span_) {
     base_ = now_ - 1;
     std::fill(at_.begin(), at_.end(), 0);
   }

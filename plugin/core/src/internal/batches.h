@@ -36,6 +36,8 @@ class BatchSeparation {
 // to now, and work planned before it is taken as stale (planned again: safe).
 class ReplacementClock {
  public:
+  // `span`: insertions the offsets cover before the base moves (small in tests).
+  explicit ReplacementClock(std::uint32_t span = UINT32_MAX) : span_(span) {}
   std::uint64_t now() const { return now_; }
   // One insertion: the cavity's tets gave way to the slots `new_tets`.
   void replaced(const Cavity& cavity, const std::vector<Index>& new_tets);
@@ -47,6 +49,7 @@ class ReplacementClock {
            base_ + at_[tet] > t;
   }
   void stamp(Index tet);
+  std::uint32_t span_;
   std::uint64_t now_ = 0, base_ = 0;
   std::vector<std::uint32_t> at_;  // last replacement - base_, 0: none since base_
 };
