@@ -33,6 +33,13 @@ std::vector<std::array<Index, K>> rows(const Array& array) {
   return out;
 }
 
+// The caller's tets in place, not copied (a large mesh's copy was a tenth of a
+// recovery's peak memory); the array outlives the call that reads it.
+inline TetsView tets_view(const TetsArray& tets) {
+  static_assert(sizeof(Tet) == 4 * sizeof(std::int32_t), "tets must be packed");
+  return {reinterpret_cast<const Tet*>(tets.data()), static_cast<std::size_t>(tets.shape(0))};
+}
+
 inline std::vector<Index> indices(const IndexArray& array) {
   return std::vector<Index>(array.data(), array.data() + array.shape(0));
 }

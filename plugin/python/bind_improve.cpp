@@ -57,13 +57,12 @@ void bind_improve(nb::module_& m) {
   m.def("improve_quality", [](const PointsArray& points, const TetsArray& tets, const TrisArray& surface,
                               const IndexArray& materials, const nb::dict& options) {
     const ImproveOptions o = improve_options(options);
-    const auto tet_rows = rows<4>(tets);
     const auto surface_rows = rows<3>(surface);
     const auto material_ids = indices(materials);
     ImproveResult r;
     {
       nb::gil_scoped_release release;
-      r = improve_quality(points_view(points), tet_rows, surface_rows, material_ids, o);
+      r = improve_quality(points_view(points), tets_view(tets), surface_rows, material_ids, o);
     }
     return improve_dict(std::move(r));
   });

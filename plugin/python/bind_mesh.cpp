@@ -29,13 +29,13 @@ nb::dict stats_dict(const QualityStats& s) {
 
 void bind_mesh(nb::module_& m) {
   m.def("missing_faces", [](const TetsArray& tets, const TrisArray& surface) {
-    return to_numpy(missing_faces(rows<4>(tets), rows<3>(surface)));
+    return to_numpy(missing_faces(tets_view(tets), rows<3>(surface)));
   });
   m.def("missing_edges", [](const TetsArray& tets, const TrisArray& surface) {
-    return to_numpy(missing_edges(rows<4>(tets), rows<3>(surface)));
+    return to_numpy(missing_edges(tets_view(tets), rows<3>(surface)));
   });
   m.def("tet_qualities", [](const PointsArray& points, const TetsArray& tets, const std::string& measure) {
-    return to_numpy(tet_qualities(points_view(points), rows<4>(tets), parse_quality_measure(measure)));
+    return to_numpy(tet_qualities(points_view(points), tets_view(tets), parse_quality_measure(measure)));
   });
   m.def("quality_stats", [](const PointsArray& points, const TetsArray& tets, const std::string& measure,
                             double threshold, int bins) {
@@ -45,15 +45,15 @@ void bind_mesh(nb::module_& m) {
       // Without the GIL: recover_boundary computes the input's statistics on
       // another Python thread while the recovery runs.
       nb::gil_scoped_release release;
-      stats = quality_stats(points_view(points), rows<4>(tets), m, threshold, bins);
+      stats = quality_stats(points_view(points), tets_view(tets), m, threshold, bins);
     }
     return stats_dict(stats);
   });
-  m.def("face_adjacency", [](const TetsArray& tets) { return to_numpy(face_adjacency(rows<4>(tets))); });
+  m.def("face_adjacency", [](const TetsArray& tets) { return to_numpy(face_adjacency(tets_view(tets))); });
   m.def("boundary_faces", [](const TetsArray& tets) {
     std::vector<Tri> faces;
     std::vector<Index> owners;
-    for (const BoundaryFace& f : boundary_faces(rows<4>(tets))) {
+    for (const BoundaryFace& f : boundary_faces(tets_view(tets))) {
       faces.push_back(f.vertices);
       owners.push_back(f.tet);
     }
@@ -62,7 +62,7 @@ void bind_mesh(nb::module_& m) {
   m.def("validate", [](const PointsArray& points, const TetsArray& tets, const TrisArray& surface,
                        const IndexArray& materials) {
     const ValidationReport r =
-        validate(points_view(points), rows<4>(tets), rows<3>(surface), indices(materials));
+        validate(points_view(points), tets_view(tets), rows<3>(surface), indices(materials));
     nb::dict d;
     d["valid"] = r.valid();
     d["summary"] = r.summary();

@@ -75,11 +75,10 @@ void bind_recovery(nb::module_& m) {
     const RecoveryOptions o = recovery_options(options);
     RecoveryResult r;
     {
-      nb::gil_scoped_release release;  // the copies too: large meshes take a while
-      const auto tet_rows = rows<4>(tets);
-      const auto surface_rows = rows<3>(surface);
+      nb::gil_scoped_release release;  // the surface copy too: large meshes take a while
+        const auto surface_rows = rows<3>(surface);
       const auto material_ids = indices(materials);
-      r = recover_boundary(points_view(points), tet_rows, surface_rows, material_ids, o);
+      r = recover_boundary(points_view(points), tets_view(tets), surface_rows, material_ids, o);
     }
     return recovery_dict(std::move(r));
   });
@@ -97,12 +96,11 @@ void bind_recovery(nb::module_& m) {
     return recovery_dict(std::move(r));
   });
   m.def("carve_by_centroid", [](const PointsArray& points, const TetsArray& tets, const TrisArray& surface) {
-    const auto tet_rows = rows<4>(tets);
     const auto surface_rows = rows<3>(surface);
     std::vector<Tet> kept;
     {
       nb::gil_scoped_release release;
-      kept = carve_by_centroid(points_view(points), tet_rows, surface_rows);
+      kept = carve_by_centroid(points_view(points), tets_view(tets), surface_rows);
     }
     return to_numpy(std::move(kept));
   });

@@ -10,7 +10,7 @@ namespace {
 
 // Tets with a repeated vertex have no proper faces or edges: they cannot
 // provide a surface triangle, so they are left out of the tables.
-std::vector<char> degenerate_tets(const std::vector<Tet>& tets) {
+std::vector<char> degenerate_tets(TetsView tets) {
   std::vector<char> skip(tets.size(), 0);
   for (std::size_t t = 0; t < tets.size(); ++t) {
     const Tet& v = tets[t];
@@ -22,7 +22,7 @@ std::vector<char> degenerate_tets(const std::vector<Tet>& tets) {
 
 }  // namespace
 
-std::vector<Index> missing_faces(const std::vector<Tet>& tets, const std::vector<Tri>& surface) {
+std::vector<Index> missing_faces(TetsView tets, const std::vector<Tri>& surface) {
   const Index bound = internal::vertex_bound_of(tets);
   const internal::FaceTable table = internal::build_face_table(tets, bound, degenerate_tets(tets));
   std::vector<Index> missing;
@@ -35,7 +35,7 @@ std::vector<Index> missing_faces(const std::vector<Tet>& tets, const std::vector
   return missing;
 }
 
-std::vector<Edge> missing_edges(const std::vector<Tet>& tets, const std::vector<Tri>& surface) {
+std::vector<Edge> missing_edges(TetsView tets, const std::vector<Tri>& surface) {
   const Index bound = internal::vertex_bound_of(tets);
   const internal::EdgeTable table = internal::build_edge_table(tets, bound);
   std::vector<Edge> edges;

@@ -79,7 +79,7 @@ std::vector<std::vector<Index>> as_elements(const std::vector<Edge>& edges) {
   return out;
 }
 
-void check_tets(PointsView points, const std::vector<Tet>& tets,
+void check_tets(PointsView points, TetsView tets,
                 const std::vector<Index>& materials) {
   if (points.count <= 0 || (points.data == nullptr && points.count > 0))
     throw Error(ErrorCode::invalid_argument, "recover_boundary: no points");
@@ -433,7 +433,7 @@ void improve_output(RecoveryResult& result, const ValidationReport& check,
 // `in_range`'s points with `adjacency`; Θ passed its topological checks.
 // `clock` started with the call, and `timings` has the phases so far.
 RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
-                               PointsView caller_points, const std::vector<Tet>& tets,
+                               PointsView caller_points, TetsView tets,
                                std::vector<std::array<Index, 4>> adjacency,
                                const internal::SurfaceTwins& twins,
                                const std::vector<Index>& materials,
@@ -545,7 +545,7 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   std::vector<std::map<Index, Index>> votes(regions.count);
   Index max_label = 0;
   for (Index s : slots) {
-    Index l = mesh.labels[s];
+    Index l = mesh.label(s);
     if (l >= 0) {
       ++votes[regions.of_slot[s]][l];
       max_label = std::max(max_label, l);
@@ -651,7 +651,7 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
   return result;
 }
 
-RecoveryResult recover_mesh(PointsView caller_points, const std::vector<Tet>& tets,
+RecoveryResult recover_mesh(PointsView caller_points, TetsView tets,
                             const internal::SurfaceTwins& twins,
                             const std::vector<Index>& materials, const RecoveryOptions& options) {
   internal::Stopwatch clock;
@@ -724,7 +724,7 @@ RecoveryResult recover_points(PointsView caller_points, const internal::SurfaceT
 
 // Both entry points take each interface pair as one Θ triangle (see
 // surface_twins.h) and name triangles in the caller's numbering, errors too.
-RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
+RecoveryResult recover_boundary(PointsView points, TetsView tets,
                                 const std::vector<Tri>& surface,
                                 const std::vector<Index>& materials,
                                 const RecoveryOptions& options) {
@@ -747,7 +747,7 @@ RecoveryResult recover_delaunay(PointsView points, const std::vector<Tri>& surfa
   }
 }
 
-std::vector<Tet> carve_by_centroid(PointsView caller_points, const std::vector<Tet>& tets,
+std::vector<Tet> carve_by_centroid(PointsView caller_points, TetsView tets,
                                    const std::vector<Tri>& surface) {
   // Only tets come out: a scaled copy decides the same.
   const internal::ExactRangePoints in_range(caller_points, "carve_by_centroid");

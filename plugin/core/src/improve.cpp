@@ -35,7 +35,7 @@ using internal::Cavity;
 using internal::CavityBuilder;
 using internal::WorkMesh;
 
-void check_input(PointsView points, const std::vector<Tet>& tets, const std::vector<Tri>& surface,
+void check_input(PointsView points, TetsView tets, const std::vector<Tri>& surface,
                  const std::vector<Index>& materials) {
   std::vector<std::vector<Index>> bad;
   for (Index t = 0; t < static_cast<Index>(tets.size()); ++t)
@@ -71,7 +71,7 @@ bool is_sliver(const WorkMesh& m, const Tet& t) {
 namespace internal {
 
 ImproveResult improve_checked(PointsView points, PointsView caller_points,
-                              const std::vector<Tet>& tets,
+                              TetsView tets,
                               std::vector<std::array<Index, 4>> adjacency,
                               const KnownCrossings& boundary, const std::vector<Tri>& surface,
                               const std::vector<Index>& materials, const ImproveOptions& options) {
@@ -136,7 +136,7 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
     const Tet target = mesh.tets[t];
     const double q0 = quality[t];
     builder.clear();
-    builder.restrict_to_label(mesh.labels[t]);
+    builder.restrict_to_label(mesh.label(t));
     builder.add(t);
     for (int i = 0; i < 4; ++i) builder.add(mesh.adjacent[t][i]);
     const int levels = levels_for(q0, small_only);
@@ -320,7 +320,7 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
             continue;
           }
           std::vector<Index> ids;
-          if (internal::replace_cavity(mesh, p.cavity, p.fill, mesh.labels[t], &ids)) {
+          if (internal::replace_cavity(mesh, p.cavity, p.fill, mesh.label(t), &ids)) {
             clock.replaced(p.cavity, ids);
             if (quality.size() < mesh.tets.size()) quality.resize(mesh.tets.size());
             // The refill's own poor tets join this pass, in quality order: the
@@ -359,7 +359,7 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
   std::vector<Index> slots;
   result.tets = mesh.live_tets(&slots);
   if (!materials.empty())
-    for (Index s : slots) result.materials.push_back(mesh.labels[s]);
+    for (Index s : slots) result.materials.push_back(mesh.label(s));
   sum = 0;
   result.min_quality_after = result.tets.empty() ? 0 : 1e300;
   for (Index s : slots) {
@@ -391,7 +391,7 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
 
 }  // namespace internal
 
-ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
+ImproveResult improve_quality(PointsView points, TetsView tets,
                               const std::vector<Tri>& surface,
                               const std::vector<Index>& materials,
                               const ImproveOptions& options) {

@@ -192,7 +192,7 @@ double quality_of(const TetGeometry& g, QualityMeasure measure) {
   throw Error(ErrorCode::invalid_argument, "unknown quality measure");
 }
 
-void check_tet_indices(PointsView points, const std::vector<Tet>& tets) {
+void check_tet_indices(PointsView points, TetsView tets) {
   for (std::size_t t = 0; t < tets.size(); ++t)
     for (Index v : tets[t])
       if (v < 0 || v >= points.count)
@@ -251,7 +251,7 @@ double internal::positive_tet_quality(const double* a, const double* b, const do
   return quality_of(load(a, b, c, d, 1), measure);
 }
 
-std::vector<double> tet_qualities(PointsView points, const std::vector<Tet>& tets,
+std::vector<double> tet_qualities(PointsView points, TetsView tets,
                                   QualityMeasure measure) {
   check_tet_indices(points, tets);
   const internal::ExactRangePoints in_range(points, "tet_qualities");
@@ -274,12 +274,12 @@ std::array<double, 2> dihedral_angle_range(const double* a, const double* b, con
   return {*lo * to_deg, *hi * to_deg};
 }
 
-QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
+QualityStats quality_stats(PointsView points, TetsView tets,
                            QualityMeasure measure, double threshold, int bins) {
   return internal::quality_stats_on(points, tets, measure, threshold, bins, 0);
 }
 
-QualityStats internal::quality_stats_on(PointsView points, const std::vector<Tet>& tets,
+QualityStats internal::quality_stats_on(PointsView points, TetsView tets,
                                         QualityMeasure measure, double threshold, int bins,
                                         int threads) {
   if (bins < 1)

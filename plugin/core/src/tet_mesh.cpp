@@ -23,7 +23,7 @@ std::string face_name(const Tri& f) {
 }
 
 // The topology functions need real tets: a repeated vertex has no faces to match.
-void require_distinct_vertices(const std::vector<Tet>& tets) {
+void require_distinct_vertices(TetsView tets) {
   std::vector<std::vector<Index>> bad;
   for (std::size_t t = 0; t < tets.size(); ++t)
     if (has_repeated_vertex(tets[t])) bad.push_back({static_cast<Index>(t)});
@@ -35,7 +35,7 @@ void require_distinct_vertices(const std::vector<Tet>& tets) {
   throw Error(ErrorCode::invalid_mesh, message, ElementKind::tet, std::move(bad));
 }
 
-internal::FaceTable checked_face_table(const std::vector<Tet>& tets) {
+internal::FaceTable checked_face_table(TetsView tets) {
   const Index bound = internal::vertex_bound_of(tets);
   require_distinct_vertices(tets);
   return internal::build_face_table(tets, bound);
@@ -50,7 +50,7 @@ Tri sorted_face(Tri f) {
 
 Edge sorted_edge(Index a, Index b) { return a < b ? Edge{a, b} : Edge{b, a}; }
 
-std::vector<std::array<Index, 4>> face_adjacency(const std::vector<Tet>& tets) {
+std::vector<std::array<Index, 4>> face_adjacency(TetsView tets) {
   const internal::FaceTable table = checked_face_table(tets);
   std::vector<std::array<Index, 4>> adjacency(tets.size(), {-1, -1, -1, -1});
   std::vector<Index> offending;
@@ -80,7 +80,7 @@ std::vector<std::array<Index, 4>> face_adjacency(const std::vector<Tet>& tets) {
   return adjacency;
 }
 
-std::vector<BoundaryFace> boundary_faces(const std::vector<Tet>& tets) {
+std::vector<BoundaryFace> boundary_faces(TetsView tets) {
   const internal::FaceTable table = checked_face_table(tets);
   std::vector<BoundaryFace> faces;
   table.for_each_face([&](const Tri&, const FaceUse* first, const FaceUse* last) {
@@ -95,7 +95,7 @@ std::vector<BoundaryFace> boundary_faces(const std::vector<Tet>& tets) {
   return faces;
 }
 
-std::vector<BoundaryFace> interface_faces(const std::vector<Tet>& tets,
+std::vector<BoundaryFace> interface_faces(TetsView tets,
                                           const std::vector<Index>& materials) {
   if (materials.empty()) return {};
   if (materials.size() != tets.size())
@@ -114,14 +114,14 @@ std::vector<BoundaryFace> interface_faces(const std::vector<Tet>& tets,
   return faces;
 }
 
-std::vector<Tri> all_faces(const std::vector<Tet>& tets) {
+std::vector<Tri> all_faces(TetsView tets) {
   const internal::FaceTable table = checked_face_table(tets);
   std::vector<Tri> faces;
   table.for_each_face([&](const Tri& key, const FaceUse*, const FaceUse*) { faces.push_back(key); });
   return faces;
 }
 
-std::vector<Edge> all_edges(const std::vector<Tet>& tets) {
+std::vector<Edge> all_edges(TetsView tets) {
   const Index bound = internal::vertex_bound_of(tets);
   require_distinct_vertices(tets);
   const internal::EdgeTable table = internal::build_edge_table(tets, bound);
@@ -134,7 +134,7 @@ std::vector<Edge> all_edges(const std::vector<Tet>& tets) {
   return edges;
 }
 
-VertexTets vertex_tets(const std::vector<Tet>& tets, Index point_count) {
+VertexTets vertex_tets(TetsView tets, Index point_count) {
   if (point_count < 0)
     throw Error(ErrorCode::invalid_argument, "negative point count " + std::to_string(point_count));
   if (tets.size() * 4 > static_cast<std::size_t>(std::numeric_limits<Index>::max()))
@@ -159,7 +159,7 @@ VertexTets vertex_tets(const std::vector<Tet>& tets, Index point_count) {
   return result;
 }
 
-ConformityReport check_conformity(const std::vector<Tet>& tets, Index point_count) {
+ConformityReport check_conformity(TetsView tets, Index point_count) {
   ConformityReport report;
   std::vector<char> skip(tets.size(), 0);
   for (std::size_t t = 0; t < tets.size(); ++t) {

@@ -145,13 +145,13 @@ std::string ValidationReport::summary() const {
   return s;
 }
 
-ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
+ValidationReport validate(PointsView points, TetsView tets,
                           const std::vector<Tri>& surface, const std::vector<Index>& materials) {
   return internal::validate_with_adjacency(points, tets, surface, materials, nullptr);
 }
 
 ValidationReport internal::validate_with_adjacency(
-    PointsView points, const std::vector<Tet>& tets, const std::vector<Tri>& surface,
+    PointsView points, TetsView tets, const std::vector<Tri>& surface,
     const std::vector<Index>& materials, std::vector<std::array<Index, 4>>* adjacency,
     const KnownCrossings* known, KnownCrossings* boundary) {
   if (points.count < 0 || (points.count > 0 && points.data == nullptr))

@@ -9,9 +9,9 @@ namespace lastresort {
 
 // Indices into `surface` of the triangles that are not faces of `tets`
 // (compared by vertex triple, orientation ignored), ascending.
-std::vector<Index> missing_faces(const std::vector<Tet>& tets, const std::vector<Tri>& surface);
+std::vector<Index> missing_faces(TetsView tets, const std::vector<Tri>& surface);
 
 // Edges of `surface` (sorted pairs, each once, ascending) that are not edges of `tets`.
-std::vector<Edge> missing_edges(const std::vector<Tet>& tets, const std::vector<Tri>& surface);
+std::vector<Edge> missing_edges(TetsView tets, const std::vector<Tri>& surface);
 
 }  // namespace lastresort

@@ -173,7 +173,7 @@ struct RecoveryResult {
 // Each cavity is filled by fill_cavity (LAST RESORT) with the cavity's vertices
 // only; Θ triangles already inside it are constraints, and so are other
 // missing Θ triangles spanned by its vertices and lying inside it.
-RecoveryResult recover_boundary(PointsView points, const std::vector<Tet>& tets,
+RecoveryResult recover_boundary(PointsView points, TetsView tets,
                                 const std::vector<Tri>& surface,
                                 const std::vector<Index>& materials = {},
                                 const RecoveryOptions& options = {});
@@ -198,7 +198,7 @@ RecoveryResult recover_delaunay(PointsView points, const std::vector<Tri>& surfa
 // segment/triangle tests; a ray touching an edge or vertex of Θ is replaced by
 // another). Inside means a positive count, which handles nested shells and
 // interface triangles given once. Returns the kept tets in input order.
-std::vector<Tet> carve_by_centroid(PointsView points, const std::vector<Tet>& tets,
+std::vector<Tet> carve_by_centroid(PointsView points, TetsView tets,
                                    const std::vector<Tri>& surface);
 
 }  // namespace lastresort

@@ -88,7 +88,7 @@ struct ImproveResult {
 // for the same input and node budgets. Throws Error(invalid_argument) for
 // out-of-range indices or a materials array of the wrong length, and
 // Error(invalid_mesh) for a non-conforming input.
-ImproveResult improve_quality(PointsView points, const std::vector<Tet>& tets,
+ImproveResult improve_quality(PointsView points, TetsView tets,
                               const std::vector<Tri>& surface = {},
                               const std::vector<Index>& materials = {},
                               const ImproveOptions& options = {});

@@ -26,7 +26,7 @@ double tet_quality(const double* a, const double* b, const double* c, const doub
                    QualityMeasure measure = QualityMeasure::volume_ratio);
 
 // Quality of each tet, #T.
-std::vector<double> tet_qualities(PointsView points, const std::vector<Tet>& tets,
+std::vector<double> tet_qualities(PointsView points, TetsView tets,
                                   QualityMeasure measure = QualityMeasure::volume_ratio);
 
 // Whether the tet is a sliver as quality_stats counts them: volume ratio below
@@ -51,7 +51,7 @@ struct QualityStats {
 
 inline constexpr int kDefaultHistogramBins = 10;
 
-QualityStats quality_stats(PointsView points, const std::vector<Tet>& tets,
+QualityStats quality_stats(PointsView points, TetsView tets,
                            QualityMeasure measure = QualityMeasure::volume_ratio,
                            double threshold = 0.0, int bins = kDefaultHistogramBins);
 

@@ -21,7 +21,7 @@ Edge sorted_edge(Index a, Index b);
 // For each tet t and local face i (opposite vertex i), the tet across that face,
 // or -1 on the boundary. Result is #T×4. Throws Error(invalid_mesh) naming the
 // tets when a face is in more than two tets or a shared face is not oppositely oriented.
-std::vector<std::array<Index, 4>> face_adjacency(const std::vector<Tet>& tets);
+std::vector<std::array<Index, 4>> face_adjacency(TetsView tets);
 
 // Outward-oriented faces that belong to exactly one tet (as (tet, local face) pairs
 // and as vertex triples, in tet order).
@@ -30,18 +30,18 @@ struct BoundaryFace {
   int local_face;
   Tri vertices;  // oriented outward
 };
-std::vector<BoundaryFace> boundary_faces(const std::vector<Tet>& tets);
+std::vector<BoundaryFace> boundary_faces(TetsView tets);
 
 // Faces separating two tets of different material (oriented outward from the tet
 // with the smaller material id), for multi-material meshes.
-std::vector<BoundaryFace> interface_faces(const std::vector<Tet>& tets,
+std::vector<BoundaryFace> interface_faces(TetsView tets,
                                           const std::vector<Index>& materials);
 
 // All faces of the mesh as sorted triples, each once, sorted.
-std::vector<Tri> all_faces(const std::vector<Tet>& tets);
+std::vector<Tri> all_faces(TetsView tets);
 
 // All edges of the mesh as sorted pairs, each once, sorted.
-std::vector<Edge> all_edges(const std::vector<Tet>& tets);
+std::vector<Edge> all_edges(TetsView tets);
 
 // Vertex→tets incidence in CSR form: tets of vertex v are
 // tet_ids[offsets[v] .. offsets[v+1]). `point_count` sizes offsets (#P+1).
@@ -49,7 +49,7 @@ struct VertexTets {
   std::vector<Index> offsets;
   std::vector<Index> tet_ids;
 };
-VertexTets vertex_tets(const std::vector<Tet>& tets, Index point_count);
+VertexTets vertex_tets(TetsView tets, Index point_count);
 
 // Structural conformity problems of a tet mesh (no geometry).
 struct ConformityReport {
@@ -62,6 +62,6 @@ struct ConformityReport {
            misoriented_faces.empty();
   }
 };
-ConformityReport check_conformity(const std::vector<Tet>& tets, Index point_count);
+ConformityReport check_conformity(TetsView tets, Index point_count);
 
 }  // namespace lastresort

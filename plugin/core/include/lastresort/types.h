@@ -13,7 +13,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 namespace lastresort {
@@ -42,5 +44,39 @@ struct PointsView {
 inline PointsView view(const std::vector<Point>& points) {
   return {points.empty() ? nullptr : points.front().data(), static_cast<Index>(points.size())};
 }
+
+// A read-only view of #T×4 row-major tet indices, as numpy and std::vector<Tet>
+// both provide (C++17 has no std::span). It converts from a std::vector<Tet>,
+// so a function that takes it takes a vector as well; bindings pass a caller's
+// array without copying it.
+class TetsView {
+ public:
+  TetsView() = default;
+  TetsView(const Tet* data, std::size_t size) : data_(data), size_(size) {}
+  TetsView(const std::vector<Tet>& tets)  // NOLINT(google-explicit-constructor): by design
+      : data_(tets.data()), size_(tets.size()) {}
+  // For a call's argument, as in f({{0, 1, 2, 3}}): the list lives until the
+  // call returns, and a view kept past that would dangle.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Winit-list-lifetime"
+#endif
+  TetsView(std::initializer_list<Tet> tets)  // NOLINT(google-explicit-constructor)
+      : data_(tets.begin()), size_(tets.size()) {}
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+  const Tet* data() const { return data_; }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const Tet& operator[](std::size_t i) const { return data_[i]; }
+  const Tet* begin() const { return data_; }
+  const Tet* end() const { return data_ + size_; }
+
+ private:
+  const Tet* data_ = nullptr;
+  std::size_t size_ = 0;
+};
 
 }  // namespace lastresort

@@ -59,7 +59,7 @@ struct ValidationReport {
 // triangles when a Θ vertex index is outside [0, #P), or when `materials` has
 // the wrong size. When `materials` is given (#T), every
 // Θ triangle that is interior to the mesh must separate two different materials.
-ValidationReport validate(PointsView points, const std::vector<Tet>& tets,
+ValidationReport validate(PointsView points, TetsView tets,
                           const std::vector<Tri>& surface,
                           const std::vector<Index>& materials = {});
 

@@ -22,11 +22,11 @@ auto in_background(Work work) {
 }
 
 // quality_stats in the background, on that one thread: the caller's own
-// phases keep the other cores. `tets` must outlive the future and stay unchanged.
-inline std::future<QualityStats> stats_in_background(PointsView points,
-                                                     const std::vector<Tet>& tets,
+// phases keep the other cores. The tets `tets` views must outlive the future
+// and stay unchanged.
+inline std::future<QualityStats> stats_in_background(PointsView points, TetsView tets,
                                                      QualityMeasure measure, double threshold) {
-  return in_background([points, &tets, measure, threshold] {
+  return in_background([points, tets, measure, threshold] {
     return quality_stats_on(points, tets, measure, threshold, kDefaultHistogramBins, 1);
   });
 }

@@ -29,7 +29,7 @@ Tri tet_face(const Tet& t, int i) {
 
 }  // namespace
 
-WorkMesh::WorkMesh(PointsView input_points, const std::vector<Tet>& input_tets,
+WorkMesh::WorkMesh(PointsView input_points, TetsView input_tets,
                    const std::vector<Index>& input_labels,
                    std::vector<std::array<Index, 4>> adjacency)
     : points(static_cast<std::size_t>(input_points.count)),
@@ -39,11 +39,10 @@ WorkMesh::WorkMesh(PointsView input_points, const std::vector<Tet>& input_tets,
   tets.reserve(capacity);
   tets.assign(input_tets.begin(), input_tets.end());
   adjacent.reserve(capacity);
-  labels.reserve(capacity);
-  if (input_labels.empty())
-    labels.assign(input_tets.size(), -1);
-  else
+  if (!input_labels.empty()) {
+    labels.reserve(capacity);
     labels.assign(input_labels.begin(), input_labels.end());
+  }
   for (Index i = 0; i < input_points.count; ++i)
     points[i] = {input_points[i][0], input_points[i][1], input_points[i][2]};
   live_ = static_cast<Index>(tets.size());
@@ -107,12 +106,15 @@ Index WorkMesh::add_tet(const Tet& t, Index label) {
     free_.pop_back();
     tets[id] = t;
     adjacent[id] = {-1, -1, -1, -1};
-    labels[id] = label;
   } else {
     id = static_cast<Index>(tets.size());
     tets.push_back(t);
     adjacent.push_back({-1, -1, -1, -1});
-    labels.push_back(label);
+  }
+  if (labels.empty() && label != -1) labels.assign(tets.size(), -1);
+  if (!labels.empty()) {
+    labels.resize(tets.size(), -1);
+    labels[id] = label;
   }
   for (Index v : t) vertex_tets.add(v, id);
   ++live_;
@@ -143,7 +145,7 @@ bool CavityBuilder::contains(Index t) const { return member_set_.find(member_key
 
 void CavityBuilder::add(Index t) {
   if (t < 0 || !mesh_->alive(t)) return;
-  if (label_ != kAnyLabel && mesh_->labels[t] != label_) return;
+  if (label_ != kAnyLabel && mesh_->label(t) != label_) return;
   if (member_set_.insert(member_key(t), 1)) members_.push_back(t);
 }
 
@@ -226,7 +228,7 @@ Cavity CavityBuilder::extract_manifold(int rounds) {
   return c;
 }
 
-bool replace_cavity(WorkMesh& mesh, const Cavity& cavity, const std::vector<Tet>& fill,
+bool replace_cavity(WorkMesh& mesh, const Cavity& cavity, TetsView fill,
                     Index label, std::vector<Index>* new_tets) {
   struct Slot {
     Tri key;       // sorted

@@ -38,13 +38,16 @@ void return_free_memory();
 class WorkMesh {
  public:
   // `adjacency` as require_conforming_mesh returns it (the mesh already validated).
-  WorkMesh(PointsView points, const std::vector<Tet>& tets, const std::vector<Index>& labels,
+  WorkMesh(PointsView points, TetsView tets, const std::vector<Index>& labels,
            std::vector<std::array<Index, 4>> adjacency);
 
   std::vector<Point> points;                  // input points, then any appended (ghost/Steiner)
   std::vector<Tet> tets;                      // positively oriented; dead slots have [0] == -1
   std::vector<std::array<Index, 4>> adjacent;  // across the face opposite local vertex i, -1 none
-  std::vector<Index> labels;                  // per tet slot: input material, or -1 for new tets
+  // Per tet slot: input material, or -1 for new tets; empty while every label
+  // is -1 (a mesh without materials: 4 bytes a slot saved). Read with label().
+  std::vector<Index> labels;
+  Index label(Index t) const { return labels.empty() ? -1 : labels[static_cast<std::size_t>(t)]; }
   StarLists vertex_tets;                      // live tets incident to each point
 
   PointsView view() const { return lastresort::view(points); }
@@ -127,7 +130,7 @@ class CavityBuilder {
 // locally. Returns false, leaving the mesh unchanged, when `fill` does not match
 // the shell (a safety net: the caller's fill is trusted to be valid otherwise).
 // New tets take `label`. The ids of the new tets are written to `new_tets`.
-bool replace_cavity(WorkMesh& mesh, const Cavity& cavity, const std::vector<Tet>& fill,
+bool replace_cavity(WorkMesh& mesh, const Cavity& cavity, TetsView fill,
                     Index label, std::vector<Index>* new_tets = nullptr);
 
 }  // namespace lastresort::internal

@@ -17,7 +17,7 @@ namespace lastresort::internal {
 // crossings (the result keeps that boundary, so they serve its validation).
 // The statistics use `caller_points`. `seconds` is this call's time.
 ImproveResult improve_checked(PointsView points, PointsView caller_points,
-                              const std::vector<Tet>& tets,
+                              TetsView tets,
                               std::vector<std::array<Index, 4>> adjacency,
                               const KnownCrossings& boundary, const std::vector<Tri>& surface,
                               const std::vector<Index>& materials, const ImproveOptions& options);

@@ -19,7 +19,7 @@ std::vector<std::vector<Index>> as_elements(const std::vector<Index>& ids) {
 }
 
 // The tets with one of `faces` (sorted vertex triples) as a face, ascending.
-std::vector<Index> tets_with_faces(const std::vector<Tet>& tets, std::vector<Tri> faces) {
+std::vector<Index> tets_with_faces(TetsView tets, std::vector<Tri> faces) {
   for (Tri& f : faces) f = sorted_face(f);
   std::sort(faces.begin(), faces.end());
   std::vector<Index> out;
@@ -37,7 +37,7 @@ std::vector<Index> tets_with_faces(const std::vector<Tet>& tets, std::vector<Tri
 
 }  // namespace
 
-void require_conforming_mesh(PointsView points, const std::vector<Tet>& tets, const char* who,
+void require_conforming_mesh(PointsView points, TetsView tets, const char* who,
                              std::vector<std::array<Index, 4>>* adjacency,
                              KnownCrossings* boundary) {
   if (adjacency) adjacency->reserve(work_mesh_capacity(tets.size()));

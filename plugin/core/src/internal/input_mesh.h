@@ -28,7 +28,7 @@ struct KnownCrossings {
 // boundary), with room reserved for a WorkMesh to grow into (work_mesh_capacity).
 // `boundary`, when not null, receives the mesh boundary and its crossings (for
 // validating a result with the same boundary).
-void require_conforming_mesh(PointsView points, const std::vector<Tet>& tets, const char* who,
+void require_conforming_mesh(PointsView points, TetsView tets, const char* who,
                              std::vector<std::array<Index, 4>>* adjacency = nullptr,
                              KnownCrossings* boundary = nullptr);
 
@@ -40,7 +40,7 @@ void require_conforming_mesh(PointsView points, const std::vector<Tet>& tets, co
 // null, receives the mesh boundary (outward faces) and its crossings, when the
 // overlap test ran (a mesh without bad tets or faces); else it is left empty.
 ValidationReport validate_with_adjacency(
-    PointsView points, const std::vector<Tet>& tets, const std::vector<Tri>& surface,
+    PointsView points, TetsView tets, const std::vector<Tri>& surface,
     const std::vector<Index>& materials, std::vector<std::array<Index, 4>>* adjacency,
     const KnownCrossings* known = nullptr, KnownCrossings* boundary = nullptr);
 

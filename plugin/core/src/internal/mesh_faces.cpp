@@ -26,9 +26,8 @@ void counts_to_offsets(std::vector<std::size_t>& offsets) {
 // A few tets with ids from a huge range would make the per-vertex buckets cost
 // O(#P) per call: then renumber the used vertices compactly (see VertexIds).
 // Returns the tets to index (the input itself, or `local` filled with local ids).
-const std::vector<Tet>& compact_if_sparse(const std::vector<Tet>& tets, const std::vector<char>& skip,
-                                          Index& vertex_bound, VertexIds& ids,
-                                          std::vector<Tet>& local) {
+TetsView compact_if_sparse(TetsView tets, const std::vector<char>& skip, Index& vertex_bound,
+                           VertexIds& ids, std::vector<Tet>& local) {
   const std::size_t slack = 64;
   if (static_cast<std::size_t>(vertex_bound) <= 8 * tets.size() + slack) return tets;
   ids.remapped = true;
@@ -74,7 +73,7 @@ Index VertexIds::to_local(Index v) const {
   return it != global.end() && *it == v ? static_cast<Index>(it - global.begin()) : -1;
 }
 
-FaceTable build_face_table(const std::vector<Tet>& input, Index vertex_bound,
+FaceTable build_face_table(TetsView input, Index vertex_bound,
                            const std::vector<char>& skip, int threads) {
   if (input.size() > kMaxTableTets)
     throw Error(ErrorCode::invalid_argument,
@@ -82,7 +81,7 @@ FaceTable build_face_table(const std::vector<Tet>& input, Index vertex_bound,
                     std::to_string(kMaxTableTets) + " supported");
   FaceTable table;
   std::vector<Tet> local;
-  const std::vector<Tet>& tets = compact_if_sparse(input, skip, vertex_bound, table.ids, local);
+  TetsView tets = compact_if_sparse(input, skip, vertex_bound, table.ids, local);
   const std::size_t V = static_cast<std::size_t>(vertex_bound);
   auto included = [&](std::size_t t) { return skip.empty() || !skip[t]; };
   // The tets in one range per worker, each counted and scattered on its own:
@@ -165,11 +164,11 @@ std::pair<const FaceUse*, const FaceUse*> FaceTable::find(const Tri& global_key)
   return {lo, hi};
 }
 
-EdgeTable build_edge_table(const std::vector<Tet>& input, Index vertex_bound) {
+EdgeTable build_edge_table(TetsView input, Index vertex_bound) {
   static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   VertexIds ids;
   std::vector<Tet> local;
-  const std::vector<Tet>& tets = compact_if_sparse(input, {}, vertex_bound, ids, local);
+  TetsView tets = compact_if_sparse(input, {}, vertex_bound, ids, local);
   std::vector<std::size_t> offsets(static_cast<std::size_t>(vertex_bound) + 1, 0);
   for (const Tet& v : tets)
     for (const auto& e : kEdges) ++offsets[std::min(v[e[0]], v[e[1]])];
@@ -209,7 +208,7 @@ bool EdgeTable::contains(Index a, Index b) const {
   return std::binary_search(first, last, b);
 }
 
-Index vertex_bound_of(const std::vector<Tet>& tets) {
+Index vertex_bound_of(TetsView tets) {
   Index bound = 0;
   for (std::size_t t = 0; t < tets.size(); ++t)
     for (Index v : tets[t]) {

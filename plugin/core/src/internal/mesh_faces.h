@@ -104,7 +104,7 @@ struct FaceTable {
 // distinct; callers check that first. At most kMaxTableTets tets (else Error).
 // The buckets are sorted on up to `threads` threads (<= 0: every core); the
 // table is the same for any count.
-FaceTable build_face_table(const std::vector<Tet>& tets, Index vertex_bound,
+FaceTable build_face_table(TetsView tets, Index vertex_bound,
                            const std::vector<char>& skip = {}, int threads = 0);
 
 // Distinct edges: the larger vertices of the edges whose smaller vertex is a are
@@ -119,10 +119,10 @@ struct EdgeTable {
   }
 };
 
-EdgeTable build_edge_table(const std::vector<Tet>& tets, Index vertex_bound);
+EdgeTable build_edge_table(TetsView tets, Index vertex_bound);
 
 // Largest vertex index + 1 over the tets (0 for none). Throws Error(invalid_argument)
 // naming the first tet with a negative index.
-Index vertex_bound_of(const std::vector<Tet>& tets);
+Index vertex_bound_of(TetsView tets);
 
 }  // namespace lastresort::internal

@@ -16,7 +16,7 @@ double positive_tet_quality(const double* a, const double* b, const double* c, c
                             QualityMeasure measure);
 
 // quality_stats (quality.h) on up to `threads` threads (<= 0: every core).
-QualityStats quality_stats_on(PointsView points, const std::vector<Tet>& tets,
+QualityStats quality_stats_on(PointsView points, TetsView tets,
                               QualityMeasure measure, double threshold, int bins, int threads);
 
 }  // namespace lastresort::internal

@@ -242,7 +242,7 @@ CavityResult FaceRecoverer::fill(const Cavity& cavity, const std::vector<Tri>& c
   return r;
 }
 
-bool FaceRecoverer::commit(const Cavity& cavity, const std::vector<Tet>& fill_tets) {
+bool FaceRecoverer::commit(const Cavity& cavity, TetsView fill_tets) {
   // Θ faces of the removed tets that are not on the new shell or constraints
   // disappear (an open cavity may drop old boundary faces): recheck them all.
   std::vector<Index> touched;

@@ -131,7 +131,7 @@ class FaceRecoverer {
   // search, counted in the run budget.
   CavityResult fill(const Cavity& cavity, const std::vector<Tri>& constraints,
                     const std::vector<Index>& free_points);
-  bool commit(const Cavity& cavity, const std::vector<Tet>& fill_tets);
+  bool commit(const Cavity& cavity, TetsView fill_tets);
 
   WorkMesh& mesh_;
   const std::vector<Tri>& surface_;

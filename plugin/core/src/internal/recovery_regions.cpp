@@ -95,7 +95,7 @@ Regions flood_regions(const WorkMesh& mesh, const std::vector<Tri>& surface, Ind
   return r;
 }
 
-std::vector<char> inside_by_rays(PointsView points, const std::vector<Tet>& tets,
+std::vector<char> inside_by_rays(PointsView points, TetsView tets,
                                  const std::vector<Tri>& surface) {
   std::vector<char> inside(tets.size(), 0);
   if (surface.empty() || points.count == 0) return inside;

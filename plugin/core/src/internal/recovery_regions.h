@@ -31,7 +31,7 @@ Regions flood_regions(const WorkMesh& mesh, const std::vector<Tri>& surface, Ind
 // once). A ray that touches an edge or vertex of Θ is replaced by another one. A
 // tet with no representable interior point found (an extreme sliver) takes the
 // answer of a face neighbour across a non-Θ face, or outside.
-std::vector<char> inside_by_rays(PointsView points, const std::vector<Tet>& tets,
+std::vector<char> inside_by_rays(PointsView points, TetsView tets,
                                  const std::vector<Tri>& surface);
 
 }  // namespace lastresort::internal

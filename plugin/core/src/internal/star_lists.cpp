@@ -18,7 +18,7 @@ constexpr std::size_t kMinBlock = std::size_t{1} << 16;
 
 }  // namespace
 
-StarLists::StarLists(const std::vector<Tet>& tets, std::size_t vertex_count)
+StarLists::StarLists(TetsView tets, std::size_t vertex_count)
     : stars_(vertex_count) {
   for (const Tet& t : tets)
     for (Index v : t) ++stars_[static_cast<std::size_t>(v)].size;

@@ -31,7 +31,7 @@ class StarLists {
   StarLists() = default;
   // The stars of `tets` over vertices [0, vertex_count), each tet listed in
   // the star of each of its vertices, in tet order.
-  StarLists(const std::vector<Tet>& tets, std::size_t vertex_count);
+  StarLists(TetsView tets, std::size_t vertex_count);
   // Copies hold the same stars, packed into one block.
   StarLists(const StarLists& other);
   StarLists& operator=(const StarLists& other);

@@ -8,7 +8,7 @@
 
 namespace lastresort::internal {
 
-std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
+std::vector<int> tet_windings(PointsView points, TetsView tets,
                               const std::vector<Tri>& surface) {
   std::vector<int> winding(tets.size(), kUndecidedWinding);
   if (points.count == 0) return winding;

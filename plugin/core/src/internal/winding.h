@@ -17,7 +17,7 @@ inline constexpr int kUndecidedWinding = INT_MIN;
 // shells around the point. A ray touching an edge or vertex of a triangle is
 // replaced by another one; kUndecidedWinding when no representable interior
 // point or clean ray was found (an extreme sliver).
-std::vector<int> tet_windings(PointsView points, const std::vector<Tet>& tets,
+std::vector<int> tet_windings(PointsView points, TetsView tets,
                               const std::vector<Tri>& surface);
 
 }  // namespace lastresort::internal
