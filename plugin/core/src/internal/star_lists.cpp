@@ -14,7 +14,10 @@ namespace {
 // tets, so most never move.
 std::uint32_t room_for(std::uint32_t size) { return size + size / 8 + 2; }
 
-constexpr std::size_t kMinBlock = std::size_t{1} << 16;
+// Blocks for stars that move: a sixteenth of the initial layout, within these
+// bounds (a fixed 256 KB was a tenth of a 5k-triangle recovery's memory).
+constexpr std::size_t kMinGrowthBlock = std::size_t{1} << 10;
+constexpr std::size_t kMaxGrowthBlock = std::size_t{1} << 16;
 
 }  // namespace
 
@@ -49,7 +52,8 @@ StarLists& StarLists::operator=(const StarLists& other) {
 
 void StarLists::lay_out(std::size_t total_room) {
   blocks_.clear();
-  block_size_ = std::max(total_room, kMinBlock);
+  block_size_ = std::max<std::size_t>(total_room, 1);
+  growth_block_ = std::clamp(total_room / 16, kMinGrowthBlock, kMaxGrowthBlock);
   blocks_.emplace_back(new Index[block_size_]);
   Index* next = blocks_.back().get();
   for (Star& s : stars_) {
@@ -62,7 +66,7 @@ void StarLists::lay_out(std::size_t total_room) {
 
 Index* StarLists::take(std::size_t count) {
   if (blocks_.empty() || block_used_ + count > block_size_) {
-    block_size_ = std::max(kMinBlock, 2 * count);
+    block_size_ = std::max(growth_block_, 2 * count);
     blocks_.emplace_back(new Index[block_size_]);
     block_used_ = 0;
   }

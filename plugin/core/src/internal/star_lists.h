@@ -63,6 +63,7 @@ class StarLists {
   std::vector<Star> stars_;
   std::vector<std::unique_ptr<Index[]>> blocks_;
   std::size_t block_used_ = 0, block_size_ = 0;  // of the newest block
+  std::size_t growth_block_ = 1024;              // least size of a block for moved stars
 };
 
 }  // namespace lastresort::internal
