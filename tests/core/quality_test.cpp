@@ -186,3 +186,31 @@ TEST(Quality, IsSliverAgreesWithTheStatisticsCount) {
   EXPECT_EQ(slivers, quality_stats(view(p), tets).slivers);
   EXPECT_EQ(slivers, quality_stats(view(p), tets, QualityMeasure::radius_ratio).slivers);
 }
+
+// The statistics find the extreme dihedral angles without evaluating them
+// (from 6·volume·edge length in place of the normals' cross product): on every
+// tet of a random Delaunay mesh, a one-tet mesh's extremes are the angles
+// dihedral_angle_range evaluates, and the mesh's are their minimum and maximum.
+TEST(Quality, StatisticsDihedralExtremesAgreeWithTheAngles) {
+  std::vector<Point> p;
+  std::uint64_t state = 777;
+  auto next = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int i = 0; i < 300; ++i) p.push_back({next(), next(), 0.2 * next()});  // flat box: slivers
+  const std::vector<Tet> tets = delaunay(view(p)).tets;
+  double lo = 180, hi = 0;
+  for (const Tet& t : tets) {
+    const auto r = dihedral_angle_range(p[t[0]].data(), p[t[1]].data(), p[t[2]].data(), p[t[3]].data());
+    const QualityStats one = quality_stats(view(p), {t});
+    ASSERT_NEAR(one.min_dihedral_deg, r[0], 1e-9 * std::max(1.0, r[0]));
+    ASSERT_NEAR(one.max_dihedral_deg, r[1], 1e-9 * r[1]);
+    lo = std::min(lo, r[0]);
+    hi = std::max(hi, r[1]);
+  }
+  const QualityStats s = quality_stats(view(p), tets);
+  EXPECT_LT(lo, 5.0);  // the mesh has sharp angles, the case that matters
+  EXPECT_NEAR(s.min_dihedral_deg, lo, 1e-9 * std::max(1.0, lo));
+  EXPECT_NEAR(s.max_dihedral_deg, hi, 1e-9 * hi);
+}

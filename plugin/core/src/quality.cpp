@@ -23,11 +23,16 @@ constexpr double kPi = 3.14159265358979323846;
 // Dihedral angle of the regular tetrahedron, arccos(1/3), in radians.
 const double kRegularDihedral = std::acos(1.0 / 3.0);
 
+// Edges as vertex pairs, in the order of TetGeometry::edge2. The faces
+// opposite vertices k < l (pair number e in k, l order) share edge 5 - e.
+constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
 struct TetGeometry {
   Vec3 p[4];
-  double volume6;  // |det[b-a, c-a, d-a]| = 6·volume, in floating point
-  int sign;        // exact orientation (orient3d): the sign of every measure
-  bool finite;     // all coordinates finite; otherwise every measure is NaN
+  double edge2[6];  // squared edge lengths, in kEdges order
+  double volume6;   // |det[b-a, c-a, d-a]| = 6·volume, in floating point
+  int sign;         // exact orientation (orient3d): the sign of every measure
+  bool finite;      // all coordinates finite; otherwise every measure is NaN
 };
 
 // The vertices' coordinates in lexicographic order (a sorting network: five
@@ -56,6 +61,7 @@ TetGeometry load(const double* a, const double* b, const double* c, const double
   const double* v[4] = {a, b, c, d};
   sort_vertices(v);
   for (int i = 0; i < 4; ++i) g.p[i] = Vec3::of(v[i]);
+  for (int e = 0; e < 6; ++e) g.edge2[e] = internal::norm2(g.p[kEdges[e][1]] - g.p[kEdges[e][0]]);
   g.volume6 = std::fabs(
       internal::dot(g.p[1] - g.p[0], internal::cross(g.p[2] - g.p[0], g.p[3] - g.p[0])));
   if (sign != 0) {
@@ -75,8 +81,7 @@ TetGeometry load(const double* a, const double* b, const double* c, const double
 // Sum of the squared lengths of the six edges.
 double sum_squared_edges(const TetGeometry& g) {
   double s = 0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) s += internal::norm2(g.p[j] - g.p[i]);
+  for (double l2 : g.edge2) s += l2;
   return s;
 }
 
@@ -133,8 +138,11 @@ std::array<double, 6> dihedral_angles(const TetGeometry& g) {
 // angle atan2(y, x) of an edge (y > 0) falls as x / y grows, so the extreme
 // edges are picked by comparing x·y' with x'·y, and each is given as (x, y)
 // (angle = atan2(y, x)) and as its cotangent x / y, which orders angles across
-// tets. Normals that are zero or non-finite give `plain`: then lo and hi hold
-// the angles themselves.
+// tets. y = |n_k × n_l| is 6·volume·(length of the shared edge) (sin θ =
+// 3·V·ℓ / (2·A_k·A_l)), which costs a square root where the cross product of
+// the normals costs nine products, and keeps accuracy where the normals are
+// nearly parallel. A zero volume or non-finite values give `plain`: then lo
+// and hi hold the angles themselves.
 struct DihedralExtremes {
   bool plain;
   double lo, hi;              // when plain
@@ -153,7 +161,7 @@ DihedralExtremes dihedral_extremes(const TetGeometry& g) {
   DihedralExtremes d{};
   for (int k = 0; k < 4; ++k)
     for (int l = k + 1; l < 4; ++l, ++e) {
-      y[e] = internal::norm(internal::cross(n[k], n[l]));
+      y[e] = g.volume6 * std::sqrt(g.edge2[5 - e]);
       x[e] = -internal::dot(n[k], n[l]);
       d.plain = d.plain || !(y[e] > 0) || !std::isfinite(y[e]) || !std::isfinite(x[e]);
     }
