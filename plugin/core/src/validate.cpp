@@ -13,6 +13,7 @@
 #include "internal/concurrent_union_find.h"
 #include "internal/parallel.h"
 #include "internal/exact_range.h"
+#include "internal/huge_pages.h"
 #include "internal/input_mesh.h"
 #include "internal/winding.h"
 #include "internal/mesh_faces.h"
@@ -221,7 +222,10 @@ ValidationReport internal::validate_with_adjacency(
   std::vector<char> present(surface.size(), 0);
   // Face-connected parts and the mesh boundary, for the overlap test.
   internal::ConcurrentUnionFind parts(tets.size());
-  if (adjacency) adjacency->assign(tets.size(), {-1, -1, -1, -1});
+  if (adjacency) {
+    internal::reserve_huge(*adjacency, tets.size());
+    adjacency->assign(tets.size(), {-1, -1, -1, -1});
+  }
   // The faces in fixed ranges of smallest vertex on every core, each range
   // listing what it finds; the lists joined in range order are those of one
   // pass in key order, so the report does not depend on the thread count.

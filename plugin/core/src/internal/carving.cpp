@@ -7,6 +7,7 @@
 #include <malloc.h>
 #endif
 
+#include "internal/huge_pages.h"
 #include "internal/release.h"
 #include "lastresort/errors.h"
 #include "lastresort/tet_mesh.h"
@@ -32,19 +33,19 @@ Tri tet_face(const Tet& t, int i) {
 WorkMesh::WorkMesh(PointsView input_points, TetsView input_tets,
                    const std::vector<Index>& input_labels,
                    std::vector<std::array<Index, 4>> adjacency)
-    : points(static_cast<std::size_t>(input_points.count)),
-      adjacent(std::move(adjacency)),
+    : adjacent(std::move(adjacency)),
       vertex_tets(input_tets, static_cast<std::size_t>(input_points.count)) {
   const std::size_t capacity = work_mesh_capacity(input_tets.size());
-  tets.reserve(capacity);
+  reserve_huge(tets, capacity);
   tets.assign(input_tets.begin(), input_tets.end());
-  adjacent.reserve(capacity);
+  reserve_huge(adjacent, capacity);
   if (!input_labels.empty()) {
-    labels.reserve(capacity);
+    reserve_huge(labels, capacity);
     labels.assign(input_labels.begin(), input_labels.end());
   }
+  reserve_huge(points, static_cast<std::size_t>(input_points.count));
   for (Index i = 0; i < input_points.count; ++i)
-    points[i] = {input_points[i][0], input_points[i][1], input_points[i][2]};
+    points.push_back({input_points[i][0], input_points[i][1], input_points[i][2]});
   live_ = static_cast<Index>(tets.size());
 }
 

@@ -10,6 +10,7 @@
 #include <memory>
 #include <utility>
 
+#include "internal/huge_pages.h"
 #include "lastresort/types.h"
 
 namespace lastresort::internal {
@@ -17,6 +18,7 @@ namespace lastresort::internal {
 class ConcurrentUnionFind {
  public:
   explicit ConcurrentUnionFind(std::size_t n) : parent_(new std::atomic<Index>[n]) {
+    advise_huge_pages(parent_.get(), n * sizeof(std::atomic<Index>));
     for (std::size_t i = 0; i < n; ++i)
       parent_[i].store(static_cast<Index>(i), std::memory_order_relaxed);
   }

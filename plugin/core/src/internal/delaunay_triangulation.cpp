@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "internal/delaunay_predicates.h"
+#include "internal/huge_pages.h"
 #include "lastresort/errors.h"
 
 namespace lastresort::internal {
@@ -50,6 +51,7 @@ void DelaunayTriangulation::EdgeTable::begin(std::size_t inserts) {
   std::size_t capacity = 256;
   while (capacity < 2 * inserts) capacity *= 2;
   if (capacity > entries_.size()) {
+    reserve_huge(entries_, capacity);
     entries_.assign(capacity, Entry{0, 0, 0});
     stamp_ = 0;
     mask_ = capacity - 1;
@@ -78,6 +80,7 @@ std::uint32_t DelaunayTriangulation::EdgeTable::get(std::uint64_t key) const {
 DelaunayTriangulation::DelaunayTriangulation(PointsView points, const std::vector<Index>& order,
                                              bool use_filters)
     : use_filters_(use_filters) {
+  reserve_huge(vertices_, order.size());
   vertices_.resize(order.size());
   for (std::size_t v = 0; v < order.size(); ++v) {
     const double* p = points[order[v]];
@@ -405,8 +408,8 @@ void DelaunayTriangulation::build_impl() {
 }
 
 void DelaunayTriangulation::build() {
-  cells_.reserve(7 * vertices_.size() + 64);
-  mark_.reserve(cells_.capacity());
+  reserve_huge(cells_, 7 * vertices_.size() + 64);
+  reserve_huge(mark_, cells_.capacity());
   if (use_filters_)
     build_impl<true>();
   else
@@ -416,7 +419,7 @@ void DelaunayTriangulation::build() {
 std::vector<Tet> DelaunayTriangulation::finite_tets(
     std::vector<std::array<Index, 4>>* adjacency) const {
   std::vector<Tet> tets;
-  tets.reserve(cells_.size());
+  reserve_huge(tets, cells_.size());
   // Output index of each finite cell; -1 for ghosts and free slots.
   std::vector<Index> output(adjacency != nullptr ? cells_.size() : 0, -1);
   for (std::size_t k = 0; k < cells_.size(); ++k) {
@@ -427,6 +430,7 @@ std::vector<Tet> DelaunayTriangulation::finite_tets(
                     vertices_[c.v[3]].id});
   }
   if (adjacency != nullptr) {
+    reserve_huge(*adjacency, tets.size());
     adjacency->resize(tets.size());
     for (std::size_t k = 0; k < cells_.size(); ++k) {
       if (output[k] < 0) continue;

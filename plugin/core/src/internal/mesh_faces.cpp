@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "internal/huge_pages.h"
 #include "internal/parallel.h"
 #include "internal/release.h"
 #include "lastresort/errors.h"
@@ -92,8 +93,10 @@ FaceTable build_face_table(TetsView input, Index vertex_bound,
                                        tets.size() / kTetsPerWorker + 1, 64)),
                                    threads);
   const std::size_t per_range = (tets.size() + workers - 1) / workers;
-  // cursor[w * V + a]: worker w's uses of bucket a, then its write position there.
-  std::vector<std::uint32_t> cursor(static_cast<std::size_t>(workers) * V, 0);
+  // cursor[w * V + a]: worker w's uses of bucket a, then where it writes them in `uses`.
+  std::vector<std::uint32_t> cursor;
+  reserve_huge(cursor, static_cast<std::size_t>(workers) * V);
+  cursor.assign(static_cast<std::size_t>(workers) * V, 0);
   // body(t, worker's cursor row) for the included tets of each worker's range.
   auto per_worker = [&](auto&& body) {
     parallel_for(workers, workers, [&](int w, int) {
@@ -120,11 +123,12 @@ FaceTable build_face_table(TetsView input, Index vertex_bound,
     for (int w = 0; w < workers; ++w) {
       std::uint32_t& c = cursor[static_cast<std::size_t>(w) * V + a];
       const std::uint32_t count = c;
-      c = static_cast<std::uint32_t>(total - table.offsets[a]);  // relative: fits 32 bits
+      c = static_cast<std::uint32_t>(total);  // where this worker writes: < 2^31 (kMaxTableTets)
       total += count;
     }
   }
   table.offsets[V] = total;
+  reserve_huge(table.uses, total);
   table.uses.resize(total);
   per_worker([&](std::size_t t, std::uint32_t* fill) {
     const Tet& v = tets[t];
@@ -132,7 +136,7 @@ FaceTable build_face_table(TetsView input, Index vertex_bound,
       const auto& f = kTetFaces[i];
       Index a = v[f[0]], b = v[f[1]], c = v[f[2]];
       const bool odd = sort_triple(a, b, c);
-      table.uses[table.offsets[a] + fill[a]++] = FaceUse(b, c, static_cast<Index>(t), i, odd);
+      table.uses[fill[a]++] = FaceUse(b, c, static_cast<Index>(t), i, odd);
     }
   });
   release(cursor);

@@ -1,4 +1,5 @@
 #include "internal/recovery_regions.h"
+#include "internal/huge_pages.h"
 #include "internal/face_index.h"
 #include "internal/winding.h"
 
@@ -30,11 +31,14 @@ Regions flood_regions(const WorkMesh& mesh, const std::vector<Tri>& surface, Ind
                       bool boundary_is_exterior) {
   Regions r;
   const Index n = static_cast<Index>(mesh.tets.size());
+  reserve_huge(r.of_slot, static_cast<std::size_t>(n));
   r.of_slot.assign(n, -1);
   // Per tet slot: bit i set when face i is a Θ triangle; bit 4+i when the tet
   // is on its inner side. Found from the surface (one face lookup per Θ
   // triangle), not by hashing every face of every tet.
-  std::vector<std::uint8_t> theta(n, 0);
+  std::vector<std::uint8_t> theta;
+  reserve_huge(theta, static_cast<std::size_t>(n));
+  theta.assign(n, 0);
   for (const Tri& s : surface) {
     FaceRef ref = mesh.find_face(s[0], s[1], s[2]);
     if (ref.tet < 0) continue;
@@ -56,7 +60,9 @@ Regions flood_regions(const WorkMesh& mesh, const std::vector<Tri>& surface, Ind
   // depth-first flood jumps through memory). Each set's root is its smallest
   // slot, so numbering roots in slot order numbers regions by their smallest
   // tet.
-  std::vector<Index> parent(n);
+  std::vector<Index> parent;
+  reserve_huge(parent, static_cast<std::size_t>(n));
+  parent.resize(n);
   for (Index t = 0; t < n; ++t) parent[t] = t;
   auto root = [&](Index t) {
     while (parent[t] != t) t = parent[t] = parent[parent[t]];

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "internal/huge_pages.h"
 #include "internal/release.h"
 #include "lastresort/errors.h"
 
@@ -21,8 +22,9 @@ constexpr std::size_t kMaxGrowthBlock = std::size_t{1} << 16;
 
 }  // namespace
 
-StarLists::StarLists(TetsView tets, std::size_t vertex_count)
-    : stars_(vertex_count) {
+StarLists::StarLists(TetsView tets, std::size_t vertex_count) {
+  reserve_huge(stars_, vertex_count);
+  stars_.resize(vertex_count);
   for (const Tet& t : tets)
     for (Index v : t) ++stars_[static_cast<std::size_t>(v)].size;
   std::size_t total = 0;
@@ -55,6 +57,7 @@ void StarLists::lay_out(std::size_t total_room) {
   block_size_ = std::max<std::size_t>(total_room, 1);
   growth_block_ = std::clamp(total_room / 16, kMinGrowthBlock, kMaxGrowthBlock);
   blocks_.emplace_back(new Index[block_size_]);
+  advise_huge_pages(blocks_.back().get(), sizeof(Index) * block_size_);
   Index* next = blocks_.back().get();
   for (Star& s : stars_) {
     s.data = next;
