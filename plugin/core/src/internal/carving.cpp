@@ -36,11 +36,11 @@ WorkMesh::WorkMesh(PointsView input_points, TetsView input_tets,
     : adjacent(std::move(adjacency)),
       vertex_tets(input_tets, static_cast<std::size_t>(input_points.count)) {
   const std::size_t capacity = work_mesh_capacity(input_tets.size());
-  reserve_huge(tets, capacity);
+  reserve_huge(tets, capacity, input_tets.size());
   tets.assign(input_tets.begin(), input_tets.end());
-  reserve_huge(adjacent, capacity);
+  reserve_huge(adjacent, capacity, input_tets.size());
   if (!input_labels.empty()) {
-    reserve_huge(labels, capacity);
+    reserve_huge(labels, capacity, input_labels.size());
     labels.assign(input_labels.begin(), input_labels.end());
   }
   reserve_huge(points, static_cast<std::size_t>(input_points.count));

@@ -408,8 +408,9 @@ void DelaunayTriangulation::build_impl() {
 }
 
 void DelaunayTriangulation::build() {
-  reserve_huge(cells_, 7 * vertices_.size() + 64);
-  reserve_huge(mark_, cells_.capacity());
+  // About 6.5 cells per vertex in the end: the advice covers the first 6.
+  reserve_huge(cells_, 7 * vertices_.size() + 64, 6 * vertices_.size());
+  reserve_huge(mark_, cells_.capacity(), 6 * vertices_.size());
   if (use_filters_)
     build_impl<true>();
   else

@@ -12,19 +12,28 @@
 
 namespace lastresort::internal {
 
-// Asks for huge pages on the whole pages inside [data, data + bytes) when the
-// range is large (below a few megabytes the TLB covers it anyway). Pages
-// faulted in afterwards are huge, so call it before the memory is first
-// written. A hint only: no effect on the contents, nothing off Linux.
+// Asks for huge pages on the 2 MB-aligned blocks that lie wholly inside
+// [data, data + bytes), when the range is large (below a few megabytes the TLB
+// covers it anyway). A huge page is faulted in whole, so `bytes` should be the
+// part the caller will write: then no page holds memory that a 4 KB page would
+// not, and the peak does not grow. Pages faulted in afterwards are huge, so
+// call it before the memory is first written. A hint only: no effect on the
+// contents, nothing off Linux.
 void advise_huge_pages(const void* data, std::size_t bytes);
 
-// v.reserve(n), advising huge pages on the new storage (untouched until the
-// elements are written). Storage that already held n is left as it is.
+// v.reserve(capacity), advising huge pages on the first `written` elements of
+// the new storage (all of it by default), which are untouched until written.
+// Storage that already held `capacity` is left as it is.
+template <class T, class A>
+void reserve_huge(std::vector<T, A>& v, std::size_t capacity, std::size_t written) {
+  if (v.capacity() >= capacity) return;
+  v.reserve(capacity);
+  advise_huge_pages(v.data(), written * sizeof(T));
+}
+
 template <class T, class A>
 void reserve_huge(std::vector<T, A>& v, std::size_t n) {
-  if (v.capacity() >= n) return;
-  v.reserve(n);
-  advise_huge_pages(v.data(), n * sizeof(T));
+  reserve_huge(v, n, n);
 }
 
 }  // namespace lastresort::internal

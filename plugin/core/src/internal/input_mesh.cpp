@@ -41,7 +41,7 @@ std::vector<Index> tets_with_faces(TetsView tets, std::vector<Tri> faces) {
 void require_conforming_mesh(PointsView points, TetsView tets, const char* who,
                              std::vector<std::array<Index, 4>>* adjacency,
                              KnownCrossings* boundary) {
-  if (adjacency) reserve_huge(*adjacency, work_mesh_capacity(tets.size()));
+  if (adjacency) reserve_huge(*adjacency, work_mesh_capacity(tets.size()), tets.size());
   const ValidationReport r = validate_with_adjacency(points, tets, {}, {}, adjacency, nullptr, boundary);
   const std::string prefix = std::string(who) + ": ";
   if (!r.non_positive_tets.empty())
