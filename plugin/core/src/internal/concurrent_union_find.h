@@ -29,9 +29,11 @@ class ConcurrentUnionFind {
       Index p = parent_[x].load(std::memory_order_relaxed);
       if (p == x) return x;
       const Index grandparent = parent_[p].load(std::memory_order_relaxed);
-      // Path halving; a failed swap only means another thread moved x up first.
-      if (grandparent != p)
-        parent_[x].compare_exchange_weak(p, grandparent, std::memory_order_relaxed);
+      // Path halving by a plain store: x is no root, and only roots are ever
+      // linked, so whatever another thread stored in x meanwhile was an
+      // ancestor of x too, and so is `grandparent`: any of them keeps x in
+      // its set (a swap would cost a locked instruction per step).
+      if (grandparent != p) parent_[x].store(grandparent, std::memory_order_relaxed);
       x = grandparent;
     }
   }
