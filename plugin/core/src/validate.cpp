@@ -308,13 +308,13 @@ ValidationReport internal::validate_with_adjacency(
   // boundary faces that cross, which are looked for below.
   if (report.overshared_faces.empty() && report.misoriented_faces.empty() &&
       report.out_of_range_tets.empty()) {
+    // One sample per part: its smallest tet, its representative. (A skipped
+    // tet is in no face and so alone in its part: no part with a tet in the
+    // table has a skipped representative.)
     std::vector<Tet> samples;
     std::vector<Index> sample_ids;
-    std::vector<char> seen(tets.size(), 0);
     for (std::size_t t = 0; t < tets.size(); ++t) {
-      const Index r = parts.find(static_cast<Index>(t));
-      if (skip[t] || seen[r]) continue;
-      seen[r] = 1;
+      if (skip[t] || !parts.is_representative(static_cast<Index>(t))) continue;
       samples.push_back(tets[t]);
       sample_ids.push_back(static_cast<Index>(t));
     }

@@ -38,6 +38,12 @@ class ConcurrentUnionFind {
     }
   }
 
+  // Whether x is its set's representative (its smallest member). O(1): once
+  // the unions are done, the roots are exactly the representatives.
+  bool is_representative(Index x) const {
+    return parent_[x].load(std::memory_order_relaxed) == x;
+  }
+
   void unite(Index a, Index b) {
     while (true) {
       a = find(a), b = find(b);
