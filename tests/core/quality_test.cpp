@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "lastresort/delaunay.h"
 #include "lastresort/errors.h"
@@ -24,6 +26,21 @@ double quality(const Point (&p)[4], QualityMeasure m) {
 }
 
 double deg(double rad) { return rad * 180.0 / 3.14159265358979323846; }
+
+// n reproducible pseudo-random points in [0,1]² × [0,height] (an LCG: the same
+// points on every platform).
+std::vector<Point> random_points(int n, std::uint64_t seed, double height) {
+  std::vector<Point> p;
+  auto next = [&] {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(seed >> 11) / 9007199254740992.0;
+  };
+  for (int i = 0; i < n; ++i) {
+    const double x = next(), y = next();
+    p.push_back({x, y, height * next()});
+  }
+  return p;
+}
 
 }  // namespace
 
@@ -170,13 +187,7 @@ TEST(Quality, SignIsTheExactOrientation) {
 // points (slivers of both kinds, flat by volume and by a sharp dihedral angle)
 // the two counts agree.
 TEST(Quality, IsSliverAgreesWithTheStatisticsCount) {
-  std::vector<Point> p;
-  std::uint64_t state = 12345;
-  auto next = [&] {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
-  for (int i = 0; i < 400; ++i) p.push_back({next(), next(), next()});
+  const std::vector<Point> p = random_points(400, 12345, 1.0);
   const std::vector<Tet> tets = delaunay(view(p)).tets;
   Index slivers = 0;
   for (const Tet& t : tets)
@@ -192,13 +203,7 @@ TEST(Quality, IsSliverAgreesWithTheStatisticsCount) {
 // tet of a random Delaunay mesh, a one-tet mesh's extremes are the angles
 // dihedral_angle_range evaluates, and the mesh's are their minimum and maximum.
 TEST(Quality, StatisticsDihedralExtremesAgreeWithTheAngles) {
-  std::vector<Point> p;
-  std::uint64_t state = 777;
-  auto next = [&] {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
-  for (int i = 0; i < 300; ++i) p.push_back({next(), next(), 0.2 * next()});  // flat box: slivers
+  const std::vector<Point> p = random_points(300, 777, 0.2);  // a flat box: slivers
   const std::vector<Tet> tets = delaunay(view(p)).tets;
   double lo = 180, hi = 0;
   for (const Tet& t : tets) {
