@@ -48,6 +48,8 @@ TEST(ConcurrentUnionFind, ThreadsGiveTheSerialPartitionWithSmallestRepresentativ
 
     for (Index x = 0; x < n; ++x) {
       const Index expected = serial_find(parent, x);
+      // The representative test first: it must hold before any find compresses paths.
+      ASSERT_EQ(parts.is_representative(x), expected == x) << "element " << x << ", round " << round;
       ASSERT_EQ(parts.find(x), expected) << "element " << x << ", round " << round;
     }
   }
