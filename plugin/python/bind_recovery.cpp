@@ -76,7 +76,7 @@ void bind_recovery(nb::module_& m) {
     RecoveryResult r;
     {
       nb::gil_scoped_release release;  // the surface copy too: large meshes take a while
-        const auto surface_rows = rows<3>(surface);
+      const auto surface_rows = rows<3>(surface);
       const auto material_ids = indices(materials);
       r = recover_boundary(points_view(points), tets_view(tets), surface_rows, material_ids, o);
     }

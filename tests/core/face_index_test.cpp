@@ -50,6 +50,16 @@ TEST(FaceIndex, VerticesOutsideTheSurfaceAreInNoTriangle) {
   EXPECT_EQ(index.find({-1, 1, 2}), -1);
 }
 
+// A triangle with a negative vertex is no triangle to look up; the others
+// keep their surface indices.
+TEST(FaceIndex, TrianglesWithANegativeVertexAreLeftOut) {
+  const FaceIndex index(std::vector<Tri>{{-1, 1, 2}, {0, 1, 2}, {2, -5, 3}, {1, 2, 3}});
+  EXPECT_EQ(index.find({0, 1, 2}), 1);
+  EXPECT_EQ(index.find({3, 1, 2}), 3);
+  EXPECT_EQ(index.find({-1, 1, 2}), -1);
+  EXPECT_EQ(index.find({2, -5, 3}), -1);
+}
+
 TEST(FaceIndex, EmptySurfaceHasNoFace) {
   EXPECT_EQ(FaceIndex().find({0, 1, 2}), -1);
   EXPECT_FALSE(FaceIndex(std::vector<Tri>{}).contains({0, 1, 2}));
