@@ -408,8 +408,11 @@ void DelaunayTriangulation::build_impl() {
 }
 
 void DelaunayTriangulation::build() {
-  // About 6.5 cells per vertex in the end: the advice covers the first 6.
-  reserve_huge(cells_, 7 * vertices_.size() + 64, 6 * vertices_.size());
+  // About 6.5 cells per vertex in the end with interior points, 7.6 for points
+  // on a surface only; a reservation beyond that is never touched, so it
+  // costs no memory (page_allocator.h), while outgrowing it would copy the
+  // cells. The advice covers the first 6 per vertex.
+  reserve_huge(cells_, 8 * vertices_.size() + 64, 6 * vertices_.size());
   reserve_huge(mark_, cells_.capacity(), 6 * vertices_.size());
   if (use_filters_)
     build_impl<true>();

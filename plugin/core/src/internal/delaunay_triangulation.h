@@ -30,6 +30,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "internal/page_allocator.h"
 #include "lastresort/types.h"
 
 namespace lastresort::internal {
@@ -125,11 +126,13 @@ class DelaunayTriangulation {
     Index id;
     Index local;  // -1 except while linking new tets
   };
-  std::vector<Vertex> vertices_;
+  PageVector<Vertex> vertices_;
   bool use_filters_;
 
-  std::vector<Cell> cells_;
-  std::vector<std::uint8_t> mark_;  // reset after each insertion
+  // Own mappings (page_allocator.h): the triangulation is the largest array
+  // of its call, freed before the next phase.
+  PageVector<Cell> cells_;
+  PageVector<std::uint8_t> mark_;  // reset after each insertion
   std::vector<Index> free_;
   Index hint_ = 0;
   std::uint32_t walk_rng_ = 12345u;

@@ -94,7 +94,7 @@ FaceTable build_face_table(TetsView input, Index vertex_bound,
                                    threads);
   const std::size_t per_range = (tets.size() + workers - 1) / workers;
   // cursor[w * V + a]: worker w's uses of bucket a, then where it writes them in `uses`.
-  std::vector<std::uint32_t> cursor;
+  PageVector<std::uint32_t> cursor;
   reserve_huge(cursor, static_cast<std::size_t>(workers) * V);
   cursor.assign(static_cast<std::size_t>(workers) * V, 0);
   // body(t, worker's cursor row) for the included tets of each worker's range.

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "internal/page_allocator.h"
 #include "lastresort/types.h"
 
 namespace lastresort::internal {
@@ -64,7 +65,7 @@ struct FaceTable {
   // Uses of the faces whose smallest (local) vertex is a: uses[offsets[a] .. offsets[a+1]),
   // sorted by (b, c, tet, local).
   std::vector<std::size_t> offsets;
-  std::vector<FaceUse> uses;
+  PageVector<FaceUse> uses;  // its own mapping (page_allocator.h): freed after each check
   VertexIds ids;
 
   // Local vertex ids run over [0, vertex_count()).
