@@ -19,7 +19,14 @@ namespace lastresort::internal {
 
 inline constexpr std::size_t kOwnMappingBytes = std::size_t{1} << 20;
 // Not under AddressSanitizer, which checks heap blocks only.
-#if (defined(__linux__) || defined(__APPLE__)) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__)
+#define LASTRESORT_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define LASTRESORT_UNDER_ASAN 1
+#endif
+#endif
+#if (defined(__linux__) || defined(__APPLE__)) && !defined(LASTRESORT_UNDER_ASAN)
 #define LASTRESORT_MAPPED_BLOCKS 1
 #else
 #define LASTRESORT_MAPPED_BLOCKS 0
