@@ -7,21 +7,24 @@
 
 #include <atomic>
 #include <cstddef>
-#include <memory>
+#include <new>
 #include <utility>
 
 #include "internal/huge_pages.h"
+#include "internal/page_allocator.h"
 #include "lastresort/types.h"
 
 namespace lastresort::internal {
 
 class ConcurrentUnionFind {
  public:
-  explicit ConcurrentUnionFind(std::size_t n) : parent_(new std::atomic<Index>[n]) {
-    advise_huge_pages(parent_.get(), n * sizeof(std::atomic<Index>));
-    for (std::size_t i = 0; i < n; ++i)
-      parent_[i].store(static_cast<Index>(i), std::memory_order_relaxed);
+  explicit ConcurrentUnionFind(std::size_t n) : size_(n), parent_(Allocator().allocate(n)) {
+    advise_huge_pages(parent_, n * sizeof(std::atomic<Index>));
+    for (std::size_t i = 0; i < n; ++i) new (&parent_[i]) std::atomic<Index>(static_cast<Index>(i));
   }
+  ~ConcurrentUnionFind() { Allocator().deallocate(parent_, size_); }  // atomics: trivially destroyed
+  ConcurrentUnionFind(const ConcurrentUnionFind&) = delete;
+  ConcurrentUnionFind& operator=(const ConcurrentUnionFind&) = delete;
 
   // The smallest member of x's set (while unions run: of a set containing x).
   Index find(Index x) {
@@ -56,7 +59,10 @@ class ConcurrentUnionFind {
 
  private:
   // Parents only ever point to smaller indices, so every find ends.
-  std::unique_ptr<std::atomic<Index>[]> parent_;
+  // Its own mapping (page_allocator.h): one per validation, freed after it.
+  using Allocator = PageAllocator<std::atomic<Index>>;
+  std::size_t size_;
+  std::atomic<Index>* parent_;
 };
 
 }  // namespace lastresort::internal
