@@ -39,7 +39,8 @@ void* map_block(std::size_t bytes) {
   const std::uintptr_t aligned = round_up(start, kHugePage);
   if (aligned > start) munmap(mapped, aligned - start);
   const std::uintptr_t end = start + length + slack;
-  if (end > aligned + length) munmap(reinterpret_cast<void*>(aligned + length), end - aligned - length);
+  if (end > aligned + length)
+    munmap(reinterpret_cast<void*>(aligned + length), end - aligned - length);
   return reinterpret_cast<void*>(aligned);
 #else
   (void)bytes;

@@ -1,5 +1,5 @@
 // An allocator for the largest short-lived arrays (Delaunay cells, face
-// tables): a block of at least kOwnMappingBytes gets a memory mapping of its
+// tables, union-find parents): a block of at least kOwnMappingBytes gets a memory mapping of its
 // own, returned to the system when freed.
 //
 // Why: glibc raises its mmap threshold (up to 32 MB) each time a mapped block
