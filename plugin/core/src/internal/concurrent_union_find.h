@@ -22,7 +22,8 @@ class ConcurrentUnionFind {
     advise_huge_pages(parent_, n * sizeof(std::atomic<Index>));
     for (std::size_t i = 0; i < n; ++i) new (&parent_[i]) std::atomic<Index>(static_cast<Index>(i));
   }
-  ~ConcurrentUnionFind() { Allocator().deallocate(parent_, size_); }  // atomics: trivially destroyed
+  // The atomics need no destruction.
+  ~ConcurrentUnionFind() { Allocator().deallocate(parent_, size_); }
   ConcurrentUnionFind(const ConcurrentUnionFind&) = delete;
   ConcurrentUnionFind& operator=(const ConcurrentUnionFind&) = delete;
 
