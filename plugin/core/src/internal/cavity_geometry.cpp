@@ -16,6 +16,14 @@ namespace {
 // needed again (bounded memory on long searches; the answers are the same).
 constexpr std::size_t kMemoCapacity = std::size_t{1} << 22;
 
+// Above this many points the sign rows are packed and, above 117, the planes
+// hashed (cavity_orient_cache.h): looking up the three planes of a tet's faces
+// through its apex then misses the cache more often than evaluating them costs.
+// On the 320k-triangle surface's cavities of 288 and 302 faces, searches were
+// 10-25% faster evaluating them; up to 138 faces, and in bench/cavity.py's
+// cavities, no different.
+constexpr Index kDirectApexPlanesFrom = 96;
+
 // Sorts four distinct ids and returns the parity of the permutation (+1 even):
 // the five compare-exchanges of a sorting network, without branches (the
 // order of a tet's ids is as good as random, so branches mispredict).
@@ -210,9 +218,9 @@ static std::uint64_t sorted_key(const Index* v, int count) {
   return key;
 }
 
-// triangle_meets_open_tet (intersections.h) decided on vertex ids, so a shared
-// vertex gives its exact 0 without arithmetic and every orientation is
-// memoized. Preconditions (checked by face_blocks_tet): the tet is positively
+// meets_open_tet: triangle_meets_open_tet (intersections.h) decided on vertex
+// ids, so a shared vertex gives its exact 0 without arithmetic, with the signs
+// of the tet's planes from the memo in small cavities. Preconditions (checked by face_blocks_tet): the tet is positively
 // oriented and has vertices strictly on both sides of the triangle's plane,
 // so the triangle is not degenerate. `h[i]` is orient3d(tri, tet[i]).
 void CavityGeometry::fetch_planes(TetProbe& probe) {
@@ -229,20 +237,32 @@ bool CavityGeometry::meets_open_tet(const Index* tri, const int* h, TetProbe& pr
   // side. The base first: its signs are at hand (the tet is on its positive side).
   const std::int8_t* base = probe.base_side;
   if (base[tri[0]] <= 0 && base[tri[1]] <= 0 && base[tri[2]] <= 0) return false;
-  fetch_planes(probe);
-  for (const OrientCache::Plane& pl : probe.planes)
-    if (orient_.side(pl, tri[0]) >= 0 && orient_.side(pl, tri[1]) >= 0 &&
-        orient_.side(pl, tri[2]) >= 0)
-      return false;
   const Index* tet = probe.tet.data();
-  // Orientations of an edge of the triangle with two tet vertices, evaluated
-  // directly: the planes through a triangle edge and a tet vertex are too
-  // many to memoize usefully (in a 288-face cavity, looking up their sign
-  // rows cost more than the inline filter).
+  // Orientations evaluated directly, not through the memo: the planes through
+  // a triangle edge and a tet vertex (below) are too many to memoize usefully
+  // (in a 288-face cavity, looking up their sign rows cost more than the
+  // inline filter), and so are, in large cavities, the tet's faces through
+  // its apex (kDirectApexPlanesFrom). Exact either way: the same decisions.
   auto orient = [&](Index a, Index b, Index c, Index d) {
     if (a == b || a == c || a == d || b == c || b == d || c == d) return 0;
     return orient3d_inline(point(a), point(b), point(c), point(d));
   };
+  // The other three faces' planes.
+  if (problem_.size() > kDirectApexPlanesFrom) {
+    for (int f = 0; f < 3; ++f) {
+      const auto& lf = kTetFaces[f];
+      const Index a = tet[lf[0]], b = tet[lf[1]], c = tet[lf[2]];
+      if (orient(a, b, c, tri[0]) >= 0 && orient(a, b, c, tri[1]) >= 0 &&
+          orient(a, b, c, tri[2]) >= 0)
+        return false;
+    }
+  } else {
+    fetch_planes(probe);
+    for (const OrientCache::Plane& pl : probe.planes)
+      if (orient_.side(pl, tri[0]) >= 0 && orient_.side(pl, tri[1]) >= 0 &&
+          orient_.side(pl, tri[2]) >= 0)
+        return false;
+  }
   // The plane cuts the open tet in a convex cross-section; it meets the open
   // triangle unless some edge line u→w of the triangle has the whole section
   // on the side away from the opposite vertex x.
