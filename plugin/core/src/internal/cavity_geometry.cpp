@@ -220,9 +220,10 @@ static std::uint64_t sorted_key(const Index* v, int count) {
 
 // meets_open_tet: triangle_meets_open_tet (intersections.h) decided on vertex
 // ids, so a shared vertex gives its exact 0 without arithmetic, with the signs
-// of the tet's planes from the memo in small cavities. Preconditions (checked by face_blocks_tet): the tet is positively
-// oriented and has vertices strictly on both sides of the triangle's plane,
-// so the triangle is not degenerate. `h[i]` is orient3d(tri, tet[i]).
+// of the tet's planes from the memo in small cavities. Preconditions (checked
+// by face_blocks_tet): the tet is positively oriented and has vertices
+// strictly on both sides of the triangle's plane, so the triangle is not
+// degenerate. `h[i]` is orient3d(tri, tet[i]).
 void CavityGeometry::fetch_planes(TetProbe& probe) {
   if (probe.planes_ready) return;
   for (int f = 0; f < 3; ++f) {
