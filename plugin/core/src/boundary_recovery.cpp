@@ -98,13 +98,12 @@ void check_tets(PointsView points, TetsView tets,
                 "recover_boundary: materials must have one entry per tet");
 }
 
-// Topological checks of Θ (throws); returns the self-intersecting pairs when
-// `crossings` (else none: the caller finds them).
-std::vector<std::array<Index, 2>> check_theta(PointsView points, const std::vector<Tri>& surface,
-                                              bool crossings = true) {
+// Topological checks of Θ (throws).
+void check_theta(PointsView points, const std::vector<Tri>& surface) {
   if (surface.empty()) throw Error(ErrorCode::invalid_argument, "recover_boundary: empty surface");
   SurfaceCheckOptions so;
-  so.self_intersections = crossings;
+  // Crossings are not refused, and recover_checked finds them faster.
+  so.self_intersections = false;
   so.allow_interfaces = true;
   SurfaceReport r = check_surface(points, surface, so);
   if (!r.out_of_range_triangles.empty())
@@ -126,7 +125,6 @@ std::vector<std::array<Index, 2>> check_theta(PointsView points, const std::vect
     throw Error(ErrorCode::inconsistent_orientation,
                 "surface triangles are not consistently oriented", ElementKind::edge,
                 as_elements(r.misoriented_edges));
-  return r.intersecting_pairs;
 }
 
 void check_vertices_used(const WorkMesh& mesh, const std::vector<Tri>& surface) {
@@ -389,15 +387,11 @@ QueueRun recover_queued_faces(WorkMesh& mesh, const std::vector<Tri>& surface,
   return run;
 }
 
-// Θ's self-intersecting pairs: all of them, or, when not `known`, found by
-// recover_checked, which leaves out the pairs of two Θ triangles that are
-// faces of the (valid) input mesh: such faces meet only where they share.
-struct ThetaCrossings {
-  bool known = false;
-  std::vector<std::array<Index, 2>> pairs;
-  // When not known: the search's box tree over every Θ triangle, if built ahead.
-  std::optional<internal::SurfaceBoxTree> boxes;
-};
+// Θ's self-intersecting pairs are found by recover_checked, which leaves out
+// the pairs of two Θ triangles that are faces of the (valid) input mesh: such
+// faces meet only where they share. The search's box tree over every Θ
+// triangle may be built ahead (beside the Delaunay).
+using ThetaBoxes = std::optional<internal::SurfaceBoxTree>;
 
 // options.improve: the improvement of the validated output (`check`, with its
 // adjacency and boundary crossings), in place of the output.
@@ -437,7 +431,7 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
                                std::vector<std::array<Index, 4>> adjacency,
                                const internal::SurfaceTwins& twins,
                                const std::vector<Index>& materials,
-                               const RecoveryOptions& options, ThetaCrossings theta,
+                               const RecoveryOptions& options, ThetaBoxes theta_boxes,
                                internal::Stopwatch& clock, const RecoveryTimings& timings) {
   const PointsView points = in_range.view();
   // The input's statistics on a second thread while the recovery runs: its
@@ -459,14 +453,11 @@ RecoveryResult recover_checked(const internal::ExactRangePoints& in_range,
     const Tri& t = given_surface[f];
     present[f] = mesh.find_face(t[0], t[1], t[2]).tet >= 0;
   }
-  if (!theta.known) {
-    theta.pairs = theta.boxes ? internal::surface_crossings(points, given_surface, *theta.boxes,
-                                                            &present)
-                              : internal::surface_crossings(points, given_surface,
-                                                            std::vector<char>(F, 1), &present);
-    theta.boxes.reset();
-  }
-  const std::vector<std::array<Index, 2>>& intersecting = theta.pairs;
+  const std::vector<std::array<Index, 2>> intersecting =
+      theta_boxes ? internal::surface_crossings(points, given_surface, *theta_boxes, &present)
+                  : internal::surface_crossings(points, given_surface, std::vector<char>(F, 1),
+                                                &present);
+  theta_boxes.reset();
 
   RecoveryResult result;
   result.timings = timings;
@@ -661,10 +652,15 @@ RecoveryResult recover_mesh(PointsView caller_points, TetsView tets,
   const internal::ExactRangePoints in_range(caller_points, "recover_boundary");
   const PointsView points = in_range.view();
   check_tets(points, tets, materials);
-  // The surface check on a second thread while the mesh is checked: they are
-  // independent, and each leaves a core idle for much of its time.
+  // Θ's topology on a second thread while the mesh is checked. The
+  // self-intersection search waits for recover_checked: once the mesh is
+  // known valid, Θ triangles that are faces of it cannot cross each other, so
+  // the search skips those pairs (most of Θ), as in recover_points; and its
+  // box tree no longer sits beside the mesh's face table, which made the
+  // check the recovery's peak (the 80k-triangle surface's peak from Python
+  // 263 -> 237 bytes per output tet, the check 30% faster, the whole call the same).
   auto theta_check =
-      in_background([points, &given_surface] { return check_theta(points, given_surface); });
+      in_background([points, &given_surface] { check_theta(points, given_surface); });
   // Inverted, flat, non-conforming or overlapping input tets would be carried
   // along silently: name them. (The surface's error comes first when both
   // fail: it names non-finite vertices, for instance.)
@@ -675,12 +671,12 @@ RecoveryResult recover_mesh(PointsView caller_points, TetsView tets,
   } catch (...) {
     mesh_error = std::current_exception();
   }
-  ThetaCrossings theta{true, theta_check.get(), std::nullopt};
+  theta_check.get();  // the surface's errors
   if (mesh_error) std::rethrow_exception(mesh_error);
   RecoveryTimings timings;
   timings.input_check = clock.lap();
   return recover_checked(in_range, caller_points, tets, std::move(adjacency), twins, materials,
-                         options, std::move(theta), clock, timings);
+                         options, ThetaBoxes{}, clock, timings);
 }
 
 RecoveryResult recover_points(PointsView caller_points, const internal::SurfaceTwins& twins,
@@ -697,7 +693,7 @@ RecoveryResult recover_points(PointsView caller_points, const internal::SurfaceT
   // Then, on that thread too, the box tree of the self-intersection search
   // (which needs the triangulation only to skip the triangles that are its faces).
   auto theta_check = in_background([points, &surface] {
-    check_theta(points, surface, false);
+    check_theta(points, surface);
     return internal::surface_box_tree(points, surface, std::vector<char>(surface.size(), 1));
   });
   std::vector<std::array<Index, 4>> adjacency;
@@ -710,14 +706,13 @@ RecoveryResult recover_points(PointsView caller_points, const internal::SurfaceT
   }
   RecoveryTimings timings;
   timings.delaunay = clock.lap();
-  ThetaCrossings theta;
-  theta.boxes = theta_check.get();
+  ThetaBoxes theta_boxes = theta_check.get();
   if (delaunay_error) std::rethrow_exception(delaunay_error);
   // The Θ check and the self-intersection search's box tree ran beside the
   // triangulation: this is the wait for them, if any.
   timings.input_check = clock.lap();
   return recover_checked(in_range, caller_points, triangulation.tets, std::move(adjacency), twins,
-                         {}, options, std::move(theta), clock, timings);
+                         {}, options, std::move(theta_boxes), clock, timings);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <future>
+#include <type_traits>
 #include <vector>
 
 #include "internal/predicates_inline.h"
@@ -15,9 +16,14 @@ namespace lastresort::internal {
 template <class Work>
 auto in_background(Work work) {
   return std::async(std::launch::async, [work] {
-    auto result = work();
-    flush_predicate_counts();
-    return result;
+    if constexpr (std::is_void_v<decltype(work())>) {
+      work();
+      flush_predicate_counts();
+    } else {
+      auto result = work();
+      flush_predicate_counts();
+      return result;
+    }
   });
 }
 
