@@ -29,7 +29,7 @@ TEST(PageAllocator, LargeBlocksAreHugePageAlignedAndAdvisable) {
   reserve_huge(w, std::size_t{6} << 20);  // 48 MB: mapped, 2 MB aligned, advised
   EXPECT_GE(w.capacity(), std::size_t{6} << 20);
   if (kMappedBlocks) {
-    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(w.data()) % (std::size_t{2} << 20), 0u);
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(w.data()) % kHugePageBytes, 0u);
   }
   w.resize(std::size_t{6} << 20);
   std::iota(w.begin(), w.end(), 0.0);
@@ -40,7 +40,7 @@ TEST(PageAllocator, LargeBlocksAreHugePageAlignedAndAdvisable) {
 
 TEST(PageAllocator, BlocksJustAroundTheThresholdRoundTrip) {
   for (std::size_t bytes : {kOwnMappingBytes - 1, kOwnMappingBytes, kOwnMappingBytes + 1,
-                            std::size_t{4} << 20, (std::size_t{4} << 20) + 4093}) {
+                            kHugePageAdviceFrom, kHugePageAdviceFrom + 4093}) {
     PageAllocator<char> a;
     char* p = a.allocate(bytes);
     p[0] = 'a';

@@ -10,9 +10,8 @@ namespace lastresort::internal {
 
 void advise_huge_pages(const void* data, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::size_t kSmallest = std::size_t{4} << 20;
-  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
-  if (data == nullptr || bytes < kSmallest) return;
+  constexpr std::uintptr_t kHugePage = kHugePageBytes;
+  if (data == nullptr || bytes < kHugePageAdviceFrom) return;
   const std::uintptr_t start = reinterpret_cast<std::uintptr_t>(data);
   const std::uintptr_t begin = (start + kHugePage - 1) / kHugePage * kHugePage;
   const std::uintptr_t end = (start + bytes) / kHugePage * kHugePage;

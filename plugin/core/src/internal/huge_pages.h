@@ -12,13 +12,17 @@
 
 namespace lastresort::internal {
 
-// Asks for huge pages on the 2 MB-aligned blocks that lie wholly inside
-// [data, data + bytes), when the range is large (below a few megabytes the TLB
-// covers it anyway). A huge page is faulted in whole, so `bytes` should be the
-// part the caller will write: then no page holds memory that a 4 KB page would
-// not, and the peak does not grow. Pages faulted in afterwards are huge, so
-// call it before the memory is first written. A hint only: no effect on the
-// contents, nothing off Linux.
+// The huge page size on x86-64 and arm64 Linux, and the smallest range worth
+// advising (below a few megabytes the TLB covers it anyway).
+inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+inline constexpr std::size_t kHugePageAdviceFrom = std::size_t{4} << 20;
+
+// Asks for huge pages on the 2 MB-aligned blocks that lie wholly inside [data,
+// data + bytes), when the range is at least kHugePageAdviceFrom. A huge page is
+// faulted in whole, so `bytes` should be the part the caller will write: then
+// no page holds memory that a 4 KB page would not, and the peak does not grow.
+// Pages faulted in afterwards are huge, so call it before the memory is first
+// written. A hint only: no effect on the contents, nothing off Linux.
 void advise_huge_pages(const void* data, std::size_t bytes);
 
 // v.reserve(capacity), advising huge pages on the first `written` elements of

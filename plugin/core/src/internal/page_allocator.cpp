@@ -2,6 +2,8 @@
 
 #include <cstdint>
 
+#include "internal/huge_pages.h"
+
 #if LASTRESORT_MAPPED_BLOCKS
 #include <sys/mman.h>
 #include <unistd.h>
@@ -18,10 +20,6 @@ std::size_t page_size() {
 
 std::size_t round_up(std::size_t n, std::size_t to) { return (n + to - 1) / to * to; }
 
-// Blocks from this size start on a 2 MB boundary, so that huge-page advice
-// (given from 4 MB) can cover them from their first byte.
-constexpr std::size_t kAlignFrom = std::size_t{4} << 20;
-constexpr std::size_t kHugePage = std::size_t{2} << 20;
 #endif
 
 }  // namespace
@@ -29,14 +27,16 @@ constexpr std::size_t kHugePage = std::size_t{2} << 20;
 void* map_block(std::size_t bytes) {
 #if LASTRESORT_MAPPED_BLOCKS
   const std::size_t length = round_up(bytes, page_size());
-  const std::size_t slack = bytes >= kAlignFrom ? kHugePage : 0;
+  // Blocks that huge-page advice would cover start on a huge-page boundary,
+  // so that it covers them from their first byte.
+  const std::size_t slack = bytes >= kHugePageAdviceFrom ? kHugePageBytes : 0;
   void* mapped = mmap(nullptr, length + slack, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
                       -1, 0);
   if (mapped == MAP_FAILED) throw std::bad_alloc();
   if (slack == 0) return mapped;
   // Keep the 2 MB-aligned `length` bytes inside, unmap the rest (whole pages).
   const std::uintptr_t start = reinterpret_cast<std::uintptr_t>(mapped);
-  const std::uintptr_t aligned = round_up(start, kHugePage);
+  const std::uintptr_t aligned = round_up(start, kHugePageBytes);
   if (aligned > start) munmap(mapped, aligned - start);
   const std::uintptr_t end = start + length + slack;
   if (end > aligned + length)
