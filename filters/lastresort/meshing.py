@@ -296,7 +296,8 @@ class ImproveResult(NamedTuple):
 def improve_quality(points, tets, surface=None, materials=None, threshold: float = 0.3,
                     measure: str = "volume_ratio", cavity_budget: int = 2000, max_passes: int = 3,
                     total_budget: int = 0, time_budget: float = 0.0, grow: int = 0,
-                    star_threshold: float = 0.05, threads: int = 0) -> ImproveResult:
+                    star_threshold: float = 0.05, star_floor: float = 0.05,
+                    threads: int = 0) -> ImproveResult:
     """Raises the worst elements by LAST RESORT cavity refills, adding or moving no vertex.
 
     Elements with quality <= ``threshold`` are processed worst first: a cavity
@@ -328,6 +329,11 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     star_threshold : float
         Elements at or below it also get the paper's (larger, slower) cavity;
         the default 0.05 is the sliver level. ``threshold`` gives it to all.
+    star_floor : float
+        The paper's cavity is refilled only when every new element is above this
+        too (default: the sliver level), so that it removes a sliver rather than
+        trading it for several slightly better ones; this keeps its searches short.
+        0 accepts any strictly better worst element.
     threads : int
         Threads searching the cavities of far-apart elements at once (0: every
         core). The result is the same for every thread count.
@@ -347,7 +353,7 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     surface = as_surface(np.empty((0, 3), np.int32) if surface is None else surface, len(points))
     material_ids = as_materials(materials, len(tets))
     options = _improve_options(threshold, measure, cavity_budget, max_passes, total_budget,
-                               time_budget, grow, star_threshold, threads)
+                               time_budget, grow, star_threshold, star_floor, threads)
     out = _core.improve_quality(points, tets, surface, material_ids, options)
     report = _improve_report(out)
     new_materials = out["materials"] if len(out["materials"]) else np.zeros(len(out["tets"]), np.int32)
@@ -377,12 +383,13 @@ def _improve_report(out: dict) -> dict:
 
 
 def _improve_options(threshold, measure, cavity_budget, max_passes, total_budget, time_budget,
-                     grow, star_threshold, threads) -> dict:
+                     grow, star_threshold, star_floor, threads) -> dict:
     """improve_quality's options as the binding's dict."""
     return {"threshold": float(threshold), "measure": measure, "cavity_budget": int(cavity_budget),
             "max_passes": int(max_passes), "total_budget": int(total_budget),
             "time_budget": float(time_budget), "grow": int(grow),
-            "star_threshold": float(star_threshold), "threads": int(threads)}
+            "star_threshold": float(star_threshold), "star_floor": float(star_floor),
+            "threads": int(threads)}
 
 
 def _improve_request(improve, threads: int):

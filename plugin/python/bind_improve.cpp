@@ -16,6 +16,7 @@ ImproveOptions improve_options(const nb::dict& o) {
   options.time_budget_seconds = nb::cast<double>(o["time_budget"]);
   options.grow = nb::cast<int>(o["grow"]);
   options.star_cavity_threshold = nb::cast<double>(o["star_threshold"]);
+  options.star_cavity_floor = nb::cast<double>(o["star_floor"]);
   options.threads = nb::cast<int>(o["threads"]);
   return options;
 }

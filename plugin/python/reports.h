@@ -14,7 +14,8 @@ nanobind::dict stats_dict(const QualityStats& s);
 
 // ImproveOptions from improve_quality's keyword options, as a dict with the
 // keys threshold, measure, cavity_budget, max_passes, total_budget,
-// time_budget, grow, star_threshold, threads (the Python layer fills them all).
+// time_budget, grow, star_threshold, star_floor, threads (the Python layer fills
+// them all).
 ImproveOptions improve_options(const nanobind::dict& options);
 
 // ImproveResult as a dict: tets, materials, improved_elements, the unimproved

@@ -1,5 +1,6 @@
 """Boundary recovery end to end: every missing face recovered, no Steiner point, the exact
 validator passes, materials right; on both paths, with and without interior points."""
+import functools
 import json
 
 import meshio
@@ -244,6 +245,23 @@ def test_paper_cavity_threshold_decides_which_elements_get_the_vertex_stars(samp
         after[star] = result.report["quality_after"]
     assert after[-1.0]["slivers"] > 0 and after[0.05]["slivers"] == 0
     assert after[-1.0]["min"] < after[0.05]["min"] <= after[0.3]["min"]
+
+
+def test_star_floor_keeps_only_paper_cavity_refills_above_it(samples):
+    """The paper's cavity is refilled only when every new tet clears star_floor:
+    a floor no tet can clear leaves exactly what face-neighbour cavities give,
+    and any floor keeps every refill's tets above it or the cavity as it was."""
+    points, surface = read_surface(samples / "twin_boxes.ply")
+    tets, materials, _ = lastresort.recover_boundary(points, lastresort.delaunay(points), surface)
+    improve = functools.partial(lastresort.improve_quality, points, tets, surface, materials,
+                                threshold=0.3, threads=1)
+    no_star = improve(star_threshold=-1.0)
+    unreachable = improve(star_floor=2.0)  # the volume ratio is at most 1
+    assert np.array_equal(unreachable.tets, no_star.tets)
+    for floor in (0.0, 0.05, 0.2):
+        result = improve(star_floor=floor)
+        assert lastresort.validate(points, result.tets, surface, result.materials).valid
+        assert result.report["quality_after"]["min"] > no_star.report["quality_after"]["min"]
 
 
 def test_unimproved_elements_say_whether_all_their_vertices_are_on_the_surface(samples):

@@ -167,6 +167,8 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
       }
       CavityOptions co;
       co.threshold = worst;  // strictly better worst element, or nothing
+      const bool star = level == 2;
+      if (star) co.threshold = std::max(worst, options.star_cavity_floor);
       co.measure = options.measure;
       co.optimize = true;
       co.node_budget = options.cavity_node_budget;
@@ -180,7 +182,8 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
         co.time_budget_seconds = std::max(1e-6, options.time_budget_seconds - elapsed());
       std::vector<Index> key;
       if (remember) {
-        key.reserve(2 + 5 * cavity.tets.size());
+        key.reserve(3 + 5 * cavity.tets.size());
+        key.push_back(star);  // the same tets with another threshold
         key.push_back(static_cast<Index>(co.node_budget >> 31));
         key.push_back(static_cast<Index>(co.node_budget & 0x7fffffff));
         for (Index c : cavity.tets) {

@@ -39,6 +39,16 @@ struct ImproveOptions {
   // reports count them); set it to `threshold` to give it to every target (a
   // little better, and ten or more times slower).
   double star_cavity_threshold = 0.05;
+  // A vertex-star cavity is refilled only when every new tet is also above
+  // this floor (the default: the sliver level), so that the paper's cavity,
+  // the expensive last resort, is spent on removing a sliver rather than on
+  // trading it for slightly better ones, which is the small cavities' work.
+  // Asked for that, its searches end far sooner: most star cavities of a
+  // sliver have a better worst element only with more slivers, which the
+  // acceptance rule then refused after a search to optimality (an
+  // 80k-triangle folded surface took 278 s to improve instead of 22 s, for
+  // 4% fewer slivers). 0: any strictly better worst element.
+  double star_cavity_floor = 0.05;
   // Threads that search the cavities of far-apart elements at once (<= 0:
   // every core). The output is the same for every thread count.
   int threads = 0;
