@@ -9,9 +9,11 @@
 #include "internal/batches.h"
 #include "internal/exact_range.h"
 #include "internal/face_index.h"
+#include "internal/flat_key_map.h"
 #include "internal/improve_checked.h"
 #include "internal/input_mesh.h"
 #include "internal/mesh_cavity.h"
+#include "internal/mix64.h"
 #include "internal/stopwatch.h"
 #include "internal/carving.h"
 #include "lastresort/cavity_search.h"
@@ -66,6 +68,42 @@ bool is_sliver(const WorkMesh& m, const Tet& t) {
   return lastresort::is_sliver(m.point(t[0]), m.point(t[1]), m.point(t[2]), m.point(t[3]));
 }
 
+// A search's exact input (the cavity's tets in their slots, which fix its
+// shell, constraints and threshold, whether it is a star cavity, and the node
+// budget) as two independent 64-bit hashes, as the search's own table of dead
+// fronts keeps them: equal inputs give equal keys, and different inputs the
+// same pair with probability 2^-128.
+struct SearchKey {
+  std::uint64_t hash = 0;  // nonzero: FlatKeyMap's key
+  std::uint64_t check = 0;
+};
+
+struct RememberedSearch {
+  std::uint64_t check = 0;
+  CavityStatus status = CavityStatus::infeasible;
+};
+
+SearchKey search_key(const WorkMesh& mesh, const Cavity& cavity, bool star,
+                     std::int64_t node_budget) {
+  SearchKey key{0x6a09e667f3bcc909ULL, 0xbb67ae8584caa73bULL};
+  auto add = [&](std::uint64_t x) {
+    key.hash = internal::mix64(key.hash ^ x);
+    key.check = internal::mix64(key.check ^ (x * 0xff51afd7ed558ccdULL));
+  };
+  add(star);
+  add(static_cast<std::uint64_t>(node_budget));
+  for (Index c : cavity.tets) {
+    add(static_cast<std::uint32_t>(c));
+    const Tet& t = mesh.tets[c];
+    add(static_cast<std::uint64_t>(static_cast<std::uint32_t>(t[0])) << 32 |
+        static_cast<std::uint32_t>(t[1]));
+    add(static_cast<std::uint64_t>(static_cast<std::uint32_t>(t[2])) << 32 |
+        static_cast<std::uint32_t>(t[3]));
+  }
+  key.hash |= 1;
+  return key;
+}
+
 }  // namespace
 
 namespace internal {
@@ -105,7 +143,10 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
   // the same cavity (same tets in the same slots, so the same shell, constraints
   // and threshold) and the same node budget would get the same answer. A time
   // budget makes answers depend on the clock, so then nothing is remembered.
-  std::map<std::vector<Index>, CavityStatus> rejected_status;
+  // The inputs are kept as fingerprints (SearchKey): hundreds of thousands of
+  // searches are remembered on large meshes, and the inputs themselves took
+  // 5 ints per tet and a tree look-up each.
+  internal::FlatKeyMap<RememberedSearch> rejected_status(16);
   const bool remember = options.time_budget_seconds <= 0;
 
   // What the cavities around one target gave, found on the mesh as it was:
@@ -120,7 +161,7 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
     std::int64_t nodes = 0;
     Index cavities = 0;
     int levels = 0;  // cavity levels tried (the cavity above is the largest when not accepted)
-    std::vector<std::pair<std::vector<Index>, CavityStatus>> rejected;
+    std::vector<std::pair<SearchKey, CavityStatus>> rejected;
   };
   // Level 0: the element and its face neighbours (cheap, like a flip);
   // level 1: one more layer of face neighbours; level 2, for the worst
@@ -180,19 +221,12 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
       }
       if (options.time_budget_seconds > 0)
         co.time_budget_seconds = std::max(1e-6, options.time_budget_seconds - elapsed());
-      std::vector<Index> key;
+      SearchKey key;
       if (remember) {
-        key.reserve(3 + 5 * cavity.tets.size());
-        key.push_back(star);  // the same tets with another threshold
-        key.push_back(static_cast<Index>(co.node_budget >> 31));
-        key.push_back(static_cast<Index>(co.node_budget & 0x7fffffff));
-        for (Index c : cavity.tets) {
-          key.push_back(c);
-          key.insert(key.end(), mesh.tets[c].begin(), mesh.tets[c].end());
-        }
-        auto seen = rejected_status.find(key);
-        if (seen != rejected_status.end()) {
-          p.status = seen->second;
+        key = search_key(mesh, cavity, star, co.node_budget);
+        const RememberedSearch* seen = rejected_status.find(key.hash);
+        if (seen != nullptr && seen->check == key.check) {
+          p.status = seen->status;
           continue;
         }
       }
@@ -233,7 +267,7 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
         p.fill = std::move(r.tets);
         return p;
       }
-      if (remember) p.rejected.emplace_back(std::move(key), r.status);
+      if (remember) p.rejected.emplace_back(key, r.status);
     }
     return p;
   };
@@ -252,14 +286,14 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
   struct Unimproved {
     std::uint64_t at;
     int levels;
-    Cavity cavity;
+    std::vector<Index> watched;  // ReplacementClock::watched_tets of the largest cavity
   };
   std::vector<Unimproved> unimproved;
   std::vector<int> unimproved_of;  // by slot: its entry in `unimproved`, or -1
   auto still_unimproved = [&](Index t, double q0, bool small_only) {
     if (static_cast<std::size_t>(t) >= unimproved_of.size() || unimproved_of[t] < 0) return false;
     const Unimproved& u = unimproved[unimproved_of[t]];
-    return u.levels >= levels_for(q0, small_only) && !clock.changed_since(u.cavity, u.at);
+    return u.levels >= levels_for(q0, small_only) && !clock.changed_since(u.watched, u.at);
   };
   auto remember_unimproved = [&](Index t, Unimproved u) {
     if (static_cast<std::size_t>(t) >= unimproved_of.size())
@@ -314,7 +348,8 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
         const Index t = p.target;
         result.nodes += p.nodes;
         result.cavities += p.cavities;
-        for (auto& [key, status] : p.rejected) rejected_status.emplace(std::move(key), status);
+        for (const auto& [key, status] : p.rejected)
+          rejected_status.insert(key.hash, RememberedSearch{key.check, status});
         const Tet target = mesh.tets[t];
         bool accepted = false;
         if (p.accepted) {
@@ -345,7 +380,8 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
           const bool settled = p.status == CavityStatus::optimal ||
                                p.status == CavityStatus::infeasible;  // not cut by the clock
           if (remember || settled)
-            remember_unimproved(t, Unimproved{planned_at, p.levels, std::move(p.cavity)});
+            remember_unimproved(t, Unimproved{planned_at, p.levels,
+                                              internal::ReplacementClock::watched_tets(p.cavity)});
         }
       }
     }

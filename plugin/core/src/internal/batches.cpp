@@ -44,13 +44,22 @@ void ReplacementClock::replaced(const Cavity& cavity, const std::vector<Index>& 
 }
 
 bool ReplacementClock::changed_since(const Cavity& cavity, std::uint64_t t) const {
+  return changed_since(watched_tets(cavity), t);
+}
+
+bool ReplacementClock::changed_since(const std::vector<Index>& watched, std::uint64_t t) const {
   if (t == now_) return false;
   if (t < base_) return true;  // planned before the base moved: what changed is forgotten
-  for (Index tet : cavity.tets)
+  for (Index tet : watched)
     if (replaced_after(tet, t)) return true;
-  for (const FaceRef& o : cavity.shell_outside)
-    if (replaced_after(o.tet, t)) return true;
   return false;
+}
+
+std::vector<Index> ReplacementClock::watched_tets(const Cavity& cavity) {
+  std::vector<Index> watched = cavity.tets;
+  for (const FaceRef& o : cavity.shell_outside)
+    if (o.tet >= 0) watched.push_back(o.tet);
+  return watched;
 }
 
 void TargetQueue::reset(std::vector<Entry> sorted) {

@@ -42,6 +42,10 @@ class ReplacementClock {
   // One insertion: the cavity's tets gave way to the slots `new_tets`.
   void replaced(const Cavity& cavity, const std::vector<Index>& new_tets);
   bool changed_since(const Cavity& cavity, std::uint64_t t) const;
+  // The same for the tets `watched_tets` gave: what to keep of a cavity read
+  // long ago to ask this later (a fraction of the cavity's memory).
+  bool changed_since(const std::vector<Index>& watched, std::uint64_t t) const;
+  static std::vector<Index> watched_tets(const Cavity& cavity);
 
  private:
   bool replaced_after(Index tet, std::uint64_t t) const {
