@@ -306,7 +306,8 @@ def improve_quality(points, tets, surface=None, materials=None, threshold: float
     sharing a vertex with it, grown by ``grow`` layers) is carved out and
     refilled by the search that maximizes the worst quality; a refill is kept
     only when the cavity's worst element strictly improves (and, when its mean
-    drops, it adds no sliver). Surface triangles and material interfaces are
+    drops, it adds no sliver; the paper's cavity, only when every new element
+    is above ``star_floor``). Surface triangles and material interfaces are
     kept as faces. Sweeps with the two small cavities come before any pass with
     the paper's cavity, and a refill's own poor tets join the pass they were made
     in, so a run cut short by ``time_budget`` has raised the worst elements most.

@@ -93,7 +93,8 @@ struct ImproveResult {
 // the shell, and so the mesh boundary, is kept exactly. A refill is accepted only
 // when its worst element is strictly better than the cavity's current worst,
 // and, if its mean quality is lower, it has no more slivers (is_sliver) than the
-// tets it replaces.
+// tets it replaces; a vertex-star cavity's, only when its worst element is also
+// above star_cavity_floor.
 // Points are never added or moved. Input arrays are not modified. Deterministic
 // for the same input and node budgets. Throws Error(invalid_argument) for
 // out-of-range indices or a materials array of the wrong length, and
