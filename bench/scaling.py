@@ -10,6 +10,11 @@ baseline is that size (VmRSS: interpreter, numpy, inputs loaded), the peak is Vm
 after recovery, and bytes per tet = (peak - baseline) / tets, printed per output tet
 and per tet of the Delaunay mesh recovery starts from. (getrusage's ru_maxrss is
 not used: it keeps the peaks of exited threads, which clear_refs does not reset.)
+That peak includes one-off costs: the library's code, paged in on first use
+(0.6 MB, 76 bytes per output tet at 5k triangles) and the first thread stacks. A
+second, memory-only process per case runs the same calls on the smallest folded
+surface (320 triangles) first and then measures the same way: "B/tet warm", the
+memory that grows with the mesh.
 A second table splits the best run's time per missing face by the report's phases.
 """
 from __future__ import annotations
@@ -29,9 +34,15 @@ import numpy as np
 import lastresort
 from lastresort.interior import auto_interior_points
 from inputs import folded_surface
-points, triangles = folded_surface({size})
-if {interior}:
-    points = np.concatenate([points, auto_interior_points(points, triangles, seed=1)])
+def load(size):
+    points, triangles = folded_surface(size)
+    if {interior}:
+        points = np.concatenate([points, auto_interior_points(points, triangles, seed=1)])
+    return points, triangles
+if {warm}:  # pay the one-off costs first: code pages, thread stacks
+    small_points, small_triangles = load(2)
+    lastresort.recover_boundary(small_points, lastresort.delaunay(small_points), small_triangles)
+points, triangles = load({size})
 def status_bytes(field):
     with open("/proc/self/status") as f:
         for line in f:
@@ -67,17 +78,22 @@ print(json.dumps(dict(triangles=len(triangles), points=len(points), delaunay_tet
 
 
 def run_case(size: int, interior: bool, repeat: int) -> dict:
-    code = CASE.format(here=str(HERE), size=size, interior=interior, repeat=repeat)
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    row = json.loads(out.stdout.strip().splitlines()[-1])
+    def run(warm: bool, repeat: int) -> dict:
+        code = CASE.format(here=str(HERE), size=size, interior=interior, repeat=repeat, warm=warm)
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+        return json.loads(out.stdout.strip().splitlines()[-1])
+
+    row = run(False, repeat)
     row["interior_points"] = interior
+    row["bytes_per_tet_warm"] = run(True, 1)["bytes_per_tet"]
     return row
 
 
 def series(sizes, repeat: int = 3) -> list[dict]:
     rows = []
     print(f"{'triangles':>9} {'interior':>8} {'points':>8} {'tets':>9} {'missing':>7} {'left':>4} "
-          f"{'valid':>5} {'Delaunay s':>10} {'recovery s':>10} {'us/face':>8} {'B/tet':>6} {'B/in-tet':>8}")
+          f"{'valid':>5} {'Delaunay s':>10} {'recovery s':>10} {'us/face':>8} {'B/tet':>6} {'B/in-tet':>8} "
+          f"{'B/tet warm':>10}")
     for size in sizes:
         for interior in (False, True):
             r = run_case(size, interior, repeat)
@@ -85,7 +101,7 @@ def series(sizes, repeat: int = 3) -> list[dict]:
             print(f"{r['triangles']:>9} {str(interior):>8} {r['points']:>8} {r['tets']:>9} "
                   f"{r['missing']:>7} {r['left']:>4} {str(r['valid']):>5} {r['delaunay_seconds']:>10.3f} "
                   f"{r['recovery_seconds']:>10.3f} {r['us_per_missing_face']:>8.1f} {r['bytes_per_tet']:>6.0f} "
-                  f"{r['bytes_per_input_tet']:>8.0f}")
+                  f"{r['bytes_per_input_tet']:>8.0f} {r['bytes_per_tet_warm']:>10.0f}")
     print_phases(rows)
     return rows
 
