@@ -72,15 +72,26 @@ bool is_sliver(const WorkMesh& m, const Tet& t) {
 // shell, constraints and threshold, whether it is a star cavity, and the node
 // budget) as two independent 64-bit hashes, as the search's own table of dead
 // fronts keeps them: equal inputs give equal keys, and different inputs the
-// same pair with probability 2^-128.
+// same pair with probability about 2^-125 (the bits kept).
 struct SearchKey {
   std::uint64_t hash = 0;  // nonzero: FlatKeyMap's key
   std::uint64_t check = 0;
 };
 
-struct RememberedSearch {
-  std::uint64_t check = 0;
-  CavityStatus status = CavityStatus::infeasible;
+// A remembered search in 8 bytes: its check word, whose two low bits hold the
+// status instead (the table holds hundreds of thousands on large meshes).
+class RememberedSearch {
+ public:
+  RememberedSearch() = default;
+  RememberedSearch(const SearchKey& key, CavityStatus status)
+      : word_((key.check & ~kStatusBits) | static_cast<std::uint64_t>(status)) {}
+  bool matches(const SearchKey& key) const { return (word_ & ~kStatusBits) == (key.check & ~kStatusBits); }
+  CavityStatus status() const { return static_cast<CavityStatus>(word_ & kStatusBits); }
+
+ private:
+  static constexpr std::uint64_t kStatusBits = 3;
+  static_assert(static_cast<int>(CavityStatus::budget) == 3, "CavityStatus fits in two bits");
+  std::uint64_t word_ = 0;
 };
 
 SearchKey search_key(const WorkMesh& mesh, const Cavity& cavity, bool star,
@@ -225,8 +236,8 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
       if (remember) {
         key = search_key(mesh, cavity, star, co.node_budget);
         const RememberedSearch* seen = rejected_status.find(key.hash);
-        if (seen != nullptr && seen->check == key.check) {
-          p.status = seen->status;
+        if (seen != nullptr && seen->matches(key)) {
+          p.status = seen->status();
           continue;
         }
       }
@@ -349,7 +360,7 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
         result.nodes += p.nodes;
         result.cavities += p.cavities;
         for (const auto& [key, status] : p.rejected)
-          rejected_status.insert(key.hash, RememberedSearch{key.check, status});
+          rejected_status.insert(key.hash, RememberedSearch(key, status));
         const Tet target = mesh.tets[t];
         bool accepted = false;
         if (p.accepted) {
