@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <map>
 
 #include "internal/background.h"
 #include "internal/batches.h"
@@ -149,7 +148,10 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
            (options.time_budget_seconds > 0 && elapsed() >= options.time_budget_seconds);
   };
 
-  std::map<Tet, UnimprovedReason> last_reason;  // by vertices: slots are reused
+  // By slot: why its tet's last search was not accepted, or kNoReason (a slot
+  // given a new tet starts again).
+  constexpr std::int8_t kNoReason = -1;
+  std::vector<std::int8_t> last_reason(tets.size(), kNoReason);
   // Searches that were not accepted, by their exact input: a later pass meeting
   // the same cavity (same tets in the same slots, so the same shell, constraints
   // and threshold) and the same node budget would get the same answer. A time
@@ -361,7 +363,6 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
         result.cavities += p.cavities;
         for (const auto& [key, status] : p.rejected)
           rejected_status.insert(key.hash, RememberedSearch(key, status));
-        const Tet target = mesh.tets[t];
         bool accepted = false;
         if (p.accepted) {
           if (clock.changed_since(p.cavity, planned_at)) {  // an earlier refill did: plan again
@@ -374,7 +375,9 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
             if (quality.size() < mesh.tets.size()) quality.resize(mesh.tets.size());
             // The refill's own poor tets join this pass, in quality order: the
             // worst element now is always the next target.
+            if (last_reason.size() < mesh.tets.size()) last_reason.resize(mesh.tets.size(), kNoReason);
             for (Index id : ids) {
+              last_reason[id] = kNoReason;
               quality[id] = quality_of(mesh, mesh.tets[id], options.measure);
               if (quality[id] <= options.threshold) queue.push({quality[id], id});
             }
@@ -384,10 +387,10 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
         if (accepted) {
           ++result.improved_elements;
           improved_any = true;
-          last_reason.erase(target);
         } else {
-          last_reason[target] = p.status == CavityStatus::budget ? UnimprovedReason::budget
-                                                                 : UnimprovedReason::no_better_fill;
+          last_reason[t] = static_cast<std::int8_t>(p.status == CavityStatus::budget
+                                                        ? UnimprovedReason::budget
+                                                        : UnimprovedReason::no_better_fill);
           const bool settled = p.status == CavityStatus::optimal ||
                                p.status == CavityStatus::infeasible;  // not cut by the clock
           if (remember || settled)
@@ -416,9 +419,8 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
     result.min_quality_after = std::min(result.min_quality_after, quality[s]);
     sum += quality[s];
     if (quality[s] <= options.threshold) {
-      auto it = last_reason.find(mesh.tets[s]);
       UnimprovedReason why = spent() ? UnimprovedReason::budget : UnimprovedReason::no_better_fill;
-      if (it != last_reason.end()) why = it->second;
+      if (last_reason[s] != kNoReason) why = static_cast<UnimprovedReason>(last_reason[s]);
       const Tet& t = mesh.tets[s];
       const bool all_on_surface =
           std::all_of(t.begin(), t.end(), [&](Index v) { return on_surface[v] != 0; });
