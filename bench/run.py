@@ -43,11 +43,17 @@ def plot(out: Path) -> None:
     ax.set_title("Delaunay 3D")
     ax.legend()
     s = json.loads((out / "scaling.json").read_text())
-    for interior, marker in ((False, "o-"), (True, "s-")):
+    for interior, marker, color in ((False, "o-", "C0"), (True, "s-", "C1")):
         rows = [r for r in s if r["interior_points"] == interior]
         label = "with interior points" if interior else "surface points only"
-        axes[1].semilogx([r["triangles"] for r in rows], [r["us_per_missing_face"] for r in rows], marker, label=label)
-        axes[2].semilogx([r["tets"] for r in rows], [r["bytes_per_tet"] for r in rows], marker, label=label)
+        axes[1].semilogx([r["triangles"] for r in rows], [r["us_per_missing_face"] for r in rows], marker,
+                         color=color, label=label)
+        axes[2].semilogx([r["tets"] for r in rows], [r["bytes_per_tet"] for r in rows], marker,
+                         color=color, label=label)
+        if all("bytes_per_tet_warm" in r for r in rows):  # older JSON lacks it
+            axes[2].semilogx([r["tets"] for r in rows], [r["bytes_per_tet_warm"] for r in rows],
+                             marker.replace("-", ":"), color=color, mfc="none",
+                             label=f"{label}, after a warm-up")
     axes[1].set_xlabel("surface triangles")
     axes[1].set_ylabel("recovery µs per missing face")
     axes[1].set_title("recovery time per missing face")
