@@ -92,9 +92,10 @@ def main() -> None:
         "--json", str(out / "delaunay.json"))
     run("recovery.py", "--sizes", *sizes[:3], "--json", str(out / "recovery.json"))
     run("cavity.py", "--per-kind", "30" if args.quick else "150", "--json", str(out / "cavity.json"))
-    # Improvement is the slow stage today: one folded size (1,280 or 5,120 triangles).
-    run("quality.py", "--sizes", "3" if args.quick else "4", "--json", str(out / "quality.json"))
-    run("scaling.py", "--sizes", *sizes, "--json", str(out / "scaling.json"))
+    run("quality.py", "--sizes", *(["3"] if args.quick else ["4", "5"]), "--json", str(out / "quality.json"))
+    # The full run also times the improvement over the scaling series (a few minutes more).
+    run("scaling.py", "--sizes", *sizes, *([] if args.quick else ["--improve"]),
+        "--json", str(out / "scaling.json"))
     plot(out)
 
 
