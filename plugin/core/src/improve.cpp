@@ -84,7 +84,9 @@ class RememberedSearch {
   RememberedSearch() = default;
   RememberedSearch(const SearchKey& key, CavityStatus status)
       : word_((key.check & ~kStatusBits) | static_cast<std::uint64_t>(status)) {}
-  bool matches(const SearchKey& key) const { return (word_ & ~kStatusBits) == (key.check & ~kStatusBits); }
+  bool matches(const SearchKey& key) const {
+    return (word_ & ~kStatusBits) == (key.check & ~kStatusBits);
+  }
   CavityStatus status() const { return static_cast<CavityStatus>(word_ & kStatusBits); }
 
  private:
@@ -375,7 +377,8 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
             if (quality.size() < mesh.tets.size()) quality.resize(mesh.tets.size());
             // The refill's own poor tets join this pass, in quality order: the
             // worst element now is always the next target.
-            if (last_reason.size() < mesh.tets.size()) last_reason.resize(mesh.tets.size(), kNoReason);
+            if (last_reason.size() < mesh.tets.size())
+              last_reason.resize(mesh.tets.size(), kNoReason);
             for (Index id : ids) {
               last_reason[id] = kNoReason;
               quality[id] = quality_of(mesh, mesh.tets[id], options.measure);
