@@ -202,6 +202,30 @@ TEST(Improve, BudgetedRunRaisesTheWorstElementFirst) {
             0.5 * (full.min_quality_after - full.min_quality_before));
 }
 
+// A vertex-star cavity is refilled only when every new tet clears
+// star_cavity_floor: a floor above every possible quality leaves exactly what
+// the two small cavities give, while a floor of 0 lets star refills change the
+// result (so the comparison is not vacuous).
+TEST(Improve, StarCavityFloorGatesTheStarRefills) {
+  const std::vector<Point> pts = jittered_points(40, 7);
+  const std::vector<Tet> tets = delaunay(view(pts)).tets;
+  ImproveOptions o;
+  o.threshold = 0.3;
+  o.star_cavity_threshold = 0.3;  // every target also gets the paper's cavity
+  auto run = [&](double star_threshold, double floor) {
+    ImproveOptions with = o;
+    with.star_cavity_threshold = star_threshold;
+    with.star_cavity_floor = floor;
+    ImproveResult r = improve_quality(view(pts), tets, {}, {}, with);
+    EXPECT_TRUE(r.valid);
+    EXPECT_TRUE(validate(view(pts), r.tets, {}).valid());
+    return r;
+  };
+  const ImproveResult no_star = run(-1.0, 0.05);
+  EXPECT_EQ(run(0.3, 2.0).tets, no_star.tets);  // the volume ratio is at most 1
+  EXPECT_NE(run(0.3, 0.0).tets, no_star.tets);
+}
+
 TEST(Improve, BadInputThrows) {
   std::vector<Point> pts = jittered_points(10, 1);
   std::vector<Tet> tets = delaunay(view(pts)).tets;
