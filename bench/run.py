@@ -3,7 +3,8 @@ TetGen and Gmsh, the scaling series, all in one run; JSON and PNG plots into a f
 
     python bench/run.py [--out bench_out] [--quick]
 
---quick runs smaller sizes (a few minutes); the full run takes longer (320k triangles).
+--quick runs smaller sizes (a few minutes); the full run takes longer (320k triangles, and the
+improvement over the scaling series: about 13 minutes on a 2-core machine).
 """
 from __future__ import annotations
 

@@ -13,8 +13,10 @@ not used: it keeps the peaks of exited threads, which clear_refs does not reset.
 That peak includes one-off costs: the library's code, paged in on first use
 (0.6 MB, 76 bytes per output tet at 5k triangles) and the first thread stacks. A
 second, memory-only process per case runs the same calls on the smallest folded
-surface (320 triangles) first and then measures the same way: "B/tet warm", the
-memory that grows with the mesh.
+surface (320 triangles) first, hands the heap it freed back to the system
+(malloc_trim, so that reusing it counts), and then measures the same way: "B/tet
+warm", the memory that grows with the mesh (meaningful well above the warm-up's
+size: a 1,280-triangle run fits in what the warm-up left resident).
 A second table splits the best run's time per missing face by the report's phases.
 --improve also runs improve_quality (its defaults) on each recovered mesh, in the
 same process after the recovery, and prints its time against the recovery's, its
@@ -46,6 +48,10 @@ def load(size):
 if {warm}:  # pay the one-off costs first: code pages, thread stacks
     small_points, small_triangles = load(2)
     lastresort.recover_boundary(small_points, lastresort.delaunay(small_points), small_triangles)
+    del small_points, small_triangles
+    # Hand the warm-up's freed heap back (glibc), so that reusing it counts again.
+    import ctypes
+    ctypes.CDLL("libc.so.6").malloc_trim(0)
 points, triangles = load({size})
 def status_bytes(field):
     with open("/proc/self/status") as f:
