@@ -160,8 +160,9 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
   // budget makes answers depend on the clock, so then nothing is remembered.
   // The inputs are kept as fingerprints (SearchKey): hundreds of thousands of
   // searches are remembered on large meshes, and the inputs themselves took
-  // 5 ints per tet and a tree look-up each.
-  internal::FlatKeyMap<RememberedSearch> rejected_status(16);
+  // 5 ints per tet and a tree look-up each; the table fills to three quarters
+  // (one look-up per search, where the search costs microseconds).
+  internal::FlatKeyMap<RememberedSearch> rejected_status(16, 75);
   const bool remember = options.time_budget_seconds <= 0;
 
   // What the cavities around one target gave, found on the mesh as it was:

@@ -56,7 +56,9 @@ bool ReplacementClock::changed_since(const std::vector<Index>& watched, std::uin
 }
 
 std::vector<Index> ReplacementClock::watched_tets(const Cavity& cavity) {
-  std::vector<Index> watched = cavity.tets;
+  std::vector<Index> watched;
+  watched.reserve(cavity.tets.size() + cavity.shell_outside.size());  // kept long: no slack
+  watched = cavity.tets;
   for (const FaceRef& o : cavity.shell_outside)
     if (o.tet >= 0) watched.push_back(o.tet);
   return watched;

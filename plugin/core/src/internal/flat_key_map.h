@@ -15,8 +15,14 @@ namespace lastresort::internal {
 template <class Value>
 class FlatKeyMap {
  public:
-  explicit FlatKeyMap(std::size_t capacity_log2 = 10)
-      : initial_(std::size_t{1} << capacity_log2), keys_(initial_, 0), values_(keys_.size()) {}
+  // `max_load_percent`: how full the table gets before it doubles. Half full
+  // keeps probe runs short for the search's hot tables; a large table that is
+  // read seldom can be fuller (a doubling holds both tables at once).
+  explicit FlatKeyMap(std::size_t capacity_log2 = 10, int max_load_percent = 50)
+      : initial_(std::size_t{1} << capacity_log2),
+        max_load_percent_(max_load_percent),
+        keys_(initial_, 0),
+        values_(keys_.size()) {}
 
   // Empties the map for the next cavity. The table keeps its size while the
   // last cavity used a fair part of it, so clearing costs about what filling
@@ -47,7 +53,7 @@ class FlatKeyMap {
 
   // Adds the key with the value; false (and nothing changed) when it is present.
   bool insert(std::uint64_t key, Value value) {
-    if (2 * (size_ + 1) > keys_.size()) grow();
+    if (100 * (size_ + 1) > static_cast<std::size_t>(max_load_percent_) * keys_.size()) grow();
     return place(key, value);
   }
 
@@ -101,6 +107,7 @@ class FlatKeyMap {
   }
 
   std::size_t initial_;
+  int max_load_percent_;
   std::vector<std::uint64_t> keys_;
   std::vector<Value> values_;
   std::size_t size_ = 0;
