@@ -1,6 +1,7 @@
 // The search's per-cavity map (the active faces, the memo tables): open
 // addressing with backward-shift deletion, checked against std::map under random inserts and erases (with
-// colliding keys, and across growth and clearing).
+// colliding keys, and across growth and clearing), half full as the search's
+// tables are and nearly full, where probe runs are long.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -11,9 +12,11 @@
 namespace lastresort::internal {
 namespace {
 
-TEST(FlatKeyMap, AgreesWithStdMapUnderRandomInsertsAndErases) {
+class FlatKeyMapAtLoad : public ::testing::TestWithParam<int> {};
+
+TEST_P(FlatKeyMapAtLoad, AgreesWithStdMapUnderRandomInsertsAndErases) {
   std::mt19937_64 rng(9);
-  FlatKeyMap<int> map(6);
+  FlatKeyMap<int> map(6, GetParam());
   std::map<std::uint64_t, int> oracle;
   for (int round = 0; round < 3; ++round) {
     for (int step = 0; step < 20000; ++step) {
@@ -39,6 +42,8 @@ TEST(FlatKeyMap, AgreesWithStdMapUnderRandomInsertsAndErases) {
     EXPECT_EQ(map.find(1), nullptr);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(MaxLoadPercent, FlatKeyMapAtLoad, ::testing::Values(50, 75, 95));
 
 }  // namespace
 }  // namespace lastresort::internal

@@ -17,10 +17,11 @@ class FlatKeyMap {
  public:
   // `max_load_percent`: how full the table gets before it doubles. Half full
   // keeps probe runs short for the search's hot tables; a large table that is
-  // read seldom can be fuller (a doubling holds both tables at once).
+  // read seldom can be fuller (a doubling holds both tables at once). At most
+  // 95: a probe ends at an empty slot.
   explicit FlatKeyMap(std::size_t capacity_log2 = 10, int max_load_percent = 50)
       : initial_(std::size_t{1} << capacity_log2),
-        max_load_percent_(max_load_percent),
+        max_load_percent_(std::clamp(max_load_percent, 1, 95)),
         keys_(initial_, 0),
         values_(keys_.size()) {}
 
