@@ -58,9 +58,11 @@ def status_bytes(field):
         for line in f:
             if line.startswith(field + ":"):
                 return int(line.split()[1]) * 1024
-with open("/proc/self/clear_refs", "w") as f:
-    f.write("5")  # VmHWM := VmRSS
-baseline = status_bytes("VmRSS")
+def reset_peak():  # VmHWM := VmRSS; returns that size, the baseline of the next peak
+    with open("/proc/self/clear_refs", "w") as f:
+        f.write("5")
+    return status_bytes("VmRSS")
+baseline = reset_peak()
 start = time.perf_counter()
 tets = lastresort.delaunay(points)
 delaunay_s = time.perf_counter() - start
@@ -80,9 +82,7 @@ for _ in range({repeat} - 1):
         recovery_s, timings = seconds, run["timings"]
 improvement = None
 if {improve}:
-    with open("/proc/self/clear_refs", "w") as f:
-        f.write("5")
-    before = status_bytes("VmRSS")
+    before = reset_peak()
     start = time.perf_counter()
     improved = lastresort.improve_quality(points, new_tets, triangles, materials)
     seconds = time.perf_counter() - start

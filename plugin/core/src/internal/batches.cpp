@@ -43,13 +43,19 @@ void ReplacementClock::replaced(const Cavity& cavity, const std::vector<Index>& 
     for (Index t : *ids) stamp(t);
 }
 
+// (The Cavity form reads the cavity in place: recovery asks it for every
+// plan, where watched_tets would allocate.)
 bool ReplacementClock::changed_since(const Cavity& cavity, std::uint64_t t) const {
-  return changed_since(watched_tets(cavity), t);
+  if (const int known = known_at(t); known >= 0) return known == 1;
+  for (Index tet : cavity.tets)
+    if (replaced_after(tet, t)) return true;
+  for (const FaceRef& o : cavity.shell_outside)
+    if (replaced_after(o.tet, t)) return true;
+  return false;
 }
 
 bool ReplacementClock::changed_since(const std::vector<Index>& watched, std::uint64_t t) const {
-  if (t == now_) return false;
-  if (t < base_) return true;  // planned before the base moved: what changed is forgotten
+  if (const int known = known_at(t); known >= 0) return known == 1;
   for (Index tet : watched)
     if (replaced_after(tet, t)) return true;
   return false;
@@ -58,7 +64,7 @@ bool ReplacementClock::changed_since(const std::vector<Index>& watched, std::uin
 std::vector<Index> ReplacementClock::watched_tets(const Cavity& cavity) {
   std::vector<Index> watched;
   watched.reserve(cavity.tets.size() + cavity.shell_outside.size());  // kept long: no slack
-  watched = cavity.tets;
+  watched.insert(watched.end(), cavity.tets.begin(), cavity.tets.end());
   for (const FaceRef& o : cavity.shell_outside)
     if (o.tet >= 0) watched.push_back(o.tet);
   return watched;

@@ -48,6 +48,9 @@ class ReplacementClock {
   static std::vector<Index> watched_tets(const Cavity& cavity);
 
  private:
+  // What the time alone answers: 0, nothing replaced since (t is now); 1,
+  // planned before the base moved, so what changed is forgotten; -1, ask the tets.
+  int known_at(std::uint64_t t) const { return t == now_ ? 0 : t < base_ ? 1 : -1; }
   bool replaced_after(Index tet, std::uint64_t t) const {
     return tet >= 0 && static_cast<std::size_t>(tet) < at_.size() && at_[tet] != 0 &&
            base_ + at_[tet] > t;

@@ -19,7 +19,6 @@ std::size_t page_size() {
 }
 
 std::size_t round_up(std::size_t n, std::size_t to) { return (n + to - 1) / to * to; }
-
 #endif
 
 }  // namespace
