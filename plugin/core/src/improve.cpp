@@ -161,8 +161,10 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
   // The inputs are kept as fingerprints (SearchKey): hundreds of thousands of
   // searches are remembered on large meshes, and the inputs themselves took
   // 5 ints per tet and a tree look-up each; the table fills to three quarters
-  // (one look-up per search, where the search costs microseconds).
-  internal::FlatKeyMap<RememberedSearch> rejected_status(16, 75);
+  // (one look-up per search, where the search costs microseconds). It starts
+  // small and doubles as it fills: made at 2^16 slots (1 MB, zeroed and paged
+  // in at once), it took 0.85 ms, most of the setup of a small mesh's run.
+  internal::FlatKeyMap<RememberedSearch> rejected_status(10, 75);
   const bool remember = options.time_budget_seconds <= 0;
 
   // What the cavities around one target gave, found on the mesh as it was:
