@@ -1,5 +1,5 @@
 """The LAST RESORT cavity search on cavities cut from real meshes, fail-first, the
-transposition table and the probes on and off, in one run.
+transposition table, the top probes and all probes on and off, in one run.
 
     python bench/cavity.py [--per-kind 150] [--json out.json]
 
@@ -25,6 +25,7 @@ from inputs import folded_surface
 CONFIGS = {"paper+bnb+tt": dict(fail_first=True, transposition_table=True),
            "no fail-first": dict(fail_first=False, transposition_table=True),
            "no table": dict(fail_first=True, transposition_table=False),
+           "no top probes": dict(top_probes=False),
            "no probes": dict(probes=False)}
 GROUPS = [(4, 20), (20, 40), (40, 80), (80, 140), (140, 201)]
 

@@ -75,7 +75,7 @@ def fill_cavity(points, shell, constraints=None, free_points=None, threshold: fl
                 budget: int | None = None, measure: str = "volume_ratio",
                 time_budget: float | None = None, optimize: bool = True, fail_first: bool = True,
                 transposition_table: bool = True, probes: bool = True,
-                order_seed: int = 0) -> CavityFill:
+                top_probes: bool = True, order_seed: int = 0) -> CavityFill:
     """Fills a closed cavity with tetrahedra on its own vertices (LAST RESORT).
 
     Parameters
@@ -96,10 +96,12 @@ def fill_cavity(points, shell, constraints=None, free_points=None, threshold: fl
         Quality measure, see ``tet_quality``.
     time_budget : float, optional
         Seconds; makes the result depend on machine speed (the node budget does not).
-    optimize, fail_first, transposition_table, probes : bool
+    optimize, fail_first, transposition_table, probes, top_probes : bool
         Keep improving after the first fill (branch and bound); expand the face with
         fewest candidates first (the paper's rule); remember dead fronts; when branch
-        and bound is slow, halve the gap to the upper bound by decision searches.
+        and bound is slow, halve the gap to the upper bound by decision searches;
+        with ``probes``, before any fill, search with the bound near the upper bound
+        (the worst face's best tet: a cavity's optimum is typically close to it).
     order_seed : int
         0: each face's candidates best quality first. Otherwise, with ``optimize=False``
         (any fill will do), a pseudo-random order from this seed: restarts with other
@@ -116,7 +118,7 @@ def fill_cavity(points, shell, constraints=None, free_points=None, threshold: fl
                                200000 if budget is None else int(budget),
                                0.0 if time_budget is None else float(time_budget),
                                bool(optimize), bool(fail_first), bool(transposition_table),
-                               bool(probes), _seed(order_seed))
+                               bool(probes), bool(top_probes), _seed(order_seed))
     return CavityFill(**result)
 
 

@@ -10,7 +10,7 @@ void bind_cavity(nb::module_& m) {
                           const IndexArray& free_points, double threshold, const std::string& measure,
                           std::int64_t node_budget, double time_budget_seconds, bool optimize,
                           bool fail_first, bool transposition_table, bool probes,
-                          std::uint64_t order_seed) {
+                          bool top_probes, std::uint64_t order_seed) {
     CavityOptions options;
     options.threshold = threshold;
     options.measure = parse_quality_measure(measure);
@@ -20,6 +20,7 @@ void bind_cavity(nb::module_& m) {
     options.fail_first = fail_first;
     options.transposition_table = transposition_table;
     options.probes = probes;
+    options.top_probes = top_probes;
     options.order_seed = order_seed;
     const auto shell_rows = rows<3>(shell);
     const auto constraint_rows = rows<3>(constraints);

@@ -417,11 +417,12 @@ TEST(CavitySearch, FeaturesDoNotChangeTheOptimum) {
     const Cavity c = cavity_test::random_convex_cavity(6 + trial % 4, trial % 2, rng);
     const CavityResult ref = fill(c);
     ASSERT_EQ(ref.status, CavityStatus::optimal);
-    for (int variant = 0; variant < 7; ++variant) {  // 7 = all on = ref
+    for (int variant = 0; variant < 15; ++variant) {  // 15 = all on = ref
       CavityOptions o;
       o.fail_first = variant & 1;
       o.transposition_table = variant & 2;
       o.backjumping = variant & 4;
+      o.top_probes = variant & 8;
       const CavityResult r = fill(c, o);
       EXPECT_EQ(r.status, CavityStatus::optimal);
       EXPECT_EQ(r.min_quality, ref.min_quality) << "trial " << trial << " variant " << variant;
@@ -430,19 +431,23 @@ TEST(CavitySearch, FeaturesDoNotChangeTheOptimum) {
 }
 
 // Searches long enough to go back to the root after improvements (see
-// restart_due) and to probe above the incumbent: the optimum is the same as
-// without backjumping and the table, and as without the probes, whose
-// searches take other paths.
+// restart_due) and to probe above the incumbent (without the top probes,
+// which make these searches short): the optimum is the same as without
+// backjumping and the table, as without the probes, whose searches take
+// other paths, and as with the top probes, which take fewer nodes in all.
 TEST(CavitySearch, LongSearchesAgreeOnTheOptimum) {
   std::mt19937 rng(47);
   int long_searches = 0, probed = 0;
+  std::int64_t nodes_bisecting = 0, nodes_from_top = 0;
   for (int trial = 0; trial < 4; ++trial) {
     const Cavity c = cavity_test::random_convex_cavity(20 + trial, 4, rng);
-    const CavityResult ref = fill(c);
+    CavityOptions bisecting;
+    bisecting.top_probes = false;
+    const CavityResult ref = fill(c, bisecting);
     ASSERT_EQ(ref.status, CavityStatus::optimal);
     expect_valid_fill(c, ref);
     long_searches += ref.nodes > 10 * static_cast<std::int64_t>(ref.tets.size());
-    CavityOptions plain;
+    CavityOptions plain = bisecting;
     plain.transposition_table = false;
     plain.backjumping = false;
     const CavityResult r = fill(c, plain);
@@ -454,9 +459,16 @@ TEST(CavitySearch, LongSearchesAgreeOnTheOptimum) {
     EXPECT_EQ(q.status, CavityStatus::optimal);
     EXPECT_EQ(q.min_quality, ref.min_quality) << "trial " << trial;
     probed += q.nodes != ref.nodes;
+    const CavityResult top = fill(c);
+    EXPECT_EQ(top.status, CavityStatus::optimal);
+    EXPECT_EQ(top.min_quality, ref.min_quality) << "trial " << trial;
+    expect_valid_fill(c, top);
+    nodes_bisecting += ref.nodes;
+    nodes_from_top += top.nodes;
   }
   EXPECT_GT(long_searches, 0);  // else the test does not reach the restarts
   EXPECT_GT(probed, 0);         // else it does not reach the probes
+  EXPECT_LT(nodes_from_top, nodes_bisecting);
 }
 
 // Both node budgets stop a search that has no fill yet; the first-fill budget

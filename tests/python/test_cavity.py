@@ -50,3 +50,21 @@ def test_seeded_orders_fill_validly_and_repeat(samples):
     assert differing > 0
     with pytest.raises(ValueError, match="order_seed"):
         lastresort.fill_cavity(points, shell, order_seed=-1)
+
+
+def test_top_probes_keep_the_optimum_in_fewer_nodes(samples):
+    points, _ = read_surface(samples / "folded_sphere_small.ply")
+    tets = lastresort.delaunay(points)
+    nodes = {True: 0, False: 0}
+    for vertex in range(0, len(points), max(1, len(points) // 12)):
+        star = tets[np.any(tets == vertex, axis=1)]
+        shell, _ = lastresort.boundary_faces(star)
+        free = np.setdiff1d(np.unique(star), np.unique(shell))
+        fills = {top: lastresort.fill_cavity(points, shell, free_points=free, top_probes=top)
+                 for top in (True, False)}
+        for top, fill in fills.items():
+            assert fill.status == "optimal"
+            assert lastresort.validate(points, fill.tets, shell).valid
+            nodes[top] += fill.nodes
+        assert fills[True].min_quality == fills[False].min_quality
+    assert nodes[True] < nodes[False]

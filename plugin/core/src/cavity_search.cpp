@@ -109,7 +109,14 @@ class Search {
       lazy_nodes_ = std::min(kLazyNodesPerFace * front_.face_slots(), kLazyNodesMax);
       tighten_upper_bound();
       probing_ = options_.optimize && options_.probes;
-      const Outcome outcome = descend(&dead);
+      bool searching = true;
+      if (probing_ && options_.top_probes) {
+        // After these, bisecting the gap left cost more than it saved
+        // (bench/cavity.py: 10% more nodes up to 40 points).
+        probing_ = false;
+        searching = probe_from_top(&dead);
+      }
+      const Outcome outcome = searching ? descend(&dead) : Outcome::exhausted;
       if (outcome == Outcome::restart && probe_now_) {
         probe_now_ = false;
         probe_above_incumbent();
@@ -180,8 +187,9 @@ class Search {
   }
 
   // A fresh front at `bound` (maybe lower than the last one, whose lists lack
-  // the candidates between). False when some face has no usable apex.
-  bool restart_at(double bound) {
+  // the candidates between). False when some face has no usable apex (its
+  // slot in `dead` when given).
+  bool restart_at(double bound, int* dead_face = nullptr) {
     front_.reset();
     bound_ = bound;
     restart_pending_ = false;
@@ -189,7 +197,7 @@ class Search {
     // probes saved: bench/cavity.py's median 2.7 -> 3.2 ms, against 2.1 lazy).
     eager_due_ = built_all_ = false;
     int dead = -1;
-    if (!front_.start(bound_, &dead)) return false;
+    if (!front_.start(bound_, dead_face != nullptr ? dead_face : &dead)) return false;
     lazy_nodes_ = nodes_ + std::min(kLazyNodesPerFace * front_.face_slots(), kLazyNodesMax);
     return true;
   }
@@ -236,6 +244,40 @@ class Search {
       proven_ = best_min_ >= root_upper_bound_;
     }
     probe_cut_ = false;
+  }
+
+  // CavityOptions::top_probes. False when the search is over: optimality
+  // proven, out of budget, or no face has a tet above the threshold (its slot
+  // in `dead`: tets found unfillable meanwhile are gone); otherwise the front
+  // is ready for branch and bound above the best fill found, or the threshold.
+  bool probe_from_top(int* dead) {
+    const double threshold = bound_;
+    const std::int64_t probe_nodes =
+        kTopProbeNodesPerFace * static_cast<std::int64_t>(problem_.faces.size());
+    double hi = root_upper_bound_;
+    for (int probe = 0; probe < kTopProbes && !found_; ++probe) {
+      const double eta = threshold + kTopProbeRise * (hi - threshold);
+      if (!(eta > threshold && eta < hi)) break;
+      probe_limit_ = nodes_ + probe_nodes;
+      probe_cut_ = false;
+      Outcome outcome = Outcome::exhausted;  // also when no face has a tet above eta
+      int probe_dead = -1;
+      if (restart_at(eta)) outcome = descend(&probe_dead);
+      probe_limit_ = 0;
+      if (budget_hit_ || proven_) break;
+      const bool exhausted = !probe_cut_ && outcome == Outcome::exhausted;
+      if (found_) {
+        // Branch and bound from the probe's fills ran out of better ones.
+        proven_ = exhausted;
+        break;
+      }
+      if (exhausted) root_upper_bound_ = std::min(root_upper_bound_, eta);  // none above eta
+      hi = eta;
+    }
+    probe_cut_ = false;
+    root_dead_ = -1;  // a face without tets above a probe's bound may have some above the threshold
+    if (proven_ || budget_hit_) return false;
+    return restart_at(found_ ? best_min_ : threshold, dead);
   }
 
   bool out_of_budget() {
@@ -527,6 +569,10 @@ class Search {
   static constexpr std::int64_t kLazyBacktracks = 32;
   std::int64_t lazy_nodes_ = 0;
   static constexpr int kMaxProbes = 4;
+  // The top probes: how many, how far up the gap, nodes each (per shell face).
+  static constexpr int kTopProbes = 4;
+  static constexpr double kTopProbeRise = 0.8;
+  static constexpr std::int64_t kTopProbeNodesPerFace = 3;
   bool probing_ = false;          // probes may still come (once per search)
   bool probe_now_ = false;        // the descent stopped for them
   std::int64_t first_fill_nodes_ = 0;

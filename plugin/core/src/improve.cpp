@@ -230,6 +230,7 @@ ImproveResult improve_checked(PointsView points, PointsView caller_points,
       if (star) co.threshold = std::max(worst, options.star_cavity_floor);
       co.measure = options.measure;
       co.optimize = true;
+      co.top_probes = false;  // most searches here have no fill far above the threshold
       co.node_budget = options.cavity_node_budget;
       // A search with no fill after a quarter of its budget seldom finds one.
       co.first_fill_node_budget = co.node_budget / 4;
