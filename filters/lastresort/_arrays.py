@@ -46,6 +46,8 @@ def as_indices(array, columns: int | None, name: str, bound: int | None = None,
         raise InputError(f"{name} must be an integer array: {exc}") from None
     if raw.size == 0:
         raw = raw.reshape((0,) if columns is None else (0, columns))
+        if raw.dtype.kind in "iubf":  # no values to check (float: numpy's default empty)
+            return np.empty(raw.shape, dtype=np.int32)
     if raw.dtype.kind not in "iub":
         if raw.dtype.kind == "f" and np.all(np.isfinite(raw)) and np.all(raw == np.round(raw)):
             pass  # whole floats, as some readers produce, are accepted
