@@ -37,10 +37,10 @@ struct CavityOptions {
   // four fifths of the way from the threshold to the upper bound (the worst
   // face's best tet), each below the last, each within three nodes per shell
   // face. Branch and bound goes on from the first fill they find, without the
-  // probes above. The optimum of a cavity cut from a mesh is typically within
-  // a tenth of that bound, and the first fill found greedily a tenth of the
-  // optimum (bench/cavity.py: median nodes to the proven optimum 200 -> 82,
-  // 36% fewer in all). Off where fills well above the threshold are rare:
+  // bisecting probes. The optimum of a cavity cut from a mesh is typically
+  // within a tenth of that bound, and the first fill found greedily an eighth
+  // of the optimum (bench/cavity.py: median nodes to the proven optimum
+  // 200 -> 80, 36% fewer in all). Off where fills well above the threshold are rare:
   // the improvement's searches (their threshold is the cavity's worst element,
   // and nine in ten find nothing better) took twice the nodes with them.
   bool top_probes = true;
