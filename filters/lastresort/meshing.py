@@ -100,8 +100,9 @@ def fill_cavity(points, shell, constraints=None, free_points=None, threshold: fl
         Keep improving after the first fill (branch and bound); expand the face with
         fewest candidates first (the paper's rule); remember dead fronts; when branch
         and bound is slow, halve the gap to the upper bound by decision searches;
-        with ``probes``, before any fill, search with the bound near the upper bound
-        (the worst face's best tet: a cavity's optimum is typically close to it).
+        ``top_probes`` (with ``probes``): before any fill, search with the bound near
+        the upper bound (the worst face's best tet: a cavity's optimum is typically
+        close to it) instead of halving the gap later.
     order_seed : int
         0: each face's candidates best quality first. Otherwise, with ``optimize=False``
         (any fill will do), a pseudo-random order from this seed: restarts with other

@@ -218,17 +218,11 @@ class Search {
     for (int probe = 0; probe < kMaxProbes && !proven_ && !budget_hit_; ++probe) {
       const double eta = best_min_ + 0.5 * (hi - best_min_);
       if (!(eta > best_min_ && eta < hi)) break;
-      probe_limit_ = nodes_ + probe_nodes;
-      probe_cut_ = false;
       const double before = best_min_;
-      Outcome outcome = Outcome::exhausted;
-      int dead = -1;
-      // Branch and bound above eta: its fills raise the incumbent as they come.
-      if (restart_at(eta)) outcome = descend(&dead);
-      probe_limit_ = 0;
+      const bool complete = probe_at(eta, probe_nodes);
       if (budget_hit_ || proven_) break;
       const bool improved = best_min_ > before;  // by fills above eta
-      if (probe_cut_ || outcome != Outcome::exhausted) {
+      if (!complete) {
         // Out of nodes: nothing proven above eta.
         if (!improved) hi = eta;  // look lower next
         continue;
@@ -243,7 +237,22 @@ class Search {
       root_upper_bound_ = std::min(root_upper_bound_, eta);
       proven_ = best_min_ >= root_upper_bound_;
     }
+  }
+
+  // One probe: branch and bound above `eta` (its fills raise the incumbent as
+  // they come) within `nodes` more nodes. Whether it ran to its end, neither
+  // out of those nodes nor stopped by a budget (no face with a tet above eta
+  // ends it at once).
+  bool probe_at(double eta, std::int64_t nodes) {
+    probe_limit_ = nodes_ + nodes;
     probe_cut_ = false;
+    Outcome outcome = Outcome::exhausted;
+    int dead = -1;
+    if (restart_at(eta)) outcome = descend(&dead);
+    const bool complete = !probe_cut_ && outcome == Outcome::exhausted;
+    probe_limit_ = 0;
+    probe_cut_ = false;
+    return complete;
   }
 
   // CavityOptions::top_probes. False when the search is over: optimality
@@ -258,23 +267,16 @@ class Search {
     for (int probe = 0; probe < kTopProbes && !found_; ++probe) {
       const double eta = threshold + kTopProbeRise * (hi - threshold);
       if (!(eta > threshold && eta < hi)) break;
-      probe_limit_ = nodes_ + probe_nodes;
-      probe_cut_ = false;
-      Outcome outcome = Outcome::exhausted;  // also when no face has a tet above eta
-      int probe_dead = -1;
-      if (restart_at(eta)) outcome = descend(&probe_dead);
-      probe_limit_ = 0;
+      const bool complete = probe_at(eta, probe_nodes);
       if (budget_hit_ || proven_) break;
-      const bool exhausted = !probe_cut_ && outcome == Outcome::exhausted;
       if (found_) {
         // Branch and bound from the probe's fills ran out of better ones.
-        proven_ = exhausted;
+        proven_ = complete;
         break;
       }
-      if (exhausted) root_upper_bound_ = std::min(root_upper_bound_, eta);  // none above eta
+      if (complete) root_upper_bound_ = std::min(root_upper_bound_, eta);  // none above eta
       hi = eta;
     }
-    probe_cut_ = false;
     root_dead_ = -1;  // a face without tets above a probe's bound may have some above the threshold
     if (proven_ || budget_hit_) return false;
     return restart_at(found_ ? best_min_ : threshold, dead);
